@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.20)
+project(strata VERSION 0.1.0 LANGUAGES CXX)
+
+# strata: reconstruction of solids from parallel cross-section contours
+# (Boissonnat & Geiger 1992). No dependencies beyond the C++17 standard library.
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+option(STRATA_WERROR "Treat compiler warnings as errors" OFF)
+option(STRATA_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(STRATA_BUILD_TESTS "Build the tests" ON)
+option(STRATA_BUILD_BENCH "Build strata-bench" ON)
+option(STRATA_BUILD_FUZZ "Build the fuzz targets (libFuzzer when the compiler is Clang)" ON)
+
+include(cmake/StrataFlags.cmake)
+
+# One library, strata::strata, assembled from the modules (geom -> delaunay2d -> slab3d -> io).
+add_library(strata)
+add_library(strata::strata ALIAS strata)
+target_link_libraries(strata PRIVATE strata_flags)
+set_target_properties(strata PROPERTIES VERSION ${PROJECT_VERSION} POSITION_INDEPENDENT_CODE ON)
+target_compile_definitions(strata PUBLIC STRATA_VERSION_STRING="${PROJECT_VERSION}")
+
+add_subdirectory(geom)
+add_subdirectory(delaunay2d)
+add_subdirectory(slab3d)
+add_subdirectory(io)
+
+if(STRATA_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(STRATA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(STRATA_BUILD_FUZZ AND STRATA_BUILD_TESTS)
+  add_subdirectory(fuzz)
+endif()

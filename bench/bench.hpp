@@ -1,0 +1,28 @@
+// strata-bench subcommands register themselves here: one file bench_NAME.cpp per command.
+//
+//   static const strata::bench::Command kCommand{"predicates", "ns per call of each predicate",
+//                                                &run_predicates};
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace strata::bench {
+
+using CommandFn = int (*)(const std::vector<std::string>& args);
+
+struct Command {
+  Command(const char* name, const char* summary, CommandFn run);
+};
+
+struct CommandEntry {
+  const char* name;
+  const char* summary;
+  CommandFn run;
+};
+std::vector<CommandEntry>& commands();
+
+/// A one-line description of this machine and build, for every report.
+std::string machine_json();
+
+}  // namespace strata::bench

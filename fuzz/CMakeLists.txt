@@ -1,0 +1,21 @@
+# Fuzz targets: fuzz/fuzz_*.cpp each define LLVMFuzzerTestOneInput. With Clang they are
+# built as libFuzzer binaries (fuzz_NAME); with every compiler they are also built as a
+# replay executable (replay_NAME) registered with CTest, which runs fuzz/corpus/NAME/*.
+file(GLOB strata_fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
+foreach(source ${strata_fuzz_sources})
+  get_filename_component(target ${source} NAME_WE)
+  string(REGEX REPLACE "^fuzz_" "" name ${target})
+  add_executable(replay_${name} ${source} ${CMAKE_CURRENT_SOURCE_DIR}/replay_main.cpp)
+  target_link_libraries(replay_${name} PRIVATE strata::strata strata_test_support strata_flags)
+  target_include_directories(replay_${name} PRIVATE ${PROJECT_SOURCE_DIR}/geom/src
+    ${PROJECT_SOURCE_DIR}/delaunay2d/src ${PROJECT_SOURCE_DIR}/slab3d/src ${PROJECT_SOURCE_DIR}/io/src)
+  add_test(NAME replay_${name} COMMAND replay_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_executable(fuzz_${name} ${source})
+    target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(fuzz_${name} PRIVATE strata::strata strata_test_support strata_flags)
+    target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR}/geom/src
+      ${PROJECT_SOURCE_DIR}/delaunay2d/src ${PROJECT_SOURCE_DIR}/slab3d/src ${PROJECT_SOURCE_DIR}/io/src)
+  endif()
+endforeach()
