@@ -1,0 +1,232 @@
+// Combinatorial checks of a surface: edges, vertex links, orientation, components.
+#include <algorithm>
+#include <numeric>
+#include <string>
+
+#include "mesh_checks_internal.hpp"
+#include "strata/geom/mesh_checks.hpp"
+
+namespace strata::geom {
+
+namespace detail {
+
+void require_valid_indices(const SurfaceMesh& mesh) {
+  const std::size_t n = mesh.vertices.size();
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (const auto v : mesh.triangles[t])
+      if (v >= n)
+        throw MeshCheckError("triangle " + std::to_string(t) + " refers to vertex " +
+                             std::to_string(v) + " but the mesh has " + std::to_string(n));
+}
+
+void require_exact_range(const SurfaceMesh& mesh) {
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+    if (!in_exact_range(mesh.vertices[i]))
+      throw MeshCheckError("vertex " + std::to_string(i) +
+                           " has a coordinate outside the exact range (zero or 2^-150 <= |c| < 2^150)");
+}
+
+}  // namespace detail
+
+namespace {
+
+class UnionFind {
+ public:
+  explicit UnionFind(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0u); }
+  std::uint32_t find(std::uint32_t x) {
+    while (parent_[x] != x) {
+      parent_[x] = parent_[parent_[x]];
+      x = parent_[x];
+    }
+    return x;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) {
+    a = find(a);
+    b = find(b);
+    if (a == b) return;
+    if (b < a) std::swap(a, b);
+    parent_[b] = a;  // the smaller index is the root: deterministic
+  }
+
+ private:
+  std::vector<std::uint32_t> parent_;
+};
+
+bool index_degenerate(const std::array<std::uint32_t, 3>& f) {
+  return f[0] == f[1] || f[1] == f[2] || f[2] == f[0];
+}
+
+// Is the link of a vertex (its edges (a, b), one per incident triangle) a single cycle or
+// a single path?
+bool link_is_one_fan(std::vector<std::pair<std::uint32_t, std::uint32_t>>& link,
+                     std::vector<std::uint32_t>& ids) {
+  ids.clear();
+  for (const auto& [a, b] : link) {
+    ids.push_back(a);
+    ids.push_back(b);
+  }
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  const auto local = [&](std::uint32_t v) {
+    return static_cast<std::uint32_t>(std::lower_bound(ids.begin(), ids.end(), v) - ids.begin());
+  };
+  std::vector<std::uint32_t> degree(ids.size(), 0);
+  UnionFind uf(ids.size());
+  for (const auto& [a, b] : link) {
+    const auto la = local(a), lb = local(b);
+    ++degree[la];
+    ++degree[lb];
+    uf.unite(la, lb);
+  }
+  std::size_t ends = 0;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (degree[i] > 2) return false;
+    if (degree[i] == 1) ++ends;
+    if (uf.find(static_cast<std::uint32_t>(i)) != 0) return false;
+  }
+  return ends == 0 || ends == 2;
+}
+
+}  // namespace
+
+std::int64_t MeshTopology::euler() const {
+  std::int64_t sum = 0;
+  for (const auto& c : components) sum += c.euler;
+  return sum;
+}
+
+std::int64_t MeshTopology::genus() const {
+  std::int64_t sum = 0;
+  for (const auto& c : components) {
+    if (c.genus < 0) return -1;
+    sum += c.genus;
+  }
+  return sum;
+}
+
+MeshTopology analyze_topology(const SurfaceMesh& mesh) {
+  detail::require_valid_indices(mesh);
+  const auto& tris = mesh.triangles;
+  const std::size_t nv = mesh.vertices.size();
+  MeshTopology topo;
+  topo.triangles = tris.size();
+
+  // Components: union of the vertices of every proper triangle.
+  UnionFind uf(nv);
+  std::vector<bool> used(nv, false);
+  for (const auto& f : tris) {
+    if (index_degenerate(f)) {
+      ++topo.index_degenerate_triangles;
+      continue;
+    }
+    uf.unite(f[0], f[1]);
+    uf.unite(f[1], f[2]);
+    for (const auto v : f) used[v] = true;
+  }
+  constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> comp_of_root(nv, kNone);
+  std::vector<std::uint32_t> comp_of_tri(tris.size(), kNone);
+  for (std::size_t t = 0; t < tris.size(); ++t) {
+    if (index_degenerate(tris[t])) continue;
+    const std::uint32_t r = uf.find(tris[t][0]);
+    if (comp_of_root[r] == kNone) {
+      comp_of_root[r] = static_cast<std::uint32_t>(topo.components.size());
+      ComponentTopology c;
+      c.first_triangle = static_cast<std::uint32_t>(t);
+      topo.components.push_back(c);
+    }
+    comp_of_tri[t] = comp_of_root[r];
+    ++topo.components[comp_of_tri[t]].triangles;
+  }
+  for (std::size_t v = 0; v < nv; ++v)
+    if (used[v]) {
+      ++topo.used_vertices;
+      ++topo.components[comp_of_root[uf.find(static_cast<std::uint32_t>(v))]].vertices;
+    }
+  std::vector<bool> comp_bad(topo.components.size(), false);
+
+  // Edges: sort the 3 undirected edges of every proper triangle.
+  struct EdgeUse {
+    std::uint32_t lo, hi, tri;
+    bool forward;  // the triangle traverses it lo -> hi
+  };
+  std::vector<EdgeUse> uses;
+  uses.reserve(3 * tris.size());
+  for (std::size_t t = 0; t < tris.size(); ++t) {
+    const auto& f = tris[t];
+    if (index_degenerate(f)) continue;
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = f[k], b = f[(k + 1) % 3];
+      uses.push_back({std::min(a, b), std::max(a, b), static_cast<std::uint32_t>(t), a < b});
+    }
+  }
+  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
+    if (x.lo != y.lo) return x.lo < y.lo;
+    if (x.hi != y.hi) return x.hi < y.hi;
+    return x.tri < y.tri;
+  });
+  for (std::size_t i = 0; i < uses.size();) {
+    std::size_t j = i;
+    std::size_t forward = 0;
+    while (j < uses.size() && uses[j].lo == uses[i].lo && uses[j].hi == uses[i].hi) {
+      if (uses[j].forward) ++forward;
+      ++j;
+    }
+    const std::size_t count = j - i;
+    const std::uint32_t c = comp_of_tri[uses[i].tri];
+    ++topo.edges;
+    ++topo.components[c].edges;
+    if (count == 1) {
+      ++topo.boundary_edges;
+      comp_bad[c] = true;
+    } else if (count > 2) {
+      ++topo.nonmanifold_edges;
+      comp_bad[c] = true;
+    }
+    if (forward > 1 || count - forward > 1) {
+      ++topo.misoriented_edges;
+      comp_bad[c] = true;
+    }
+    i = j;
+  }
+
+  // Vertex links, from the incidence lists (CSR).
+  std::vector<std::uint32_t> start(nv + 1, 0);
+  for (const auto& f : tris)
+    if (!index_degenerate(f))
+      for (const auto v : f) ++start[v + 1];
+  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+  std::vector<std::uint32_t> incident(start[nv]);
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t t = 0; t < tris.size(); ++t)
+      if (!index_degenerate(tris[t]))
+        for (const auto v : tris[t]) incident[fill[v]++] = static_cast<std::uint32_t>(t);
+  }
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
+  std::vector<std::uint32_t> scratch;
+  for (std::size_t v = 0; v < nv; ++v) {
+    if (start[v] == start[v + 1]) continue;
+    link.clear();
+    for (std::uint32_t k = start[v]; k < start[v + 1]; ++k) {
+      const auto& f = tris[incident[k]];
+      const int at = f[0] == v ? 0 : (f[1] == v ? 1 : 2);
+      link.emplace_back(f[(at + 1) % 3], f[(at + 2) % 3]);
+    }
+    if (!link_is_one_fan(link, scratch)) {
+      ++topo.nonmanifold_vertices;
+      comp_bad[comp_of_root[uf.find(static_cast<std::uint32_t>(v))]] = true;
+    }
+  }
+
+  for (std::size_t c = 0; c < topo.components.size(); ++c) {
+    ComponentTopology& comp = topo.components[c];
+    comp.euler = static_cast<std::int64_t>(comp.vertices) - static_cast<std::int64_t>(comp.edges) +
+                 static_cast<std::int64_t>(comp.triangles);
+    comp.closed_orientable_manifold = !comp_bad[c];
+    comp.genus = comp.closed_orientable_manifold ? (2 - comp.euler) / 2 : -1;
+  }
+  return topo;
+}
+
+}  // namespace strata::geom

@@ -1,0 +1,170 @@
+// Volume and area of a surface, and the exact sign of its signed volume.
+//
+// The sign: 6 V = sum over triangles (a, b, c) of det[a; b; c] = a . (b x c), a sum of six
+// triple products per triangle, +-x y z of input coordinates. Each triple product is
+// split without error into four doubles (two_product twice: x*y = p + e exactly, then
+// p*z and e*z each exactly into two), and every such double m * 2^k (m a 53-bit integer)
+// is added into a fixed-point accumulator: 32-bit digits held in 64-bit signed limbs,
+// covering 2^-1074 (the smallest double) up to far beyond the largest sum. Additions are
+// exact integer operations; carries are propagated often enough that no limb overflows.
+// So the sign is exact for any number of triangles and any cancellation.
+//
+// No underflow or overflow: with coordinates in the exactness range (point.hpp), every
+// coordinate is a multiple of 2^-202 and below 2^150, so every partial product is a
+// multiple of 2^-606 (no subnormal rounding in two_product) and below 2^450.
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "mesh_checks_internal.hpp"
+#include "strata/geom/mesh_checks.hpp"
+
+namespace strata::geom {
+namespace {
+
+// Error-free product (Dekker): a * b == p + e exactly, for |a|, |b| < 2^996.
+void two_product(double a, double b, double& p, double& e) {
+  constexpr double kSplitter = 134217729.0;  // 2^27 + 1
+  p = a * b;
+  double c = kSplitter * a;
+  const double ahi = c - (c - a);
+  const double alo = a - ahi;
+  c = kSplitter * b;
+  const double bhi = c - (c - b);
+  const double blo = b - bhi;
+  e = ((ahi * bhi - p) + ahi * blo + alo * bhi) + alo * blo;
+}
+
+class ExactAccumulator {
+ public:
+  ExactAccumulator() : limbs_(kLimbs, 0) {}
+
+  void add(double d) {
+    if (d == 0) return;
+    int exp = 0;
+    const double frac = std::frexp(d, &exp);  // d = frac * 2^exp, 0.5 <= |frac| < 1
+    const auto mant = static_cast<std::int64_t>(std::ldexp(frac, 53));  // exact, |mant| < 2^53
+    const int bit = exp - 53 + kBias;  // position of mant's lowest bit
+    const bool negative = mant < 0;
+    const auto mag = static_cast<std::uint64_t>(negative ? -mant : mant);
+    const int limb = bit / 32;
+    const int shift = bit % 32;
+    // mag << shift spans three 32-bit digits.
+    const std::uint64_t lo = (mag & 0xFFFFFFFFu) << shift;         // < 2^63
+    const std::uint64_t hi = ((mag >> 32) << shift) + (lo >> 32);  // < 2^53 + 2^31
+    const std::int64_t d0 = static_cast<std::int64_t>(lo & 0xFFFFFFFFu);
+    const std::int64_t d1 = static_cast<std::int64_t>(hi & 0xFFFFFFFFu);
+    const std::int64_t d2 = static_cast<std::int64_t>(hi >> 32);
+    if (negative) {
+      limbs_[limb] -= d0;
+      limbs_[limb + 1] -= d1;
+      limbs_[limb + 2] -= d2;
+    } else {
+      limbs_[limb] += d0;
+      limbs_[limb + 1] += d1;
+      limbs_[limb + 2] += d2;
+    }
+    if (++pending_ == kNormalizeEvery) normalize();
+  }
+
+  int sign() {
+    normalize();
+    const std::int64_t top = limbs_[kLimbs - 1];
+    if (top != 0) return top > 0 ? 1 : -1;
+    for (int i = kLimbs - 2; i >= 0; --i)
+      if (limbs_[i] != 0) return 1;  // lower digits are in [0, 2^32) after normalize()
+    return 0;
+  }
+
+ private:
+  // Bit 0 of the accumulator has weight 2^-1074 (kBias = 1074). The largest double has
+  // its top bit at 2^1023, i.e. accumulator bit 2097; 80 digits (2560 bits) leave more
+  // than 400 bits for carries.
+  static constexpr int kBias = 1074;
+  static constexpr int kLimbs = 80;
+  // Each add changes a limb by less than 2^32; limbs start a round in (-2^33, 2^33), so
+  // 2^28 adds keep them below 2^61.
+  static constexpr std::uint32_t kNormalizeEvery = 1u << 28;
+
+  void normalize() {
+    constexpr std::int64_t kBase = std::int64_t{1} << 32;
+    for (int i = 0; i + 1 < kLimbs; ++i) {
+      std::int64_t low = limbs_[i] % kBase;
+      if (low < 0) low += kBase;
+      const std::int64_t carry = (limbs_[i] - low) / kBase;
+      limbs_[i] = low;
+      limbs_[i + 1] += carry;
+    }
+    pending_ = 0;
+  }
+
+  std::vector<std::int64_t> limbs_;
+  std::uint32_t pending_ = 0;
+};
+
+void add_triple(ExactAccumulator& acc, double x, double y, double z, bool negate) {
+  double p, e, pp, pe, ep, ee;
+  two_product(x, y, p, e);
+  two_product(p, z, pp, pe);
+  two_product(e, z, ep, ee);
+  const double s = negate ? -1.0 : 1.0;
+  acc.add(s * pp);
+  acc.add(s * pe);
+  acc.add(s * ep);
+  acc.add(s * ee);
+}
+
+}  // namespace
+
+int signed_volume_sign(const SurfaceMesh& mesh) {
+  detail::require_valid_indices(mesh);
+  detail::require_exact_range(mesh);
+  ExactAccumulator acc;
+  for (const auto& f : mesh.triangles) {
+    const Point3& a = mesh.vertices[f[0]];
+    const Point3& b = mesh.vertices[f[1]];
+    const Point3& c = mesh.vertices[f[2]];
+    // a . (b x c)
+    add_triple(acc, a.x, b.y, c.z, false);
+    add_triple(acc, a.x, b.z, c.y, true);
+    add_triple(acc, a.y, b.z, c.x, false);
+    add_triple(acc, a.y, b.x, c.z, true);
+    add_triple(acc, a.z, b.x, c.y, false);
+    add_triple(acc, a.z, b.y, c.x, true);
+  }
+  return acc.sign();
+}
+
+double signed_volume(const SurfaceMesh& mesh) {
+  detail::require_valid_indices(mesh);
+  if (mesh.triangles.empty()) return 0.0;
+  const Point3 o = mesh.vertices[mesh.triangles[0][0]];
+  double sum = 0.0;
+  for (const auto& f : mesh.triangles) {
+    const Point3& a = mesh.vertices[f[0]];
+    const Point3& b = mesh.vertices[f[1]];
+    const Point3& c = mesh.vertices[f[2]];
+    const double ax = a.x - o.x, ay = a.y - o.y, az = a.z - o.z;
+    const double bx = b.x - o.x, by = b.y - o.y, bz = b.z - o.z;
+    const double cx = c.x - o.x, cy = c.y - o.y, cz = c.z - o.z;
+    sum += ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
+  }
+  return sum / 6.0;
+}
+
+double surface_area(const SurfaceMesh& mesh) {
+  detail::require_valid_indices(mesh);
+  double sum = 0.0;
+  for (const auto& f : mesh.triangles) {
+    const Point3& a = mesh.vertices[f[0]];
+    const Point3& b = mesh.vertices[f[1]];
+    const Point3& c = mesh.vertices[f[2]];
+    const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+    const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
+    const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+    sum += 0.5 * std::sqrt(nx * nx + ny * ny + nz * nz);
+  }
+  return sum;
+}
+
+}  // namespace strata::geom

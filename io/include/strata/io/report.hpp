@@ -1,0 +1,69 @@
+// The reconstruction report: a plain struct the reconstruction fills, written as JSON
+// (`strata reconstruct --report FILE.json`) and as the row of the paper's Figure 17
+// (Boissonnat & Geiger 1992: sections, contours, points, added points, CPU time, time per
+// point, surface tiles).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace strata::io {
+
+struct ReconstructionReport {
+  std::string name;               // shown in the Figure 17 row (e.g. the input file's stem)
+  std::uint64_t sections = 0;
+  std::uint64_t contours = 0;
+  std::uint64_t points = 0;       // input contour vertices (after removing duplicates)
+
+  struct AddedPoints {
+    std::uint64_t containment = 0;  // splits that make every contour segment a Delaunay edge
+    std::uint64_t obtuse = 0;       // projections that remove obtuse angles opposite segments
+    std::uint64_t skeleton = 0;     // points on the neighbours' projected external skeleton
+    std::uint64_t total() const { return containment + obtuse + skeleton; }
+  } added_points;
+
+  struct Tets {
+    std::uint64_t t1 = 0, t2 = 0, t12 = 0;  // before elimination
+    std::uint64_t kept = 0;                 // after elimination
+  } tets;
+
+  std::uint64_t surface_triangles = 0;
+
+  /// Wall-clock seconds per stage, in pipeline order (e.g. {"read", 0.01},
+  /// {"triangulate", 0.2}, ...), and the total (which may exceed the sum of the stages).
+  std::vector<std::pair<std::string, double>> stage_seconds;
+  double total_seconds = 0.0;
+
+  struct Checks {
+    bool closed = false;
+    bool manifold = false;
+    bool oriented = false;
+    /// Unset when not computed; written as null.
+    std::optional<bool> slice_consistent;
+  } checks;
+
+  double volume = 0.0;
+  double area = 0.0;
+};
+
+/// The report as a JSON object (pretty-printed, keys in a fixed order, ending with a
+/// newline): sections, contours, points, added_points{containment, obtuse, skeleton,
+/// total}, tets{t1, t2, t12, kept}, surface_triangles, seconds{<stage>..., total},
+/// checks{closed, manifold, oriented, slice_consistent}, volume, area. Non-finite numbers
+/// are written as null. Throws std::invalid_argument if a stage is named "total" or two
+/// stages share a name.
+std::string report_json(const ReconstructionReport& report);
+
+/// Writes report_json() to `path`. Throws what report_json() throws, and
+/// std::runtime_error naming the path when the file cannot be written.
+void write_report_json(const std::string& path, const ReconstructionReport& report);
+
+/// The paper's Figure 17 as a text table: a header and one row per report, columns
+/// name, cross sections, contours, points, added points, CPU time (s), time per point
+/// (ms, CPU time / input points), surface tiles. Ends with a newline.
+std::string figure17_table(const std::vector<ReconstructionReport>& reports);
+
+}  // namespace strata::io

@@ -1,0 +1,297 @@
+// Mesh writers: OBJ, OFF, PLY, STL, VTK polydata (surfaces); VTK unstructured grid and
+// Medit .mesh (tetrahedra). See mesh_io.hpp for the promises (exact text round trip,
+// deterministic bytes).
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+
+#include "strata/io/mesh_io.hpp"
+
+namespace strata::io {
+namespace {
+
+using geom::Point3;
+using geom::SurfaceMesh;
+using geom::TetMesh;
+
+// Text buffer with the number formats every text writer shares.
+class Text {
+ public:
+  Text& num(double v) {
+    char buf[40];
+    const int n = std::snprintf(buf, sizeof buf, "%.17g", v);
+    s_.append(buf, static_cast<std::size_t>(n));
+    return *this;
+  }
+  Text& num(std::uint64_t v) {
+    s_ += std::to_string(v);
+    return *this;
+  }
+  Text& point(const Point3& p) { return num(p.x).sp().num(p.y).sp().num(p.z); }
+  Text& sp() {
+    s_ += ' ';
+    return *this;
+  }
+  Text& nl() {
+    s_ += '\n';
+    return *this;
+  }
+  Text& str(const char* t) {
+    s_ += t;
+    return *this;
+  }
+  std::string& data() { return s_; }
+
+ private:
+  std::string s_;
+};
+
+// Little-endian byte encoding, independent of the host.
+void put_u8(std::string& out, std::uint8_t v) { out += static_cast<char>(v); }
+void put_u16(std::string& out, std::uint16_t v) {
+  for (int i = 0; i < 2; ++i) out += static_cast<char>((v >> (8 * i)) & 0xFF);
+}
+void put_u32(std::string& out, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) out += static_cast<char>((v >> (8 * i)) & 0xFF);
+}
+void put_u64(std::string& out, std::uint64_t v) {
+  for (int i = 0; i < 8; ++i) out += static_cast<char>((v >> (8 * i)) & 0xFF);
+}
+void put_f64(std::string& out, double d) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &d, sizeof bits);
+  put_u64(out, bits);
+}
+void put_f32(std::string& out, float f) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  put_u32(out, bits);
+}
+
+void check_surface(const SurfaceMesh& m) {
+  const std::size_t n = m.vertices.size();
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    for (const auto v : m.triangles[t])
+      if (v >= n)
+        throw std::invalid_argument("write_surface: triangle " + std::to_string(t) +
+                                    " refers to vertex " + std::to_string(v) + " of " +
+                                    std::to_string(n));
+}
+
+void check_tets(const TetMesh& m) {
+  if (m.kinds.size() != m.tets.size() || m.slabs.size() != m.tets.size())
+    throw std::invalid_argument("write_tets: kinds and slabs must have one entry per tetrahedron");
+  const std::size_t n = m.vertices.size();
+  for (std::size_t t = 0; t < m.tets.size(); ++t)
+    for (const auto v : m.tets[t])
+      if (v >= n)
+        throw std::invalid_argument("write_tets: tetrahedron " + std::to_string(t) +
+                                    " refers to vertex " + std::to_string(v) + " of " +
+                                    std::to_string(n));
+}
+
+std::string obj(const SurfaceMesh& m) {
+  Text t;
+  t.str("# strata surface: ").num(std::uint64_t{m.vertices.size()}).str(" vertices, ");
+  t.num(std::uint64_t{m.triangles.size()}).str(" triangles").nl();
+  for (const auto& p : m.vertices) t.str("v ").point(p).nl();
+  for (const auto& f : m.triangles)
+    t.str("f ").num(std::uint64_t{f[0]} + 1).sp().num(std::uint64_t{f[1]} + 1).sp()
+        .num(std::uint64_t{f[2]} + 1).nl();
+  return std::move(t.data());
+}
+
+std::string off(const SurfaceMesh& m) {
+  Text t;
+  t.str("OFF").nl().num(std::uint64_t{m.vertices.size()}).sp();
+  t.num(std::uint64_t{m.triangles.size()}).str(" 0").nl();
+  for (const auto& p : m.vertices) t.point(p).nl();
+  for (const auto& f : m.triangles)
+    t.str("3 ").num(std::uint64_t{f[0]}).sp().num(std::uint64_t{f[1]}).sp()
+        .num(std::uint64_t{f[2]}).nl();
+  return std::move(t.data());
+}
+
+std::string ply(const SurfaceMesh& m, PlyEncoding enc) {
+  Text t;
+  t.str("ply").nl();
+  t.str(enc == PlyEncoding::Ascii ? "format ascii 1.0" : "format binary_little_endian 1.0").nl();
+  t.str("comment strata surface").nl();
+  t.str("element vertex ").num(std::uint64_t{m.vertices.size()}).nl();
+  t.str("property double x").nl().str("property double y").nl().str("property double z").nl();
+  t.str("element face ").num(std::uint64_t{m.triangles.size()}).nl();
+  t.str("property list uchar uint vertex_indices").nl();
+  t.str("end_header").nl();
+  if (enc == PlyEncoding::Ascii) {
+    for (const auto& p : m.vertices) t.point(p).nl();
+    for (const auto& f : m.triangles)
+      t.str("3 ").num(std::uint64_t{f[0]}).sp().num(std::uint64_t{f[1]}).sp()
+          .num(std::uint64_t{f[2]}).nl();
+    return std::move(t.data());
+  }
+  std::string out = std::move(t.data());
+  out.reserve(out.size() + 24 * m.vertices.size() + 13 * m.triangles.size());
+  for (const auto& p : m.vertices) {
+    put_f64(out, p.x);
+    put_f64(out, p.y);
+    put_f64(out, p.z);
+  }
+  for (const auto& f : m.triangles) {
+    put_u8(out, 3);
+    for (const auto v : f) put_u32(out, v);
+  }
+  return out;
+}
+
+std::string stl(const SurfaceMesh& m) {
+  std::string out;
+  out.reserve(84 + 50 * m.triangles.size());
+  // The 80-byte header must not begin with "solid" (readers take that for ASCII STL).
+  std::string header = "strata binary STL";
+  header.resize(80, ' ');
+  out += header;
+  put_u32(out, static_cast<std::uint32_t>(m.triangles.size()));
+  for (const auto& f : m.triangles) {
+    const Point3& a = m.vertices[f[0]];
+    const Point3& b = m.vertices[f[1]];
+    const Point3& c = m.vertices[f[2]];
+    const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+    const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
+    double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+    const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
+    if (len > 0 && std::isfinite(len)) {
+      nx /= len;
+      ny /= len;
+      nz /= len;
+    } else {
+      nx = ny = nz = 0;
+    }
+    put_f32(out, static_cast<float>(nx));
+    put_f32(out, static_cast<float>(ny));
+    put_f32(out, static_cast<float>(nz));
+    for (const Point3* p : {&a, &b, &c}) {
+      put_f32(out, static_cast<float>(p->x));
+      put_f32(out, static_cast<float>(p->y));
+      put_f32(out, static_cast<float>(p->z));
+    }
+    put_u16(out, 0);
+  }
+  return out;
+}
+
+void vtk_points(Text& t, const std::vector<Point3>& pts) {
+  t.str("POINTS ").num(std::uint64_t{pts.size()}).str(" double").nl();
+  for (const auto& p : pts) t.point(p).nl();
+}
+
+std::string vtk_polydata(const SurfaceMesh& m) {
+  Text t;
+  t.str("# vtk DataFile Version 3.0").nl().str("strata surface").nl().str("ASCII").nl();
+  t.str("DATASET POLYDATA").nl();
+  vtk_points(t, m.vertices);
+  const std::uint64_t nt = m.triangles.size();
+  t.str("POLYGONS ").num(nt).sp().num(4 * nt).nl();
+  for (const auto& f : m.triangles)
+    t.str("3 ").num(std::uint64_t{f[0]}).sp().num(std::uint64_t{f[1]}).sp()
+        .num(std::uint64_t{f[2]}).nl();
+  return std::move(t.data());
+}
+
+std::string vtk_grid(const TetMesh& m) {
+  Text t;
+  t.str("# vtk DataFile Version 3.0").nl().str("strata tetrahedra").nl().str("ASCII").nl();
+  t.str("DATASET UNSTRUCTURED_GRID").nl();
+  vtk_points(t, m.vertices);
+  const std::uint64_t nt = m.tets.size();
+  t.str("CELLS ").num(nt).sp().num(5 * nt).nl();
+  for (const auto& c : m.tets) {
+    t.str("4");
+    for (const auto v : c) t.sp().num(std::uint64_t{v});
+    t.nl();
+  }
+  t.str("CELL_TYPES ").num(nt).nl();
+  for (std::uint64_t i = 0; i < nt; ++i) t.str("10").nl();  // VTK_TETRA
+  t.str("CELL_DATA ").num(nt).nl();
+  t.str("SCALARS tet_kind int 1").nl().str("LOOKUP_TABLE default").nl();
+  for (const auto k : m.kinds) t.num(std::uint64_t{static_cast<std::uint8_t>(k)}).nl();
+  t.str("SCALARS section int 1").nl().str("LOOKUP_TABLE default").nl();
+  for (const auto s : m.slabs) t.num(std::uint64_t{s}).nl();
+  return std::move(t.data());
+}
+
+std::string medit(const TetMesh& m) {
+  Text t;
+  t.str("MeshVersionFormatted 2").nl().nl().str("Dimension 3").nl().nl();
+  t.str("Vertices").nl().num(std::uint64_t{m.vertices.size()}).nl();
+  for (const auto& p : m.vertices) t.point(p).str(" 0").nl();
+  t.nl().str("Tetrahedra").nl().num(std::uint64_t{m.tets.size()}).nl();
+  for (std::size_t i = 0; i < m.tets.size(); ++i) {
+    for (const auto v : m.tets[i]) t.num(std::uint64_t{v} + 1).sp();
+    t.num(std::uint64_t{static_cast<std::uint8_t>(m.kinds[i])}).nl();
+  }
+  t.nl().str("End").nl();
+  return std::move(t.data());
+}
+
+void emit(std::ostream& out, const std::string& bytes, const std::string& path) {
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.flush();
+  if (!out) throw FileAccessError(path, "write failed");
+}
+
+void emit_file(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw FileAccessError(path, std::string("cannot create file: ") + std::strerror(errno));
+  emit(out, bytes, path);
+  out.close();
+  if (!out) throw FileAccessError(path, "write failed when closing the file");
+}
+
+std::string surface_bytes(const SurfaceMesh& m, SurfaceFormat f, const WriteOptions& o) {
+  check_surface(m);
+  switch (f) {
+    case SurfaceFormat::Obj: return obj(m);
+    case SurfaceFormat::Off: return off(m);
+    case SurfaceFormat::Ply: return ply(m, o.ply);
+    case SurfaceFormat::Stl: return stl(m);
+    case SurfaceFormat::Vtk: return vtk_polydata(m);
+  }
+  throw std::invalid_argument("write_surface: unknown format");
+}
+
+std::string tet_bytes(const TetMesh& m, TetFormat f) {
+  check_tets(m);
+  switch (f) {
+    case TetFormat::Vtk: return vtk_grid(m);
+    case TetFormat::Medit: return medit(m);
+  }
+  throw std::invalid_argument("write_tets: unknown format");
+}
+
+}  // namespace
+
+void write_surface(const std::string& path, const SurfaceMesh& mesh, const WriteOptions& options) {
+  const SurfaceFormat f = surface_format_for(path);
+  emit_file(path, surface_bytes(mesh, f, options));
+}
+
+void write_surface(std::ostream& out, const SurfaceMesh& mesh, SurfaceFormat format,
+                   const WriteOptions& options) {
+  emit(out, surface_bytes(mesh, format, options), "");
+}
+
+void write_tets(const std::string& path, const TetMesh& mesh) {
+  const TetFormat f = tet_format_for(path);
+  emit_file(path, tet_bytes(mesh, f));
+}
+
+void write_tets(std::ostream& out, const TetMesh& mesh, TetFormat format) {
+  emit(out, tet_bytes(mesh, format), "");
+}
+
+}  // namespace strata::io
