@@ -1,0 +1,404 @@
+// Exact predicates: a floating-point filter with a proven error bound, then an exact
+// evaluation with expansion arithmetic, then (for the _sos variants) the symbolic
+// perturbation of the lifting. See predicates.hpp for the conventions.
+//
+// Error bounds. Write u = 2^-53 (unit roundoff). Each filter evaluates a polynomial as an
+// expression tree of +, -, x over translated coordinates (p - base, one rounding each).
+// Expanding the tree, every monomial of the exact polynomial is computed with at most k
+// factors (1 + d_i), |d_i| <= u, where k counts the roundings on its path (a product
+// adds the counts of its operands plus one, a sum adds one to the larger); the last
+// operation is not counted, since rounding never changes a sign. Hence
+//     |computed - exact| <= gamma_k * P,   gamma_k = k u / (1 - k u),
+// with P the sum of the absolute values of the monomials, which the filter evaluates
+// from the same rounded quantities (so P_exact <= P_computed / (1 - u)^(k+2)). We use
+// the bound (k + 1) u P_computed, which exceeds all of this for k <= 20. In the exact
+// range (point.hpp) no intermediate underflows (every non-zero value is a multiple of
+// 2^-1010), so the (1 + d) model holds for every operation. Values of k:
+//   orient2d, cross_of_differences: 3;  orient3d: 7;  incircle: 10;
+//   nearer / crossing determinants: 10;  insphere: 15.
+#include "strata/geom/predicates.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "expansion.hpp"
+#include "predicates_internal.hpp"
+
+namespace strata::geom {
+
+namespace {
+
+using exact::Expansion;
+
+constexpr double kU = 0x1p-53;
+constexpr double kOrient2dBound = 4.0 * kU;
+constexpr double kCrossBound = 4.0 * kU;
+constexpr double kOrient3dBound = 8.0 * kU;
+constexpr double kIncircleBound = 11.0 * kU;
+constexpr double kLiftedDifferenceBound = 11.0 * kU;
+constexpr double kInsphereBound = 16.0 * kU;
+
+inline int sign_of(double v) { return (v > 0.0) - (v < 0.0); }
+
+// Decides when |det| exceeds the bound; 0 means "ask the exact path".
+inline int decide(double det, double bound) {
+  if (det > bound) return 1;
+  if (-det > bound) return -1;
+  return 0;
+}
+
+// ---- exact building blocks on raw (untranslated) coordinates ----------------------
+
+// p.x * q.y - q.x * p.y
+Expansion<4> cross2(const Point2& p, const Point2& q) {
+  return exact::product(p.x, q.y) - exact::product(q.x, p.y);
+}
+
+// det[(x, y, 1)] of a, b, c = orient2d's determinant.
+Expansion<12> orient2d_expansion(const Point2& a, const Point2& b, const Point2& c) {
+  return (cross2(a, b) + cross2(b, c)) + cross2(c, a);
+}
+
+Expansion<4> lift2(const Point2& p) { return exact::product(p.x, p.x) + exact::product(p.y, p.y); }
+
+// D4 = det[(x, y, x^2 + y^2, 1)] over rows a, b, c, d, expanded along the lifted column.
+Expansion<384> lifted4(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  const auto ta = lift2(a) * orient2d_expansion(b, c, d);
+  const auto tb = lift2(b) * orient2d_expansion(a, c, d);
+  const auto tc = lift2(c) * orient2d_expansion(a, b, d);
+  const auto td = lift2(d) * orient2d_expansion(a, b, c);
+  return (ta - tb) + (tc - td);
+}
+
+// det[(x, y, z)] over rows p, q, r.
+Expansion<24> det3_expansion(const Point3& p, const Point3& q, const Point3& r) {
+  const auto m_x = exact::product(q.y, r.z) - exact::product(q.z, r.y);
+  const auto m_y = exact::product(q.x, r.z) - exact::product(q.z, r.x);
+  const auto m_z = exact::product(q.x, r.y) - exact::product(q.y, r.x);
+  return (exact::scale(m_x, p.x) - exact::scale(m_y, p.y)) + exact::scale(m_z, p.z);
+}
+
+// det[(x, y, z, 1)] over rows a, b, c, d = orient3d's determinant, expanded along the
+// column of ones.
+Expansion<96> orient3d_expansion(const Point3& a, const Point3& b, const Point3& c,
+                                 const Point3& d) {
+  return (det3_expansion(a, c, d) - det3_expansion(b, c, d)) +
+         (det3_expansion(a, b, c) - det3_expansion(a, b, d));
+}
+
+Expansion<6> lift3(const Point3& p) {
+  return (exact::product(p.x, p.x) + exact::product(p.y, p.y)) + exact::product(p.z, p.z);
+}
+
+// D5 = det[(x, y, z, x^2+y^2+z^2, 1)] over rows a..e, expanded along the lifted column.
+Expansion<5760> lifted5(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
+                        const Point3& e) {
+  const auto ta = lift3(a) * orient3d_expansion(b, c, d, e);
+  const auto tb = lift3(b) * orient3d_expansion(a, c, d, e);
+  const auto tc = lift3(c) * orient3d_expansion(a, b, d, e);
+  const auto td = lift3(d) * orient3d_expansion(a, b, c, e);
+  const auto te = lift3(e) * orient3d_expansion(a, b, c, d);
+  return ((tb - ta) + (td - tc)) - te;
+}
+
+// ---- symbolic perturbation ----------------------------------------------------------
+
+// One point of a perturbed predicate: its rank and the sign of the coefficient of its
+// eps term (evaluated lazily: most ties are settled by the first point).
+template <class CoefficientFn>
+struct PerturbedPoint {
+  Rank rank;
+  CoefficientFn coefficient;
+};
+
+// The sign of the first non-zero coefficient in increasing rank, or 0.
+template <class... Fns>
+int first_nonzero_in_rank_order(const PerturbedPoint<Fns>&... points) {
+  constexpr int n = sizeof...(Fns);
+  Rank ranks[n] = {points.rank...};
+  int order[n];
+  for (int i = 0; i < n; ++i) order[i] = i;
+  std::sort(order, order + n, [&](int x, int y) { return ranks[x] < ranks[y]; });
+  for (int k = 0; k < n; ++k) {
+    int index = 0;
+    int s = 0;
+    // Evaluate the coefficient of the k-th point in rank order.
+    ((index++ == order[k] ? (s = points.coefficient(), 0) : 0), ...);
+    if (s != 0) return s;
+  }
+  return 0;
+}
+
+template <class Fn>
+PerturbedPoint<Fn> perturbed(Rank rank, Fn fn) {
+  return PerturbedPoint<Fn>{rank, fn};
+}
+
+}  // namespace
+
+// ---- filters and exact stages ----------------------------------------------------
+
+namespace detail {
+
+int orient2d_filter(const Point2& a, const Point2& b, const Point2& c) {
+  const double left = (a.x - c.x) * (b.y - c.y);
+  const double right = (a.y - c.y) * (b.x - c.x);
+  const double det = left - right;
+  return decide(det, kOrient2dBound * (std::fabs(left) + std::fabs(right)));
+}
+
+int orient2d_exact(const Point2& a, const Point2& b, const Point2& c) {
+  return orient2d_expansion(a, b, c).sign();
+}
+
+int cross_filter(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  const double left = (b.x - a.x) * (d.y - c.y);
+  const double right = (b.y - a.y) * (d.x - c.x);
+  const double det = left - right;
+  return decide(det, kCrossBound * (std::fabs(left) + std::fabs(right)));
+}
+
+int cross_exact(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  // (b - a) x (d - c) = b x d - b x c - a x d + a x c
+  return ((cross2(b, d) - cross2(b, c)) + (cross2(a, c) - cross2(a, d))).sign();
+}
+
+int incircle_filter(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  const double adx = a.x - d.x, ady = a.y - d.y;
+  const double bdx = b.x - d.x, bdy = b.y - d.y;
+  const double cdx = c.x - d.x, cdy = c.y - d.y;
+  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+  const double cdxady = cdx * ady, adxcdy = adx * cdy;
+  const double adxbdy = adx * bdy, bdxady = bdx * ady;
+  const double alift = adx * adx + ady * ady;
+  const double blift = bdx * bdx + bdy * bdy;
+  const double clift = cdx * cdx + cdy * cdy;
+  const double det =
+      alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
+  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
+                           (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
+                           (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
+  return decide(det, kIncircleBound * permanent);
+}
+
+int incircle_exact(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  return lifted4(a, b, c, d).sign();
+}
+
+int orient3d_filter(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  const double adx = a.x - d.x, ady = a.y - d.y, adz = a.z - d.z;
+  const double bdx = b.x - d.x, bdy = b.y - d.y, bdz = b.z - d.z;
+  const double cdx = c.x - d.x, cdy = c.y - d.y, cdz = c.z - d.z;
+  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+  const double cdxady = cdx * ady, adxcdy = adx * cdy;
+  const double adxbdy = adx * bdy, bdxady = bdx * ady;
+  const double det =
+      adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
+  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * std::fabs(adz) +
+                           (std::fabs(cdxady) + std::fabs(adxcdy)) * std::fabs(bdz) +
+                           (std::fabs(adxbdy) + std::fabs(bdxady)) * std::fabs(cdz);
+  return decide(det, kOrient3dBound * permanent);
+}
+
+int orient3d_exact(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  return orient3d_expansion(a, b, c, d).sign();
+}
+
+int insphere_filter(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
+                    const Point3& e) {
+  const double aex = a.x - e.x, aey = a.y - e.y, aez = a.z - e.z;
+  const double bex = b.x - e.x, bey = b.y - e.y, bez = b.z - e.z;
+  const double cex = c.x - e.x, cey = c.y - e.y, cez = c.z - e.z;
+  const double dex = d.x - e.x, dey = d.y - e.y, dez = d.z - e.z;
+
+  const double aexbey = aex * bey, bexaey = bex * aey;
+  const double bexcey = bex * cey, cexbey = cex * bey;
+  const double cexdey = cex * dey, dexcey = dex * cey;
+  const double dexaey = dex * aey, aexdey = aex * dey;
+  const double aexcey = aex * cey, cexaey = cex * aey;
+  const double bexdey = bex * dey, dexbey = dex * bey;
+  const double ab = aexbey - bexaey, bc = bexcey - cexbey, cd = cexdey - dexcey;
+  const double da = dexaey - aexdey, ac = aexcey - cexaey, bd = bexdey - dexbey;
+
+  const double abc = aez * bc - bez * ac + cez * ab;
+  const double bcd = bez * cd - cez * bd + dez * bc;
+  const double cda = cez * da + dez * ac + aez * cd;
+  const double dab = dez * ab + aez * bd + bez * da;
+
+  const double alift = aex * aex + aey * aey + aez * aez;
+  const double blift = bex * bex + bey * bey + bez * bez;
+  const double clift = cex * cex + cey * cey + cez * cez;
+  const double dlift = dex * dex + dey * dey + dez * dez;
+
+  const double det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
+
+  const double abp = std::fabs(aexbey) + std::fabs(bexaey);
+  const double bcp = std::fabs(bexcey) + std::fabs(cexbey);
+  const double cdp = std::fabs(cexdey) + std::fabs(dexcey);
+  const double dap = std::fabs(dexaey) + std::fabs(aexdey);
+  const double acp = std::fabs(aexcey) + std::fabs(cexaey);
+  const double bdp = std::fabs(bexdey) + std::fabs(dexbey);
+  const double fa = std::fabs(aez), fb = std::fabs(bez), fc = std::fabs(cez), fd = std::fabs(dez);
+  const double permanent = (fa * bcp + fb * acp + fc * abp) * dlift +
+                           (fd * abp + fa * bdp + fb * dap) * clift +
+                           (fc * dap + fd * acp + fa * cdp) * blift +
+                           (fb * cdp + fc * bdp + fd * bcp) * alift;
+  return decide(det, kInsphereBound * permanent);
+}
+
+int insphere_exact(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
+                   const Point3& e) {
+  return lifted5(a, b, c, d, e).sign();
+}
+
+// Rows, translated by a: (b-a, |b-a|^2), (c-a, |c-a|^2), (v-w, |v-a|^2 - |w-a|^2).
+// det of these = -(D4(a,b,c,v) - D4(a,b,c,w)).
+int nearer_determinant_filter(const Point2& a, const Point2& b, const Point2& c,
+                              const Point2& v, const Point2& w) {
+  const double x1 = b.x - a.x, y1 = b.y - a.y;
+  const double x2 = c.x - a.x, y2 = c.y - a.y;
+  const double x3 = v.x - w.x, y3 = v.y - w.y;
+  const double vx = v.x - a.x, vy = v.y - a.y, wx = w.x - a.x, wy = w.y - a.y;
+  const double h1 = x1 * x1 + y1 * y1;
+  const double h2 = x2 * x2 + y2 * y2;
+  const double hv = vx * vx + vy * vy, hw = wx * wx + wy * wy;
+  const double h3 = hv - hw;
+  const double x2y3 = x2 * y3, x3y2 = x3 * y2;
+  const double x1y3 = x1 * y3, x3y1 = x3 * y1;
+  const double x1y2 = x1 * y2, x2y1 = x2 * y1;
+  const double det = (h1 * (x2y3 - x3y2) - h2 * (x1y3 - x3y1)) + h3 * (x1y2 - x2y1);
+  const double permanent = h1 * (std::fabs(x2y3) + std::fabs(x3y2)) +
+                           h2 * (std::fabs(x1y3) + std::fabs(x3y1)) +
+                           (hv + hw) * (std::fabs(x1y2) + std::fabs(x2y1));
+  return -decide(det, kLiftedDifferenceBound * permanent);
+}
+
+int nearer_determinant_exact(const Point2& a, const Point2& b, const Point2& c,
+                             const Point2& v, const Point2& w) {
+  return (lifted4(a, b, c, v) - lifted4(a, b, c, w)).sign();
+}
+
+// Rows, translated by a: (b-a, |b-a|^2), (d-c, |d-a|^2 - |c-a|^2), (e-a, |e-a|^2).
+// det of these = D4(b,d,e,a) - D4(b,c,e,a).
+int crossing_determinant_filter(const Point2& a, const Point2& b, const Point2& c,
+                                const Point2& d, const Point2& e) {
+  const double x1 = b.x - a.x, y1 = b.y - a.y;
+  const double x2 = d.x - c.x, y2 = d.y - c.y;
+  const double x3 = e.x - a.x, y3 = e.y - a.y;
+  const double cx = c.x - a.x, cy = c.y - a.y, dx = d.x - a.x, dy = d.y - a.y;
+  const double h1 = x1 * x1 + y1 * y1;
+  const double hc = cx * cx + cy * cy, hd = dx * dx + dy * dy;
+  const double h2 = hd - hc;
+  const double h3 = x3 * x3 + y3 * y3;
+  const double x2y3 = x2 * y3, x3y2 = x3 * y2;
+  const double x1y3 = x1 * y3, x3y1 = x3 * y1;
+  const double x1y2 = x1 * y2, x2y1 = x2 * y1;
+  const double det = (h1 * (x2y3 - x3y2) + h3 * (x1y2 - x2y1)) - h2 * (x1y3 - x3y1);
+  const double permanent = h1 * (std::fabs(x2y3) + std::fabs(x3y2)) +
+                           (hc + hd) * (std::fabs(x1y3) + std::fabs(x3y1)) +
+                           h3 * (std::fabs(x1y2) + std::fabs(x2y1));
+  return decide(det, kLiftedDifferenceBound * permanent);
+}
+
+int crossing_determinant_exact(const Point2& a, const Point2& b, const Point2& c,
+                               const Point2& d, const Point2& e) {
+  return (lifted4(b, d, e, a) - lifted4(b, c, e, a)).sign();
+}
+
+}  // namespace detail
+
+// ---- public predicates --------------------------------------------------------------
+
+int orient2d(const Point2& a, const Point2& b, const Point2& c) {
+  const int s = detail::orient2d_filter(a, b, c);
+  return s != 0 ? s : detail::orient2d_exact(a, b, c);
+}
+
+int cross_of_differences(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  const int s = detail::cross_filter(a, b, c, d);
+  return s != 0 ? s : detail::cross_exact(a, b, c, d);
+}
+
+int incircle(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  const int s = detail::incircle_filter(a, b, c, d);
+  return s != 0 ? s : detail::incircle_exact(a, b, c, d);
+}
+
+int orient3d(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  const int s = detail::orient3d_filter(a, b, c, d);
+  return s != 0 ? s : detail::orient3d_exact(a, b, c, d);
+}
+
+int insphere(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
+             const Point3& e) {
+  const int s = detail::insphere_filter(a, b, c, d, e);
+  return s != 0 ? s : detail::insphere_exact(a, b, c, d, e);
+}
+
+// D4 with h -> h + eps(p): the coefficient of eps(p) is the cofactor of p's lifted entry,
+// (-1)^(row + 3) times the orientation of the other three rows.
+int incircle_sos(const Point2& a, Rank ra, const Point2& b, Rank rb, const Point2& c, Rank rc,
+                 const Point2& d, Rank rd) {
+  const int s = incircle(a, b, c, d);
+  if (s != 0) return s;
+  return first_nonzero_in_rank_order(
+      perturbed(ra, [&] { return orient2d(b, c, d); }),
+      perturbed(rb, [&] { return -orient2d(a, c, d); }),
+      perturbed(rc, [&] { return orient2d(a, b, d); }),
+      perturbed(rd, [&] { return -orient2d(a, b, c); }));
+}
+
+// D5 with h -> h + eps(p): coefficient (-1)^(row + 4) times orient3d of the other four.
+int insphere_sos(const Point3& a, Rank ra, const Point3& b, Rank rb, const Point3& c, Rank rc,
+                 const Point3& d, Rank rd, const Point3& e, Rank re) {
+  const int s = insphere(a, b, c, d, e);
+  if (s != 0) return s;
+  return first_nonzero_in_rank_order(
+      perturbed(ra, [&] { return -orient3d(b, c, d, e); }),
+      perturbed(rb, [&] { return orient3d(a, c, d, e); }),
+      perturbed(rc, [&] { return -orient3d(a, b, d, e); }),
+      perturbed(rd, [&] { return orient3d(a, b, c, e); }),
+      perturbed(re, [&] { return -orient3d(a, b, c, d); }));
+}
+
+// V = D4(a,b,c,v) - D4(a,b,c,w) = orient(a,b,c) * (pow_w(X) - pow_v(X)), X the power
+// centre of abc; nearer = sign(V) * orient2d(a,b,c). The eps coefficients of V, summed
+// over both determinants: a: (c-b)x(v-w), b: (c-a)x(w-v)... written with
+// cross_of_differences(p,q,r,s) = (q-p)x(s-r).
+int nearer_to_circumcenter_sos(const Point2& a, Rank ra, const Point2& b, Rank rb,
+                               const Point2& c, Rank rc, const Point2& v, Rank rv,
+                               const Point2& w, Rank rw) {
+  const int orientation = orient2d(a, b, c);
+  if (orientation == 0) return 0;
+  int s = detail::nearer_determinant_filter(a, b, c, v, w);
+  if (s == 0) s = detail::nearer_determinant_exact(a, b, c, v, w);
+  if (s == 0) {
+    s = first_nonzero_in_rank_order(
+        perturbed(ra, [&] { return cross_of_differences(b, c, w, v); }),
+        perturbed(rb, [&] { return cross_of_differences(a, c, v, w); }),
+        perturbed(rc, [&] { return cross_of_differences(a, b, w, v); }),
+        perturbed(rv, [&] { return -orientation; }),
+        perturbed(rw, [&] { return orientation; }));
+  }
+  return s * orientation;
+}
+
+// detM = D4(b,d,e,a) - D4(b,c,e,a) = (pow_e(X) - pow_a(X)) * ((b-a) x (d-c)).
+int crossing_excludes_sos(const Point2& a, Rank ra, const Point2& b, Rank rb, const Point2& c,
+                          Rank rc, const Point2& d, Rank rd, const Point2& e, Rank re) {
+  const int direction = cross_of_differences(a, b, c, d);
+  if (direction == 0) return 0;
+  int s = detail::crossing_determinant_filter(a, b, c, d, e);
+  if (s == 0) s = detail::crossing_determinant_exact(a, b, c, d, e);
+  if (s == 0) {
+    s = first_nonzero_in_rank_order(
+        perturbed(ra, [&] { return cross_of_differences(d, c, b, e); }),
+        perturbed(rb, [&] { return cross_of_differences(c, d, a, e); }),
+        perturbed(rc, [&] { return orient2d(b, e, a); }),
+        perturbed(rd, [&] { return -orient2d(b, e, a); }),
+        perturbed(re, [&] { return direction; }));
+  }
+  return s * direction;
+}
+
+}  // namespace strata::geom
