@@ -38,7 +38,6 @@ constexpr double kIncircleBound = 11.0 * kU;
 constexpr double kLiftedDifferenceBound = 11.0 * kU;
 constexpr double kInsphereBound = 16.0 * kU;
 
-inline int sign_of(double v) { return (v > 0.0) - (v < 0.0); }
 
 // Decides when |det| exceeds the bound; 0 means "ask the exact path".
 inline int decide(double det, double bound) {
