@@ -100,6 +100,43 @@ Expansion<5760> lifted5(const Point3& a, const Point3& b, const Point3& c, const
   return ((tb - ta) + (td - tc)) - te;
 }
 
+// ---- exact stage on translated coordinates --------------------------------------
+//
+// Most inputs that reach the exact path are near-degenerate: their points are close
+// together, so the differences p - base are exact (Sterbenz). Then the filter's own
+// formula, evaluated with expansions on those single-double differences, is exact and
+// much shorter than the raw form. Differences that are not exact send the predicate to
+// the raw form above. Both compute the same polynomial (translation invariance).
+
+// Exact differences: d(a, b) returns fl(a - b) and clears `exact` if it was rounded.
+struct ExactDifferences {
+  bool exact = true;
+  double operator()(double a, double b) {
+    double x, y;
+    exact::two_sum(a, -b, x, y);
+    if (y != 0.0) exact = false;
+    return x;
+  }
+};
+
+inline Expansion<4> cross_of(double x1, double y1, double x2, double y2) {
+  return exact::product(x1, y2) - exact::product(x2, y1);
+}
+inline Expansion<4> square_sum(double x, double y) {
+  return exact::product(x, x) + exact::product(y, y);
+}
+
+// sign(h1 * m1 - h2 * m2 + h3 * m3) for the translated 3x3 lifted determinant with rows
+// (x_i, y_i, h_i), h as expansions.
+template <int H1, int H2, int H3>
+int lifted3_sign(double x1, double y1, const Expansion<H1>& h1, double x2, double y2,
+                 const Expansion<H2>& h2, double x3, double y3, const Expansion<H3>& h3) {
+  const auto t1 = h1 * cross_of(x2, y2, x3, y3);
+  const auto t2 = h2 * cross_of(x1, y1, x3, y3);
+  const auto t3 = h3 * cross_of(x1, y1, x2, y2);
+  return ((t1 - t2) + t3).sign();
+}
+
 // ---- symbolic perturbation ----------------------------------------------------------
 
 // One point of a perturbed predicate: its rank and the sign of the coefficient of its
@@ -147,6 +184,9 @@ int orient2d_filter(const Point2& a, const Point2& b, const Point2& c) {
 }
 
 int orient2d_exact(const Point2& a, const Point2& b, const Point2& c) {
+  ExactDifferences d;
+  const double acx = d(a.x, c.x), bcy = d(b.y, c.y), acy = d(a.y, c.y), bcx = d(b.x, c.x);
+  if (d.exact) return cross_of(acx, acy, bcx, bcy).sign();
   return orient2d_expansion(a, b, c).sign();
 }
 
@@ -158,6 +198,9 @@ int cross_filter(const Point2& a, const Point2& b, const Point2& c, const Point2
 }
 
 int cross_exact(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  ExactDifferences diff;
+  const double x1 = diff(b.x, a.x), y1 = diff(b.y, a.y), x2 = diff(d.x, c.x), y2 = diff(d.y, c.y);
+  if (diff.exact) return cross_of(x1, y1, x2, y2).sign();
   // (b - a) x (d - c) = b x d - b x c - a x d + a x c
   return ((cross2(b, d) - cross2(b, c)) + (cross2(a, c) - cross2(a, d))).sign();
 }
@@ -181,6 +224,14 @@ int incircle_filter(const Point2& a, const Point2& b, const Point2& c, const Poi
 }
 
 int incircle_exact(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  ExactDifferences diff;
+  const double adx = diff(a.x, d.x), ady = diff(a.y, d.y);
+  const double bdx = diff(b.x, d.x), bdy = diff(b.y, d.y);
+  const double cdx = diff(c.x, d.x), cdy = diff(c.y, d.y);
+  if (diff.exact) {
+    return lifted3_sign(adx, ady, square_sum(adx, ady), bdx, bdy, square_sum(bdx, bdy), cdx,
+                        cdy, square_sum(cdx, cdy));
+  }
   return lifted4(a, b, c, d).sign();
 }
 
@@ -200,6 +251,16 @@ int orient3d_filter(const Point3& a, const Point3& b, const Point3& c, const Poi
 }
 
 int orient3d_exact(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  ExactDifferences diff;
+  const double adx = diff(a.x, d.x), ady = diff(a.y, d.y), adz = diff(a.z, d.z);
+  const double bdx = diff(b.x, d.x), bdy = diff(b.y, d.y), bdz = diff(b.z, d.z);
+  const double cdx = diff(c.x, d.x), cdy = diff(c.y, d.y), cdz = diff(c.z, d.z);
+  if (diff.exact) {
+    const auto t1 = exact::scale(cross_of(bdx, bdy, cdx, cdy), adz);
+    const auto t2 = exact::scale(cross_of(adx, ady, cdx, cdy), bdz);
+    const auto t3 = exact::scale(cross_of(adx, ady, bdx, bdy), cdz);
+    return ((t1 - t2) + t3).sign();
+  }
   return orient3d_expansion(a, b, c, d).sign();
 }
 
@@ -247,6 +308,26 @@ int insphere_filter(const Point3& a, const Point3& b, const Point3& c, const Poi
 
 int insphere_exact(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
                    const Point3& e) {
+  ExactDifferences diff;
+  const double aex = diff(a.x, e.x), aey = diff(a.y, e.y), aez = diff(a.z, e.z);
+  const double bex = diff(b.x, e.x), bey = diff(b.y, e.y), bez = diff(b.z, e.z);
+  const double cex = diff(c.x, e.x), cey = diff(c.y, e.y), cez = diff(c.z, e.z);
+  const double dex = diff(d.x, e.x), dey = diff(d.y, e.y), dez = diff(d.z, e.z);
+  if (diff.exact) {
+    const auto ab = cross_of(aex, aey, bex, bey), bc = cross_of(bex, bey, cex, cey);
+    const auto cd = cross_of(cex, cey, dex, dey), da = cross_of(dex, dey, aex, aey);
+    const auto ac = cross_of(aex, aey, cex, cey), bd = cross_of(bex, bey, dex, dey);
+    const auto abc = (exact::scale(bc, aez) - exact::scale(ac, bez)) + exact::scale(ab, cez);
+    const auto bcd = (exact::scale(cd, bez) - exact::scale(bd, cez)) + exact::scale(bc, dez);
+    const auto cda = (exact::scale(da, cez) + exact::scale(ac, dez)) + exact::scale(cd, aez);
+    const auto dab = (exact::scale(ab, dez) + exact::scale(bd, aez)) + exact::scale(da, bez);
+    auto lift = [](double x, double y, double z) {
+      return (exact::product(x, x) + exact::product(y, y)) + exact::product(z, z);
+    };
+    const auto det = (lift(dex, dey, dez) * abc - lift(cex, cey, cez) * dab) +
+                     (lift(bex, bey, bez) * cda - lift(aex, aey, aez) * bcd);
+    return det.sign();
+  }
   return lifted5(a, b, c, d, e).sign();
 }
 
@@ -274,6 +355,15 @@ int nearer_determinant_filter(const Point2& a, const Point2& b, const Point2& c,
 
 int nearer_determinant_exact(const Point2& a, const Point2& b, const Point2& c,
                              const Point2& v, const Point2& w) {
+  ExactDifferences diff;
+  const double x1 = diff(b.x, a.x), y1 = diff(b.y, a.y);
+  const double x2 = diff(c.x, a.x), y2 = diff(c.y, a.y);
+  const double x3 = diff(v.x, w.x), y3 = diff(v.y, w.y);
+  const double vx = diff(v.x, a.x), vy = diff(v.y, a.y), wx = diff(w.x, a.x), wy = diff(w.y, a.y);
+  if (diff.exact) {
+    return -lifted3_sign(x1, y1, square_sum(x1, y1), x2, y2, square_sum(x2, y2), x3, y3,
+                         square_sum(vx, vy) - square_sum(wx, wy));
+  }
   return (lifted4(a, b, c, v) - lifted4(a, b, c, w)).sign();
 }
 
@@ -301,6 +391,15 @@ int crossing_determinant_filter(const Point2& a, const Point2& b, const Point2& 
 
 int crossing_determinant_exact(const Point2& a, const Point2& b, const Point2& c,
                                const Point2& d, const Point2& e) {
+  ExactDifferences diff;
+  const double x1 = diff(b.x, a.x), y1 = diff(b.y, a.y);
+  const double x2 = diff(d.x, c.x), y2 = diff(d.y, c.y);
+  const double x3 = diff(e.x, a.x), y3 = diff(e.y, a.y);
+  const double cx = diff(c.x, a.x), cy = diff(c.y, a.y), dx = diff(d.x, a.x), dy = diff(d.y, a.y);
+  if (diff.exact) {
+    return lifted3_sign(x1, y1, square_sum(x1, y1), x2, y2,
+                        square_sum(dx, dy) - square_sum(cx, cy), x3, y3, square_sum(x3, y3));
+  }
   return (lifted4(b, d, e, a) - lifted4(b, c, e, a)).sign();
 }
 
