@@ -24,7 +24,9 @@ include(cmake/StrataFlags.cmake)
 # One library, strata::strata, assembled from the modules (geom -> delaunay2d -> slab3d -> io).
 add_library(strata)
 add_library(strata::strata ALIAS strata)
-target_link_libraries(strata PRIVATE strata_flags)
+target_link_libraries(strata PRIVATE $<BUILD_INTERFACE:strata_flags>)
+find_package(Threads REQUIRED)
+target_link_libraries(strata PUBLIC Threads::Threads)
 set_target_properties(strata PROPERTIES VERSION ${PROJECT_VERSION} POSITION_INDEPENDENT_CODE ON)
 target_compile_definitions(strata PUBLIC STRATA_VERSION_STRING="${PROJECT_VERSION}")
 
@@ -43,3 +45,22 @@ endif()
 if(STRATA_BUILD_FUZZ AND STRATA_BUILD_TESTS)
   add_subdirectory(fuzz)
 endif()
+
+# ---- Installation and the CMake package: find_package(strata) + strata::strata --------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS strata EXPORT strataTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS strata_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(module geom delaunay2d slab3d io)
+  install(DIRECTORY ${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endforeach()
+install(EXPORT strataTargets NAMESPACE strata:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/strata)
+configure_package_config_file(cmake/strataConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/strataConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/strata)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/strataConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/strataConfig.cmake ${PROJECT_BINARY_DIR}/strataConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/strata)
