@@ -35,9 +35,7 @@ add_subdirectory(delaunay2d)
 add_subdirectory(slab3d)
 add_subdirectory(io)
 
-if(STRATA_BUILD_BENCH)
-  add_subdirectory(bench)
-endif()
+add_subdirectory(bench)  # phantoms always (tests use them); strata-bench if STRATA_BUILD_BENCH
 if(STRATA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

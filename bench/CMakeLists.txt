@@ -5,6 +5,10 @@ set_target_properties(strata_phantoms PROPERTIES LINKER_LANGUAGE CXX)
 target_include_directories(strata_phantoms PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_phantoms PUBLIC strata::strata PRIVATE strata_flags)
 
+if(NOT STRATA_BUILD_BENCH)
+  return()
+endif()
+
 # strata-bench: one subcommand per bench_*.cpp, each registering itself (bench.hpp).
 file(GLOB strata_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 add_executable(strata_bench main.cpp ${strata_bench_sources})
