@@ -220,17 +220,6 @@ struct PointHash {
     return static_cast<std::size_t>(a * 0x9E3779B97F4A7C15ull ^ (b + 0x632BE59BD9B4E019ull + (a << 6)));
   }
 };
-struct EdgeKey {
-  Point2 a, b;
-  bool operator==(const EdgeKey& o) const { return a == o.a && b == o.b; }
-};
-struct EdgeHash {
-  std::size_t operator()(const EdgeKey& e) const {
-    const PointHash h;
-    return h(e.a) * 31 + h(e.b);
-  }
-};
-
 // a, b, c collinear with b != a, c: does the path a -> b -> c turn back at b?
 bool turns_back(const Point2& a, const Point2& b, const Point2& c) {
   if (a.x != b.x) return (b.x > a.x) != (c.x > b.x);
@@ -281,47 +270,32 @@ std::size_t clean_ring(Ring& ring) {
   return duplicates;
 }
 
-// A keyhole: edges i -> i+1 and j -> j+1 that are the same segment run both ways. The
-// channel goes, the two loops on either side of it stay.
-bool split_keyhole(const Ring& r, Ring& a, Ring& b) {
-  const std::size_t n = r.size();
-  std::unordered_map<EdgeKey, std::size_t, EdgeHash> edges;
-  edges.reserve(n * 2);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Point2& p = r[i];
-    const Point2& q = r[(i + 1) % n];
-    auto it = edges.find(EdgeKey{q, p});
-    if (it != edges.end()) {
-      const std::size_t k = it->second;  // edge k: q -> p, k < i
-      // Loop one: r[k+1 .. i] without the repeated end (r[k+1] == p == r[i]);
-      // loop two: r[i+1 .. k] cyclically (r[i+1] == q == r[k]).
-      a.assign(r.begin() + static_cast<std::ptrdiff_t>(k + 1), r.begin() + static_cast<std::ptrdiff_t>(i));
-      b.clear();
-      for (std::size_t m = (i + 1) % n; m != k; m = (m + 1) % n) b.push_back(r[m]);
-      return true;
+// Splits a ring without repeated consecutive points into loops in which no point repeats:
+// walking the ring with a stack, a point met again closes the loop since its first visit,
+// which is taken off the stack. A keyhole (...A, B, hole..., B, A...) gives the hole, a
+// two-point loop (the zero-width channel A-B, counted and dropped) and the outer loop; a
+// pinch gives the two loops that meet at the repeated point. Linear time.
+void split_at_repeats(const Ring& r, std::vector<Ring>& loops, std::size_t& channels,
+                      std::vector<Point2>& repeated) {
+  std::vector<Point2> st;
+  std::unordered_map<Point2, std::size_t, PointHash> pos;
+  pos.reserve(r.size() * 2);
+  for (const Point2& p : r) {
+    const auto it = pos.find(p);
+    if (it == pos.end()) {
+      pos.emplace(p, st.size());
+      st.push_back(p);
+      continue;
     }
-    edges.emplace(EdgeKey{p, q}, i);
+    const std::size_t k = it->second;
+    Ring loop(st.begin() + static_cast<std::ptrdiff_t>(k), st.end());
+    for (std::size_t m = k + 1; m < st.size(); ++m) pos.erase(st[m]);
+    st.resize(k + 1);
+    repeated.push_back(p);
+    if (loop.size() == 2) ++channels;
+    if (loop.size() >= 3) loops.push_back(std::move(loop));
   }
-  return false;
-}
-
-// A pinch: the ring visits one point twice. Split into the two loops through it.
-bool split_pinch(const Ring& r, Ring& a, Ring& b, Point2& at) {
-  std::unordered_map<Point2, std::size_t, PointHash> seen;
-  seen.reserve(r.size() * 2);
-  for (std::size_t i = 0; i < r.size(); ++i) {
-    auto it = seen.find(r[i]);
-    if (it != seen.end()) {
-      const std::size_t k = it->second;
-      a.assign(r.begin() + static_cast<std::ptrdiff_t>(k), r.begin() + static_cast<std::ptrdiff_t>(i));
-      b.assign(r.begin() + static_cast<std::ptrdiff_t>(i), r.end());
-      b.insert(b.end(), r.begin(), r.begin() + static_cast<std::ptrdiff_t>(k));
-      at = r[i];
-      return true;
-    }
-    seen.emplace(r[i], i);
-  }
-  return false;
+  if (st.size() >= 3) loops.push_back(std::move(st));
 }
 
 double area(const Ring& r) {
@@ -366,6 +340,17 @@ int orientation(const Ring& r) {
     if (r[i].y < r[m].y || (r[i].y == r[m].y && r[i].x < r[m].x)) m = i;
   const std::size_t n = r.size();
   return geom::orient2d(r[(m + n - 1) % n], r[m], r[(m + 1) % n]);
+}
+
+// A rotated coordinate for the exact predicates: -0 becomes +0, a magnitude below
+// geom::kMinMagnitude (far below any physical meaning in mm) becomes 0, and one at or above
+// geom::kMaxMagnitude is refused.
+double local_coordinate(double c, const std::string& where) {
+  if (std::fabs(c) < geom::kMinMagnitude) return 0.0;
+  if (!geom::in_exact_range(c))
+    throw RtGeometryError(where + ": a coordinate in the plane frame, " + fmt(c) +
+                          ", is outside the supported range");
+  return c + 0.0;
 }
 
 struct Piece {
@@ -495,40 +480,42 @@ PreparedRoi prepare_roi(const RtRoi& roi, const PrepareOptions& opt) {
       ring.reserve(c.points.size());
       for (const Point3& p : c.points) {
         const Point3 l = P.frame.to_local(p);
-        ring.push_back({l.x + 0.0, l.y + 0.0});  // + 0.0 turns -0 into +0
+        ring.push_back({local_coordinate(l.x, where), local_coordinate(l.y, where)});
       }
-      std::vector<Ring> work{std::move(ring)};
-      bool split = false;
-      while (!work.empty()) {
-        Ring r = std::move(work.back());
-        work.pop_back();
-        st.duplicate_points += clean_ring(r);
-        if (r.size() < 3) {
-          if (!split) {
-            ++st.dropped_tiny;
-            out.warnings.push_back(where + ": contour " + std::to_string(ci) + " (item at byte " +
-                                   std::to_string(c.offset) + ") has no area; dropped");
-          }
-          continue;
-        }
-        Ring a, b;
-        Point2 at;
-        if (split_keyhole(r, a, b)) {
-          ++st.keyholes_split;
-          split = true;
-          work.push_back(std::move(a));
-          work.push_back(std::move(b));
-          continue;
-        }
-        if (split_pinch(r, a, b, at)) {
+      st.duplicate_points += clean_ring(ring);
+      if (ring.size() < 3) {
+        ++st.dropped_tiny;
+        out.warnings.push_back(where + ": contour " + std::to_string(ci) + " (item at byte " +
+                               std::to_string(c.offset) + ") has no area; dropped");
+        continue;
+      }
+      std::vector<Ring> loops;
+      std::size_t channels = 0;
+      std::vector<Point2> repeated;
+      split_at_repeats(ring, loops, channels, repeated);
+      st.keyholes_split += channels;
+      for (Ring& r : loops) st.duplicate_points += clean_ring(r);
+      // A repeated point still on two loops is a pinch (a keyhole's channel ends are not).
+      {
+        std::unordered_map<Point2, std::size_t, PointHash> on;
+        for (const Ring& r : loops)
+          if (r.size() >= 3)
+            for (const Point2& q : r) on[q] += 1;
+        std::sort(repeated.begin(), repeated.end(), [](const Point2& a, const Point2& b) {
+          return a.x < b.x || (a.x == b.x && a.y < b.y);
+        });
+        repeated.erase(std::unique(repeated.begin(), repeated.end()), repeated.end());
+        for (const Point2& q : repeated) {
+          const auto it = on.find(q);
+          if (it == on.end() || it->second < 2) continue;
           ++st.pinches_split;
-          split = true;
           out.warnings.push_back(where + ": contour " + std::to_string(ci) + " visits (" +
-                                 fmt(at.x) + ", " + fmt(at.y) + ") twice; split there");
-          work.push_back(std::move(a));
-          work.push_back(std::move(b));
-          continue;
+                                 fmt(q.x) + ", " + fmt(q.y) + ") twice; split there");
         }
+      }
+      const bool split = loops.size() > 1 || channels > 0;
+      for (Ring& r : loops) {
+        if (r.size() < 3) continue;
         const double ar = std::fabs(area(r));
         if (ar < opt.min_area_mm2) {
           ++st.dropped_tiny;
@@ -591,7 +578,7 @@ PreparedRoi prepare_roi(const RtRoi& roi, const PrepareOptions& opt) {
     // 4. Nesting (even-odd) and orientation: outer boundaries clockwise, holes
     //    counter-clockwise seen from +z.
     geom::Section sec;
-    sec.z = z;
+    sec.z = local_coordinate(z, where);
     std::vector<std::array<double, 4>> box(pieces.size());
     for (std::size_t p = 0; p < pieces.size(); ++p) {
       auto& bx = box[p];
