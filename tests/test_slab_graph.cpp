@@ -1,0 +1,163 @@
+// Graph G of one slab against an independent brute-force perturbed 3D Delaunay
+// tetrahedrization, on small two-plane inputs full of exact degeneracies, and the tiling
+// check on larger ones.
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "check.hpp"
+#include "slab_check.hpp"
+#include "slab_graph.hpp"
+#include "slab_testing.hpp"
+
+using namespace strata;
+using strata::test::Rng;
+
+namespace {
+
+std::vector<geom::Point2> distinct_grid_points(Rng& rng, int n, int k) {
+  std::vector<geom::Point2> pts;
+  while (static_cast<int>(pts.size()) < n) {
+    const geom::Point2 p{static_cast<double>(rng.below(k)), static_cast<double>(rng.below(k))};
+    if (std::find(pts.begin(), pts.end(), p) == pts.end()) pts.push_back(p);
+  }
+  return pts;
+}
+
+// Builds G for the two point sets and compares it with the brute force; returns false
+// (after reporting) on a mismatch.
+bool matches_brute_force(const std::vector<geom::Point2>& lo_pts, const std::vector<geom::Point2>& up_pts,
+                         double z0, double z1, std::uint32_t section) {
+  const slab3d::PlaneMesh lo = test::brute_plane(lo_pts, z0, section);
+  const slab3d::PlaneMesh up = test::brute_plane(up_pts, z1, section + 1);
+  const slab3d::SlabTets g = slab3d::build_graph(lo, up);
+  const slab3d::SlabCheck c = slab3d::check_slab_tiling(lo, up, g);
+  if (!c.ok) std::fprintf(stderr, "tiling: %s\n", c.message.c_str());
+  CHECK(c.ok);
+  const auto got = test::rank_quads(lo, up, g);
+  const auto want = test::brute_delaunay3(test::slab_points(lo, up));
+  CHECK_EQ(got.size(), want.size());
+  const bool same = got == want;
+  CHECK(same);
+  return c.ok && same;
+}
+
+}  // namespace
+
+STRATA_TEST(random_small_integer_points_match_brute_force) {
+  Rng rng{1};
+  int failures = 0;
+  for (int round = 0; round < 150 && failures < 3; ++round) {
+    const int k = 3 + rng.below(3);  // coordinates in [0, k): many cocircular quadruples
+    auto a = distinct_grid_points(rng, 3 + rng.below(5), k);
+    auto b = distinct_grid_points(rng, 3 + rng.below(5), k);
+    if (test::all_collinear(a) || test::all_collinear(b)) continue;
+    if (!matches_brute_force(a, b, 0.0, 1.0 + rng.below(3), static_cast<std::uint32_t>(rng.below(4))))
+      ++failures;
+  }
+}
+
+STRATA_TEST(identical_planes_match_brute_force) {
+  Rng rng{2};
+  for (int round = 0; round < 60; ++round) {
+    auto a = distinct_grid_points(rng, 3 + rng.below(5), 4);
+    if (test::all_collinear(a)) continue;
+    auto b = a;
+    if (round % 2) std::reverse(b.begin(), b.end());  // same points, other ranks
+    matches_brute_force(a, b, -1.0, 2.5, 7);
+  }
+}
+
+STRATA_TEST(points_vertically_above_each_other_match_brute_force) {
+  Rng rng{3};
+  for (int round = 0; round < 60; ++round) {
+    auto a = distinct_grid_points(rng, 4 + rng.below(4), 5);
+    if (test::all_collinear(a)) continue;
+    std::vector<geom::Point2> b;
+    for (const auto& p : a)
+      if (rng.below(3)) b.push_back(p);
+    b.push_back({a[0].x + 0.5, a[0].y + 0.25});
+    if (b.size() < 3 || test::all_collinear(b)) continue;
+    matches_brute_force(a, b, 0.0, 0.125, 0);
+  }
+}
+
+STRATA_TEST(integer_grids_match_brute_force) {
+  const int shapes[][4] = {{2, 2, 2, 2}, {3, 3, 3, 3}, {3, 2, 2, 3}, {4, 2, 3, 3}, {3, 3, 2, 2}, {4, 3, 3, 4}};
+  for (const auto& s : shapes) {
+    std::vector<geom::Point2> a, b;
+    for (int x = 0; x < s[0]; ++x)
+      for (int y = 0; y < s[1]; ++y) a.push_back({double(x), double(y)});
+    for (int x = 0; x < s[2]; ++x)
+      for (int y = 0; y < s[3]; ++y) b.push_back({double(x) + 0.5 * (s[2] % 2), double(y)});
+    matches_brute_force(a, b, 0.0, 1.0, 0);
+    matches_brute_force(b, a, 0.0, 1.0, 0);
+  }
+}
+
+STRATA_TEST(random_real_points_match_brute_force) {
+  Rng rng{4};
+  for (int round = 0; round < 60; ++round) {
+    std::vector<geom::Point2> a, b;
+    const int na = 3 + rng.below(5), nb = 3 + rng.below(5);
+    for (int i = 0; i < na; ++i) a.push_back({rng.unit(), rng.unit()});
+    for (int i = 0; i < nb; ++i) b.push_back({rng.unit() * 2 - 0.5, rng.unit()});
+    matches_brute_force(a, b, 0.0, rng.unit() + 0.01, 3);
+  }
+}
+
+STRATA_TEST(larger_slabs_tile_the_hull) {
+  Rng rng{5};
+  for (int round = 0; round < 6; ++round) {
+    const int k = round % 2 ? 8 : 1000;
+    auto a = distinct_grid_points(rng, 30 + rng.below(20), k);
+    auto b = distinct_grid_points(rng, 30 + rng.below(20), k);
+    const slab3d::PlaneMesh lo = test::brute_plane(a, 0.0, 0);
+    const slab3d::PlaneMesh up = test::brute_plane(b, 1.0, 1);
+    const slab3d::SlabTets g = slab3d::build_graph(lo, up);
+    const slab3d::SlabCheck c = slab3d::check_slab_tiling(lo, up, g);
+    if (!c.ok) std::fprintf(stderr, "round %d: %s\n", round, c.message.c_str());
+    CHECK(c.ok);
+  }
+}
+
+STRATA_TEST(one_empty_plane_gives_no_tets) {
+  const slab3d::PlaneMesh lo = test::brute_plane({{0, 0}, {1, 0}, {0, 1}}, 0.0, 0);
+  const slab3d::PlaneMesh up = test::brute_plane({}, 1.0, 1);
+  CHECK(slab3d::build_graph(lo, up).size() == 0);
+}
+
+STRATA_TEST(tiling_check_catches_corruption) {
+  Rng rng{6};
+  auto a = distinct_grid_points(rng, 12, 6);
+  auto b = distinct_grid_points(rng, 12, 6);
+  const slab3d::PlaneMesh lo = test::brute_plane(a, 0.0, 0);
+  const slab3d::PlaneMesh up = test::brute_plane(b, 1.0, 1);
+  const slab3d::SlabTets good = slab3d::build_graph(lo, up);
+  REQUIRE(slab3d::check_slab_tiling(lo, up, good).ok);
+  REQUIRE(good.size() > good.t1_count + good.t2_count);
+  {  // a t1 with another apex: no longer Delaunay / tiling
+    slab3d::SlabTets g = good;
+    g.v[0][3] = g.v[0][3] == g.lower_vertices ? g.lower_vertices + 1 : g.lower_vertices;
+    CHECK(!slab3d::check_slab_tiling(lo, up, g).ok);
+  }
+  {  // an inverted tet
+    slab3d::SlabTets g = good;
+    std::swap(g.v.back()[0], g.v.back()[1]);
+    CHECK(!slab3d::check_slab_tiling(lo, up, g).ok);
+  }
+  {  // a missing t12: its neighbours point at a wrong tet
+    slab3d::SlabTets g = good;
+    g.v.pop_back();
+    g.n.pop_back();
+    g.kind.pop_back();
+    CHECK(!slab3d::check_slab_tiling(lo, up, g).ok);
+  }
+  {  // a broken link
+    slab3d::SlabTets g = good;
+    g.n[0][0] = slab3d::kHullFace;
+    CHECK(!slab3d::check_slab_tiling(lo, up, g).ok);
+  }
+}
+
+STRATA_TEST_MAIN()
