@@ -1,0 +1,211 @@
+// One plane of contours triangulated with the refinements of Boissonnat & Geiger:
+//
+//   (a) Delaunay triangulation of the contour vertices, inserted in contour order;
+//   (b) contour containment: points inserted on contour segments until every segment is
+//       a union of Delaunay edges (split at power-of-two distances from a segment's
+//       original vertex, "concentric shells", so it ends for any angle);
+//   (c) no obtuse angle opposite a contour segment in its inside triangle: the projection
+//       of the opposite vertex on the segment is inserted, then (b) again, until it holds;
+//   (d) on request, points along given segments (the neighbour planes' external Voronoi
+//       skeletons projected here) where they pass inside the region, then (b)-(c) again.
+//
+// Then every finite triangle is inside or outside the region (even-odd nesting parity:
+// a flood fill from the hull that toggles at contour edges), and every edge is a
+// contour, inside or outside edge. The internal / external Voronoi skeletons (IVS / EVS)
+// are the Voronoi edges dual to inside / outside edges.
+//
+// Perturbation: the rank of a vertex is its id in triangulation() (see triangulation.hpp).
+// Inserted points are constructed (rounded) points: they are placed by floating-point
+// arithmetic, but every decision about them is again an exact predicate on the stored
+// coordinates. A point inserted on a contour segment lies on it up to rounding; the
+// contour then runs through it (it becomes a contour vertex of kind Containment/Obtuse).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "strata/delaunay2d/triangulation.hpp"
+#include "strata/geom/contours.hpp"
+#include "strata/geom/point.hpp"
+
+namespace strata::delaunay2d {
+
+/// Why a vertex is in the triangulation.
+enum class VertexKind : std::uint8_t {
+  Contour,      ///< an input contour vertex
+  Containment,  ///< inserted on a contour segment by step (b)
+  Obtuse,       ///< inserted on a contour segment by step (c)
+  Skeleton,     ///< inserted inside the region by step (d)
+};
+
+/// contour() of a vertex that is on no contour (Skeleton points).
+inline constexpr std::uint32_t kNoContour = 0xFFFFFFFFu;
+
+/// Class of a Delaunay edge after classification.
+enum class EdgeKind : std::uint8_t {
+  Contour,  ///< a piece of a contour segment: inside on one side, outside on the other
+  Inside,   ///< between two inside triangles
+  Outside,  ///< between two outside triangles (infinite triangles are outside)
+};
+
+/// A piece of a contour, oriented with the region on its left: `inside` is the triangle
+/// that has the directed edge a->b (it is an inside triangle), `outside` the one across.
+struct ContourEdge {
+  VertexId a;
+  VertexId b;
+  std::uint32_t contour;  ///< index of the contour in the section
+  TriangleId inside;
+  TriangleId outside;
+};
+
+/// A Voronoi edge, dual to the Delaunay edge ab shared by triangles t0 and t1. t0 is
+/// finite and has the directed edge a->b; t1 is across it. If t1 is infinite the Voronoi
+/// edge is a ray from the circumcentre of t0, perpendicular to ab, pointing to the right
+/// of a->b (out of the hull: t0's third vertex is on the left of a->b).
+struct VoronoiEdge {
+  TriangleId t0;
+  TriangleId t1;
+  VertexId a;
+  VertexId b;
+};
+
+struct Segment2 {
+  geom::Point2 a;
+  geom::Point2 b;
+};
+
+/// Axis-aligned box lo <= p <= hi.
+struct Box {
+  geom::Point2 lo;
+  geom::Point2 hi;
+};
+
+/// Contours are degenerate: a contour with fewer than 3 distinct vertices or all
+/// collinear, or a vertex shared by two contours / repeated non-consecutively in one.
+class DegenerateContourError : public std::invalid_argument {
+ public:
+  DegenerateContourError(const std::string& what, std::uint32_t contour, std::size_t vertex)
+      : std::invalid_argument(what), contour_(contour), vertex_(vertex) {}
+  std::uint32_t contour() const { return contour_; }  ///< contour index in the section
+  std::size_t vertex() const { return vertex_; }      ///< vertex index in that contour
+
+ private:
+  std::uint32_t contour_;
+  std::size_t vertex_;
+};
+
+/// A refinement could not finish: contours cross or touch (a segment can never become a
+/// Delaunay edge), or a segment got shorter than the coordinates can resolve.
+class RefinementError : public std::runtime_error {
+ public:
+  RefinementError(const std::string& what, std::uint32_t contour)
+      : std::runtime_error(what), contour_(contour) {}
+  std::uint32_t contour() const { return contour_; }
+
+ private:
+  std::uint32_t contour_;
+};
+
+struct PlaneOptions {
+  bool containment = true;  ///< run step (b) (classification needs it; off only for benchmarks)
+  bool obtuse = true;       ///< run step (c)
+};
+
+/// Counters for the report (Figure 17 of the paper) and the benchmark.
+struct PlaneStats {
+  std::size_t contours = 0;
+  std::size_t contour_vertices = 0;    ///< input vertices after merging duplicates
+  std::size_t merged_duplicates = 0;   ///< consecutive equal vertices merged
+  std::size_t added_containment = 0;   ///< step (b)
+  std::size_t added_obtuse = 0;        ///< step (c)
+  std::size_t added_skeleton = 0;      ///< step (d)
+  std::uint64_t walk_steps = 0;        ///< location walk, summed over all insertions
+  std::uint64_t insertions = 0;        ///< located points (walk_steps / insertions = mean)
+};
+
+class PlaneTriangulation {
+ public:
+  /// Runs steps (a), (b), (c) and the classification on the contours of a section.
+  /// Consecutive equal vertices of a contour are merged (counted). Throws
+  /// CoordinateRangeError (a coordinate outside geom::in_exact_range),
+  /// DegenerateContourError, RefinementError. An empty section gives an empty plane.
+  explicit PlaneTriangulation(const geom::Section& section, const PlaneOptions& options = {});
+  PlaneTriangulation(const std::vector<geom::Contour>& contours, double z,
+                     const PlaneOptions& options = {});
+
+  double z() const { return z_; }
+  const Triangulation& triangulation() const { return tri_; }
+  std::size_t vertex_count() const { return tri_.vertex_count(); }
+  const geom::Point2& point(VertexId v) const { return tri_.point(v); }
+
+  VertexKind kind(VertexId v) const { return kind_[v]; }
+  /// Contour the vertex lies on (Contour, Containment, Obtuse), kNoContour for Skeleton.
+  std::uint32_t contour(VertexId v) const { return contour_[v]; }
+  /// The vertex of input vertex `index` of contour `contour` (merged duplicates share one).
+  VertexId contour_vertex(std::uint32_t contour, std::size_t index) const;
+  /// Next vertex along the contour through v, in input order (kInfiniteVertex for
+  /// Skeleton points). Follows refined pieces: containment/obtuse points included.
+  VertexId next_on_contour(VertexId v) const { return next_[v]; }
+
+  /// Inside the region (odd nesting depth). False for infinite triangles.
+  bool is_inside(TriangleId t) const { return inside_[t] != 0; }
+  /// Class of edge i (opposite vertex i) of triangle t. Edges to the infinite vertex
+  /// are Outside.
+  EdgeKind edge_kind(TriangleId t, int i) const;
+  /// Every piece of every contour, region on the left, grouped by contour, in order.
+  const std::vector<ContourEdge>& contour_edges() const { return contour_edges_; }
+
+  /// IVS: Voronoi edges dual to inside edges (both triangles finite).
+  std::vector<VoronoiEdge> internal_skeleton() const;
+  /// EVS: Voronoi edges dual to outside edges, including rays (t1 infinite) of hull
+  /// edges that are not contour edges. Edges between two infinite triangles are not
+  /// Voronoi edges and are not listed.
+  std::vector<VoronoiEdge> external_skeleton() const;
+  /// Circumcentre of finite triangle t (a constructed point: for placing points and
+  /// drawing, never for deciding).
+  geom::Point2 circumcenter(TriangleId t) const;
+  /// The EVS as segments between circumcentres, rays cut where they leave `clip` (a ray
+  /// whose origin lies outside clip is cut at length zero and dropped; segments are not
+  /// clipped). This is the input of step (d) for the neighbour planes.
+  std::vector<Segment2> external_skeleton_segments(const Box& clip) const;
+  /// Bounding box of the vertices (all zero when empty).
+  Box bounding_box() const;
+
+  /// Step (d): along each segment, where it passes through inside triangles, inserts
+  /// points spaced by the local feature size (the distance to the nearest non-skeleton
+  /// vertex) and no closer to the contour than that spacing; then restores (b) and (c)
+  /// and classifies again. Returns the number of skeleton points inserted. Triangle ids
+  /// change. Segment endpoints outside geom::in_exact_range are clamped out (the part
+  /// of a segment far outside the plane's box is ignored). Throws RefinementError.
+  std::size_t add_skeleton_points(const std::vector<Segment2>& segments);
+
+  const PlaneStats& stats() const { return stats_; }
+
+  /// Triangulation::validate() plus: every contour piece is an edge and separates an
+  /// inside from an outside triangle, no other edge does, classification is the nesting
+  /// parity, contour_edges() is consistent, and (after (c)) no contour piece has an
+  /// obtuse angle opposite it in its inside triangle (so the IVS lies inside).
+  Validation validate() const;
+
+ private:
+  void build(const std::vector<geom::Contour>& contours);
+  void refine();
+  void classify();
+
+  double z_ = 0.0;
+  PlaneOptions options_;
+  Triangulation tri_;
+  std::vector<VertexKind> kind_;
+  std::vector<std::uint32_t> contour_;
+  std::vector<VertexId> next_;
+  std::vector<std::vector<VertexId>> contour_vertices_;
+  std::vector<std::uint8_t> inside_;
+  std::vector<std::uint8_t> contour_edge_bits_;  // per triangle: bit i = edge i is contour
+  std::vector<ContourEdge> contour_edges_;
+  PlaneStats stats_;
+};
+
+}  // namespace strata::delaunay2d
