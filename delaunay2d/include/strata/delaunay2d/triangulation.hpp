@@ -170,15 +170,34 @@ class Triangulation {
   Validation validate() const;
 
  private:
-  friend class TriangulationBuilder;
+  friend class PlaneTriangulation;  // reads the log of removed edges during refinement
+
+  InsertResult insert_point(const geom::Point2& p, TriangleId start);
+  void insert_pending(VertexId v);
+  void build_fan(VertexId q);
+  void split_face(TriangleId t, VertexId p);
+  void split_edge(TriangleId t, int e, VertexId p);
+  void legalize(VertexId p);
+  void flip(TriangleId t, int i);
+  bool conflict(TriangleId t, VertexId p) const;
+  int orient(VertexId a, VertexId b, VertexId c) const;
+  TriangleId start_triangle(TriangleId start) const;
+  void set_vertex_triangle(VertexId v, TriangleId t) {
+    if (v != kInfiniteVertex) vertex_triangle_[v] = t;
+  }
+  void log_removed(VertexId a, VertexId b) {
+    if (removed_edges_ != nullptr) removed_edges_->push_back({a, b});
+  }
+
   std::vector<geom::Point2> points_;
   std::vector<Triangle> triangles_;
   std::vector<TriangleId> vertex_triangle_;
-  std::vector<VertexId> pending_;  // vertices while dimension() < 2
+  std::vector<VertexId> pending_;  // vertices, lexicographically sorted, while dimension() < 2
   VertexId last_ = kInfiniteVertex;
   int dimension_ = -1;
   TriangulationStats stats_;
   std::vector<std::uint32_t> flip_stack_;
+  std::vector<std::array<VertexId, 2>>* removed_edges_ = nullptr;  // edges destroyed, if set
 };
 
 }  // namespace strata::delaunay2d

@@ -1,0 +1,553 @@
+// Incremental Delaunay triangulation: visibility walk, 1->3 and 2->4 splits, Lawson flips.
+//
+// Conventions (see triangulation.hpp): triangle (v0, v1, v2) is counter-clockwise,
+// n[i] is across edge (v[i+1], v[i+2]). An infinite triangle (a, b, inf) has the outer
+// side of its finite edge a->b on the left. A point p "conflicts" with a triangle when it
+// lies in its (perturbed) circumdisc; for an infinite triangle (a, b, inf) the disc is
+// the open half-plane left of a->b plus the open segment ab.
+#include <algorithm>
+#include <cstdint>
+#include <string>
+#include <utility>
+
+#include "hilbert.hpp"
+#include "strata/delaunay2d/triangulation.hpp"
+#include "strata/geom/predicates.hpp"
+
+namespace strata::delaunay2d {
+
+namespace {
+
+constexpr int kNext[3] = {1, 2, 0};
+constexpr int kPrev[3] = {2, 0, 1};
+
+bool lex_less(const geom::Point2& a, const geom::Point2& b) {
+  return a.x < b.x || (a.x == b.x && a.y < b.y);
+}
+
+// p strictly between a and b, given that a, b, p are collinear and a != b (exact: only
+// comparisons of input coordinates).
+bool strictly_between(const geom::Point2& a, const geom::Point2& b, const geom::Point2& p) {
+  if (a.x != b.x) return (a.x < p.x && p.x < b.x) || (b.x < p.x && p.x < a.x);
+  return (a.y < p.y && p.y < b.y) || (b.y < p.y && p.y < a.y);
+}
+
+void check_range(const geom::Point2& p) {
+  if (!geom::in_exact_range(p)) {
+    throw CoordinateRangeError("delaunay2d: coordinate outside the exact range of the predicates",
+                               p);
+  }
+}
+
+}  // namespace
+
+// ---- predicates by vertex id ----------------------------------------------------------
+
+int Triangulation::orient(VertexId a, VertexId b, VertexId c) const {
+  return geom::orient2d(points_[a], points_[b], points_[c]);
+}
+
+bool Triangulation::conflict(TriangleId t, VertexId p) const {
+  const Triangle& tr = triangles_[t];
+  for (int i = 0; i < 3; ++i) {
+    if (tr.v[i] == kInfiniteVertex) {
+      const VertexId a = tr.v[kNext[i]];
+      const VertexId b = tr.v[kPrev[i]];
+      const int o = orient(a, b, p);
+      if (o != 0) return o > 0;
+      return strictly_between(points_[a], points_[b], points_[p]);
+    }
+  }
+  return geom::incircle_sos(points_[tr.v[0]], tr.v[0], points_[tr.v[1]], tr.v[1],
+                            points_[tr.v[2]], tr.v[2], points_[p], p) > 0;
+}
+
+// ---- point location ---------------------------------------------------------------------
+
+TriangleId Triangulation::start_triangle(TriangleId start) const {
+  if (start != kNoTriangle && start < triangles_.size()) return start;
+  if (last_ != kInfiniteVertex && vertex_triangle_[last_] != kNoTriangle) {
+    return vertex_triangle_[last_];
+  }
+  return 0;
+}
+
+Location Triangulation::locate(const geom::Point2& p, TriangleId start) const {
+  Location loc;
+  if (dimension_ < 2) return loc;
+  TriangleId t = start_triangle(start);
+  TriangleId previous = kNoTriangle;
+  std::uint32_t steps = 0;
+  std::uint32_t random_state = 0x9E3779B9u;
+  for (;;) {
+    ++steps;
+    const Triangle& tr = triangles_[t];
+    const int inf = tr.v[0] == kInfiniteVertex   ? 0
+                    : tr.v[1] == kInfiniteVertex ? 1
+                    : tr.v[2] == kInfiniteVertex ? 2
+                                                 : -1;
+    if (inf >= 0) {
+      const VertexId a = tr.v[kNext[inf]];
+      const VertexId b = tr.v[kPrev[inf]];
+      const int o = geom::orient2d(points_[a], points_[b], p);
+      if (o > 0) {
+        loc.kind = Location::Kind::Outside;
+        loc.triangle = t;
+        loc.index = inf;
+        break;
+      }
+      const TriangleId u = tr.n[inf];
+      if (o == 0) {
+        if (p == points_[a] || p == points_[b]) {
+          loc.kind = Location::Kind::Vertex;
+          loc.triangle = t;
+          loc.index = p == points_[a] ? kNext[inf] : kPrev[inf];
+          break;
+        }
+        if (strictly_between(points_[a], points_[b], p)) {
+          const Triangle& ut = triangles_[u];
+          loc.kind = Location::Kind::Edge;
+          loc.triangle = u;
+          loc.index = ut.n[0] == t ? 0 : ut.n[1] == t ? 1 : 2;
+          break;
+        }
+      }
+      previous = t;
+      t = u;
+      continue;
+    }
+    // Finite triangle: step across the first edge that has p strictly on its far side.
+    // After many steps (never seen on Delaunay triangulations, where the visibility walk
+    // cannot cycle) the first edge tried is chosen pseudo-randomly.
+    int first = 0;
+    if (steps > 64) {
+      random_state ^= random_state << 13;
+      random_state ^= random_state >> 17;
+      random_state ^= random_state << 5;
+      first = static_cast<int>(random_state % 3);
+    }
+    int zeros = 0;
+    int zero_edges[3];
+    bool moved = false;
+    for (int k = 0; k < 3; ++k) {
+      const int e = (first + k) % 3;
+      if (tr.n[e] == previous) continue;  // p is strictly on this side of that edge
+      const int o = geom::orient2d(points_[tr.v[kNext[e]]], points_[tr.v[kPrev[e]]], p);
+      if (o < 0) {
+        previous = t;
+        t = tr.n[e];
+        moved = true;
+        break;
+      }
+      if (o == 0) zero_edges[zeros++] = e;
+    }
+    if (moved) continue;
+    loc.triangle = t;
+    if (zeros == 0) {
+      loc.kind = Location::Kind::Face;
+    } else if (zeros == 1) {
+      loc.kind = Location::Kind::Edge;
+      loc.index = zero_edges[0];
+    } else {
+      loc.kind = Location::Kind::Vertex;
+      loc.index = 3 - zero_edges[0] - zero_edges[1];
+    }
+    break;
+  }
+  loc.steps = steps;
+  return loc;
+}
+
+// ---- topology updates -------------------------------------------------------------------
+
+namespace {
+// Replaces the neighbour `from` of triangle t by `to`.
+inline void relink(std::vector<Triangle>& tris, TriangleId t, TriangleId from, TriangleId to) {
+  Triangle& tr = tris[t];
+  for (int i = 0; i < 3; ++i) {
+    if (tr.n[i] == from) {
+      tr.n[i] = to;
+      return;
+    }
+  }
+}
+}  // namespace
+
+// (v0, v1, v2) -> (v0, v1, p), (v1, v2, p), (v2, v0, p), each with p at index 2.
+void Triangulation::split_face(TriangleId t, VertexId p) {
+  const Triangle old = triangles_[t];
+  const TriangleId t1 = static_cast<TriangleId>(triangles_.size());
+  const TriangleId t2 = t1 + 1;
+  triangles_.push_back({{old.v[1], old.v[2], p}, {t2, t, old.n[0]}});
+  triangles_.push_back({{old.v[2], old.v[0], p}, {t, t1, old.n[1]}});
+  triangles_[t] = {{old.v[0], old.v[1], p}, {t1, t2, old.n[2]}};
+  relink(triangles_, old.n[0], t, t1);
+  relink(triangles_, old.n[1], t, t2);
+  set_vertex_triangle(old.v[0], t);
+  set_vertex_triangle(old.v[1], t);
+  set_vertex_triangle(old.v[2], t1);
+  vertex_triangle_[p] = t;
+  flip_stack_.push_back(t * 3 + 2);
+  flip_stack_.push_back(t1 * 3 + 2);
+  flip_stack_.push_back(t2 * 3 + 2);
+}
+
+// p on edge e = (a, b) of finite t = (c, a, b); u = (w, b, a) across. Four triangles:
+//
+//            c                  t  = (c, a, p)    t1 = (c, p, b)
+//          /   \                u  = (w, b, p)    u1 = (w, p, a)
+//        a --p-- b
+//          \   /
+//            w
+void Triangulation::split_edge(TriangleId t, int e, VertexId p) {
+  const Triangle told = triangles_[t];
+  const VertexId c = told.v[e];
+  const VertexId a = told.v[kNext[e]];
+  const VertexId b = told.v[kPrev[e]];
+  const TriangleId tn_a = told.n[kNext[e]];  // across (b, c)
+  const TriangleId tn_b = told.n[kPrev[e]];  // across (c, a)
+  const TriangleId u = told.n[e];
+  const Triangle uold = triangles_[u];
+  const int f = uold.n[0] == t ? 0 : uold.n[1] == t ? 1 : 2;
+  const VertexId w = uold.v[f];
+  // In u = (w, b, a): index of b is f+1, of a is f+2.
+  const TriangleId un_b = uold.n[kNext[f]];  // across (a, w)
+  const TriangleId un_a = uold.n[kPrev[f]];  // across (w, b)
+  log_removed(a, b);
+  const TriangleId t1 = static_cast<TriangleId>(triangles_.size());
+  const TriangleId u1 = t1 + 1;
+  triangles_[t] = {{c, a, p}, {u1, t1, tn_b}};
+  triangles_.push_back({{c, p, b}, {u, tn_a, t}});
+  triangles_[u] = {{w, b, p}, {t1, u1, un_a}};
+  triangles_.push_back({{w, p, a}, {t, un_b, u}});
+  relink(triangles_, tn_a, t, t1);
+  relink(triangles_, un_b, u, u1);
+  set_vertex_triangle(c, t);
+  set_vertex_triangle(a, t);
+  set_vertex_triangle(b, t1);
+  set_vertex_triangle(w, u);
+  vertex_triangle_[p] = t;
+  flip_stack_.push_back(t * 3 + 2);
+  flip_stack_.push_back(t1 * 3 + 1);
+  flip_stack_.push_back(u * 3 + 2);
+  flip_stack_.push_back(u1 * 3 + 1);
+}
+
+// t = (p, a, b) up to rotation with p = v[i]; u = (d, b, a) across ab. Afterwards
+// t = (p, a, d), u = (p, d, b): the diagonal ab becomes pd.
+void Triangulation::flip(TriangleId t, int i) {
+  const Triangle told = triangles_[t];
+  const VertexId p = told.v[i];
+  const VertexId a = told.v[kNext[i]];
+  const VertexId b = told.v[kPrev[i]];
+  const TriangleId tn_a = told.n[kNext[i]];  // across (b, p)
+  const TriangleId tn_b = told.n[kPrev[i]];  // across (p, a)
+  const TriangleId u = told.n[i];
+  const Triangle uold = triangles_[u];
+  const int j = uold.n[0] == t ? 0 : uold.n[1] == t ? 1 : 2;
+  const VertexId d = uold.v[j];
+  const TriangleId un_b = uold.n[kNext[j]];  // across (a, d)
+  const TriangleId un_a = uold.n[kPrev[j]];  // across (d, b)
+  log_removed(a, b);
+  triangles_[t] = {{p, a, d}, {un_b, u, tn_b}};
+  triangles_[u] = {{p, d, b}, {un_a, tn_a, t}};
+  relink(triangles_, un_b, u, t);
+  relink(triangles_, tn_a, t, u);
+  set_vertex_triangle(p, t);
+  set_vertex_triangle(a, t);
+  set_vertex_triangle(d, t);
+  set_vertex_triangle(b, u);
+  ++stats_.flips;
+  flip_stack_.push_back(t * 3 + 0);
+  flip_stack_.push_back(u * 3 + 0);
+}
+
+// Lawson: every queued entry names a triangle with p at that index; flip the edge
+// opposite p while p conflicts with the triangle across it.
+void Triangulation::legalize(VertexId p) {
+  while (!flip_stack_.empty()) {
+    const std::uint32_t entry = flip_stack_.back();
+    flip_stack_.pop_back();
+    const TriangleId t = entry / 3;
+    const int i = static_cast<int>(entry % 3);
+    if (triangles_[t].v[i] != p) continue;
+    if (conflict(triangles_[t].n[i], p)) flip(t, i);
+  }
+}
+
+// ---- the collinear start ----------------------------------------------------------------
+
+// q is off the line of the pending (sorted) vertices: triangulate the fan from q over the
+// chain. The fan is already Delaunay: a circle through two consecutive chain vertices
+// meets their line only there, so every other chain vertex is strictly outside it.
+void Triangulation::build_fan(VertexId q) {
+  std::vector<VertexId> chain = pending_;
+  pending_.clear();
+  pending_.shrink_to_fit();
+  if (orient(chain.front(), chain.back(), q) < 0) std::reverse(chain.begin(), chain.end());
+  const std::size_t k = chain.size() - 1;  // chain edges
+  // Triangles: F_i = (c_i, c_{i+1}, q) for i < k, I_i = (c_{i+1}, c_i, inf) for i < k,
+  // A = (q, c_k, inf), B = (c_0, q, inf).
+  triangles_.clear();
+  triangles_.reserve(2 * k + 2);
+  const auto F = [](std::size_t i) { return static_cast<TriangleId>(i); };
+  const auto I = [k](std::size_t i) { return static_cast<TriangleId>(k + i); };
+  const TriangleId A = static_cast<TriangleId>(2 * k);
+  const TriangleId B = A + 1;
+  triangles_.resize(2 * k + 2);
+  for (std::size_t i = 0; i < k; ++i) {
+    // F_i: opposite c_i is edge (c_{i+1}, q): F_{i+1} or A; opposite c_{i+1} is (q, c_i):
+    // F_{i-1} or B; opposite q is the chain edge: I_i.
+    triangles_[F(i)] = {{chain[i], chain[i + 1], q},
+                        {i + 1 < k ? F(i + 1) : A, i > 0 ? F(i - 1) : B, I(i)}};
+    // I_i = (c_{i+1}, c_i, inf): opposite c_{i+1} is (c_i, inf): I_{i-1} or B; opposite
+    // c_i is (inf, c_{i+1}): I_{i+1} or A; opposite inf is F_i.
+    triangles_[I(i)] = {{chain[i + 1], chain[i], kInfiniteVertex},
+                        {i > 0 ? I(i - 1) : B, i + 1 < k ? I(i + 1) : A, F(i)}};
+  }
+  // A = (q, c_k, inf): opposite q is (c_k, inf): I_{k-1}; opposite c_k is (inf, q): B;
+  // opposite inf is (q, c_k): F_{k-1}.
+  triangles_[A] = {{q, chain[k], kInfiniteVertex}, {I(k - 1), B, F(k - 1)}};
+  // B = (c_0, q, inf): opposite c_0 is (q, inf): A; opposite q is (inf, c_0): I_0;
+  // opposite inf is (c_0, q): F_0.
+  triangles_[B] = {{chain[0], q, kInfiniteVertex}, {A, I(0), F(0)}};
+  for (std::size_t i = 0; i < k; ++i) vertex_triangle_[chain[i]] = F(i);
+  vertex_triangle_[chain[k]] = F(k - 1);
+  vertex_triangle_[q] = F(0);
+  dimension_ = 2;
+}
+
+void Triangulation::insert_pending(VertexId v) {
+  if (pending_.size() >= 2 &&
+      orient(pending_.front(), pending_.back(), v) != 0) {
+    build_fan(v);
+    return;
+  }
+  const auto it = std::lower_bound(
+      pending_.begin(), pending_.end(), v,
+      [this](VertexId a, VertexId b) { return lex_less(points_[a], points_[b]); });
+  pending_.insert(it, v);
+  dimension_ = pending_.size() == 1 ? 0 : 1;
+}
+
+// ---- insertion --------------------------------------------------------------------------
+
+InsertResult Triangulation::insert_point(const geom::Point2& p, TriangleId start) {
+  check_range(p);
+  ++stats_.insertions;
+  if (dimension_ < 2) {
+    const auto it = std::lower_bound(
+        pending_.begin(), pending_.end(), p,
+        [this](VertexId a, const geom::Point2& q) { return lex_less(points_[a], q); });
+    if (it != pending_.end() && points_[*it] == p) {
+      ++stats_.duplicates;
+      last_ = *it;
+      return {*it, false};
+    }
+    const VertexId v = static_cast<VertexId>(points_.size());
+    points_.push_back(p);
+    vertex_triangle_.push_back(kNoTriangle);
+    insert_pending(v);
+    last_ = v;
+    return {v, true};
+  }
+  const Location loc = locate(p, start);
+  stats_.walk_steps += loc.steps;
+  if (loc.kind == Location::Kind::Vertex) {
+    ++stats_.duplicates;
+    last_ = triangles_[loc.triangle].v[loc.index];
+    return {last_, false};
+  }
+  const VertexId v = static_cast<VertexId>(points_.size());
+  points_.push_back(p);
+  vertex_triangle_.push_back(kNoTriangle);
+  if (loc.kind == Location::Kind::Edge) {
+    split_edge(loc.triangle, loc.index, v);
+  } else {
+    split_face(loc.triangle, v);
+  }
+  legalize(v);
+  last_ = v;
+  return {v, true};
+}
+
+InsertResult Triangulation::insert(const geom::Point2& p) { return insert_point(p, kNoTriangle); }
+
+InsertResult Triangulation::insert_near(const geom::Point2& p, VertexId near) {
+  return insert_point(p, dimension_ < 2 ? kNoTriangle : vertex_triangle_[near]);
+}
+
+void Triangulation::reserve(std::size_t n) {
+  points_.reserve(n);
+  vertex_triangle_.reserve(n);
+  triangles_.reserve(2 * n + 2);
+}
+
+Triangulation Triangulation::from_points(const std::vector<geom::Point2>& points,
+                                         std::vector<VertexId>* ids) {
+  for (const geom::Point2& p : points) check_range(p);
+  const std::size_t n = points.size();
+  // Merge exact duplicates: the first occurrence in input order names the vertex.
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    if (points[a] == points[b]) return a < b;
+    return lex_less(points[a], points[b]);
+  });
+  std::vector<std::uint32_t> representative(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order[k];
+    representative[i] = (k > 0 && points[order[k - 1]] == points[i]) ? representative[order[k - 1]]
+                                                                     : i;
+  }
+  Triangulation tri;
+  tri.reserve(n);
+  std::vector<VertexId> local(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (representative[i] == i) {
+      local[i] = static_cast<VertexId>(tri.points_.size());
+      tri.points_.push_back(points[i]);
+    } else {
+      local[i] = local[representative[i]];
+    }
+  }
+  tri.stats_.insertions = n;
+  tri.stats_.duplicates = n - tri.points_.size();
+  tri.vertex_triangle_.assign(tri.points_.size(), kNoTriangle);
+  const std::vector<std::uint32_t> sorted = hilbert_order(tri.points_);
+  for (const std::uint32_t v : sorted) {
+    if (tri.dimension_ < 2) {
+      tri.insert_pending(v);
+    } else {
+      const Location loc = tri.locate(tri.points_[v], kNoTriangle);
+      tri.stats_.walk_steps += loc.steps;
+      if (loc.kind == Location::Kind::Edge) {
+        tri.split_edge(loc.triangle, loc.index, v);
+      } else {
+        tri.split_face(loc.triangle, v);
+      }
+      tri.legalize(v);
+    }
+    tri.last_ = v;
+  }
+  if (ids != nullptr) *ids = std::move(local);
+  return tri;
+}
+
+// ---- queries ----------------------------------------------------------------------------
+
+std::size_t Triangulation::finite_triangle_count() const {
+  std::size_t count = 0;
+  for (TriangleId t = 0; t < triangles_.size(); ++t) count += is_infinite(t) ? 0 : 1;
+  return count;
+}
+
+std::vector<TriangleId> Triangulation::triangles_around(VertexId v) const {
+  std::vector<TriangleId> out;
+  if (dimension_ < 2) return out;
+  const TriangleId start = vertex_triangle_[v];
+  TriangleId t = start;
+  do {
+    out.push_back(t);
+    const int i = index_in(t, v);
+    t = triangles_[t].n[kNext[i]];
+  } while (t != start);
+  return out;
+}
+
+TriangleId Triangulation::find_edge(VertexId a, VertexId b, int* edge) const {
+  if (dimension_ < 2) return kNoTriangle;
+  const TriangleId start = vertex_triangle_[a];
+  TriangleId t = start;
+  do {
+    const Triangle& tr = triangles_[t];
+    const int i = tr.v[0] == a ? 0 : tr.v[1] == a ? 1 : 2;
+    if (tr.v[kNext[i]] == b) {
+      if (edge != nullptr) *edge = kPrev[i];
+      return t;
+    }
+    t = tr.n[kNext[i]];
+  } while (t != start);
+  return kNoTriangle;
+}
+
+// ---- validation -------------------------------------------------------------------------
+
+Validation Triangulation::validate() const {
+  const auto fail = [](std::string message) { return Validation{false, std::move(message)}; };
+  const std::size_t n = points_.size();
+  if (vertex_triangle_.size() != n) return fail("vertex_triangle size differs from vertex count");
+  for (std::size_t v = 0; v < n; ++v) {
+    if (!geom::in_exact_range(points_[v])) return fail("vertex out of range");
+  }
+  if (dimension_ < 2) {
+    if (!triangles_.empty()) return fail("triangles present in dimension < 2");
+    if (pending_.size() != n) return fail("pending vertices differ from vertex count");
+    for (std::size_t i = 0; i + 1 < pending_.size(); ++i) {
+      if (!lex_less(points_[pending_[i]], points_[pending_[i + 1]])) {
+        return fail("pending vertices not sorted / duplicated");
+      }
+    }
+    for (std::size_t i = 1; i + 1 < pending_.size(); ++i) {
+      if (orient(pending_.front(), pending_.back(), pending_[i]) != 0) {
+        return fail("dimension < 2 but vertices are not collinear");
+      }
+    }
+    const int expected = n == 0 ? -1 : n == 1 ? 0 : 1;
+    if (dimension_ != expected) return fail("wrong dimension");
+    return {};
+  }
+  const std::size_t f = triangles_.size();
+  // Euler on the sphere (infinite vertex included): (n + 1) - 3f/2 + f = 2.
+  if (2 * (n + 1) != f + 4) {
+    return fail("Euler characteristic: " + std::to_string(n) + " vertices, " + std::to_string(f) +
+                " triangles");
+  }
+  std::vector<std::uint8_t> used(n, 0);
+  for (TriangleId t = 0; t < f; ++t) {
+    const Triangle& tr = triangles_[t];
+    int infinite = 0;
+    for (int i = 0; i < 3; ++i) {
+      if (tr.v[i] == kInfiniteVertex) {
+        ++infinite;
+      } else if (tr.v[i] >= n) {
+        return fail("triangle " + std::to_string(t) + " has a bad vertex id");
+      } else {
+        used[tr.v[i]] = 1;
+      }
+    }
+    if (infinite > 1) return fail("triangle " + std::to_string(t) + " has two infinite vertices");
+    if (tr.v[0] == tr.v[1] || tr.v[1] == tr.v[2] || tr.v[0] == tr.v[2]) {
+      return fail("triangle " + std::to_string(t) + " repeats a vertex");
+    }
+    if (infinite == 0 && orient(tr.v[0], tr.v[1], tr.v[2]) <= 0) {
+      return fail("triangle " + std::to_string(t) + " is not positively oriented");
+    }
+    for (int i = 0; i < 3; ++i) {
+      const TriangleId u = tr.n[i];
+      if (u >= f) return fail("triangle " + std::to_string(t) + " has a bad neighbour id");
+      const Triangle& ut = triangles_[u];
+      const int j = ut.n[0] == t ? 0 : ut.n[1] == t ? 1 : ut.n[2] == t ? 2 : -1;
+      if (j < 0) return fail("neighbours not symmetric at triangle " + std::to_string(t));
+      if (ut.v[kNext[j]] != tr.v[kPrev[i]] || ut.v[kPrev[j]] != tr.v[kNext[i]]) {
+        return fail("neighbours " + std::to_string(t) + ", " + std::to_string(u) +
+                    " do not share their edge");
+      }
+      // Perturbed empty circle across the edge (for infinite triangles: convex hull).
+      if (ut.v[j] != kInfiniteVertex && conflict(t, ut.v[j])) {
+        return fail("edge " + std::to_string(tr.v[kNext[i]]) + "-" + std::to_string(tr.v[kPrev[i]]) +
+                    " is not locally Delaunay");
+      }
+    }
+  }
+  for (std::size_t v = 0; v < n; ++v) {
+    if (!used[v]) return fail("vertex " + std::to_string(v) + " is in no triangle");
+    const TriangleId t = vertex_triangle_[v];
+    if (t >= f || index_in(t, static_cast<VertexId>(v)) < 0) {
+      return fail("vertex " + std::to_string(v) + " has a wrong incident triangle");
+    }
+  }
+  return {};
+}
+
+}  // namespace strata::delaunay2d
