@@ -150,7 +150,7 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
   // the triangle on one side (in the upper cell of that t1's apex) to the other (a ray
   // for a hull edge), across the upper Voronoi cells; each upper Voronoi edge (dual of
   // sw) crossed is the tet a b s w. Consecutive tets of the walk share the face a b s.
-  std::vector<std::uint32_t> upper_edge_of;  // per t12: canonical upper half-edge
+  std::vector<std::uint32_t>& upper_edge_of = g.t12_upper_edge;  // canonical half-edges
   for (std::uint32_t e = 0; e < lower.corner.size(); ++e) {
     const std::int32_t te = lower.twin[e];
     if (te >= 0 && static_cast<std::uint32_t>(te) < e) continue;
@@ -208,6 +208,7 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
       g.n.push_back({kUnlinked, kUnlinked, kUnlinked, kUnlinked});
       g.kind.push_back(geom::TetKind::T12);
       const std::int32_t th = upper.twin[exit_h];
+      g.t12_lower_edge.push_back(e);
       upper_edge_of.push_back(th >= 0 ? std::min(exit_h, static_cast<std::uint32_t>(th)) : exit_h);
       link(g, t, 3, prev_tet, prev_slot);  // face a b s, opposite w
       prev_tet = t;

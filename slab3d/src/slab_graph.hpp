@@ -35,7 +35,12 @@ struct SlabTets {
   /// n[t][k]: the tet across the face opposite v[t][k], or kHullFace / kPlaneFace.
   std::vector<std::array<std::int32_t, 4>> n;
   std::vector<geom::TetKind> kind;
+  /// Per t12 (index t - t1_count - t2_count): a half-edge of its lower edge ab and of its
+  /// upper edge cd (for the region class of the edges).
+  std::vector<std::uint32_t> t12_lower_edge;
+  std::vector<std::uint32_t> t12_upper_edge;
 
+  std::uint32_t first_t12() const { return t1_count + t2_count; }
   std::size_t size() const { return v.size(); }
 };
 

@@ -1,0 +1,95 @@
+#include "elimination.hpp"
+
+namespace strata::slab3d {
+namespace {
+
+// Whether slab vertex x lies in plane p (0 lower, 1 upper).
+inline bool in_plane(const SlabTets& g, std::uint32_t x, int p) {
+  return (x < g.lower_vertices) == (p == 0);
+}
+
+}  // namespace
+
+TetCounts count_kept(const SlabTets& g, const std::vector<std::uint8_t>& keep) {
+  TetCounts c;
+  for (std::size_t t = 0; t < g.size(); ++t) {
+    if (!keep[t]) continue;
+    switch (g.kind[t]) {
+      case geom::TetKind::T1: ++c.t1; break;
+      case geom::TetKind::T2: ++c.t2; break;
+      case geom::TetKind::T12: ++c.t12; break;
+    }
+  }
+  return c;
+}
+
+void remove_outside(const PlaneMesh& lower, const PlaneMesh& upper, const SlabTets& g,
+                    std::vector<std::uint8_t>& keep) {
+  keep.assign(g.size(), 1);
+  for (std::uint32_t t = 0; t < g.t1_count; ++t) keep[t] = lower.inside[t];
+  for (std::uint32_t t = 0; t < g.t2_count; ++t) keep[g.t1_count + t] = upper.inside[t];
+  const std::uint32_t first = g.first_t12();
+  for (std::size_t k = 0; k < g.t12_lower_edge.size(); ++k) {
+    if (lower.outside_edge(g.t12_lower_edge[k]) || upper.outside_edge(g.t12_upper_edge[k]))
+      keep[first + k] = 0;
+  }
+}
+
+std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::vector<std::uint8_t>& keep) {
+  std::vector<TetCounts> passes;
+  const std::size_t n = g.size();
+  std::vector<std::uint32_t> decided(2 * n, 0);  // pass stamp per (tet, plane)
+  std::vector<std::uint32_t> visited(n, 0);      // search stamp per tet
+  std::uint32_t search = 0;
+  std::vector<std::uint32_t> component, removed;
+  for (std::uint32_t pass = 1;; ++pass) {
+    removed.clear();
+    for (std::uint32_t t = 0; t < n; ++t) {
+      if (!keep[t]) continue;
+      for (int p = 0; p < 2; ++p) {
+        if (decided[2 * t + p] == pass) continue;
+        // sigma = the vertices of t in plane p; a facet there needs no test.
+        std::uint32_t sigma[3];
+        int size = 0;
+        for (std::uint32_t x : g.v[t])
+          if (in_plane(g, x, p)) sigma[size++] = x;
+        if (size == 3) continue;
+        const geom::TetKind facet_kind = p == 0 ? geom::TetKind::T1 : geom::TetKind::T2;
+        // The kept tets around sigma reachable across faces containing sigma.
+        ++search;
+        component.clear();
+        component.push_back(t);
+        visited[t] = search;
+        bool solid = false;
+        for (std::size_t head = 0; head < component.size(); ++head) {
+          const std::uint32_t u = component[head];
+          if (g.kind[u] == facet_kind) solid = true;
+          for (int k = 0; k < 4; ++k) {
+            const std::uint32_t x = g.v[u][k];
+            if (x == sigma[0] || (size == 2 && x == sigma[1])) continue;  // face lacks sigma
+            const std::int32_t nb = g.n[u][k];
+            if (nb < 0) continue;
+            const std::uint32_t w = static_cast<std::uint32_t>(nb);
+            if (!keep[w] || visited[w] == search) continue;
+            visited[w] = search;
+            component.push_back(w);
+          }
+        }
+        // Every tet of the component meeting plane p exactly in sigma gets the same verdict.
+        for (std::uint32_t u : component) {
+          int in = 0;
+          for (std::uint32_t x : g.v[u]) in += in_plane(g, x, p) ? 1 : 0;
+          if (in != size) continue;
+          decided[2 * u + p] = pass;
+          if (!solid) removed.push_back(u);
+        }
+      }
+    }
+    for (std::uint32_t u : removed) keep[u] = 0;
+    passes.push_back(count_kept(g, keep));
+    if (removed.empty()) break;
+  }
+  return passes;
+}
+
+}  // namespace strata::slab3d

@@ -1,0 +1,49 @@
+// A minimal fork-join loop over independent items (planes, slabs). Each item writes only
+// its own output slot, so results do not depend on the thread count.
+#pragma once
+
+#include <algorithm>
+#include <atomic>
+#include <cstddef>
+#include <exception>
+#include <thread>
+#include <vector>
+
+namespace strata::slab3d {
+
+inline unsigned resolve_threads(unsigned requested) {
+  if (requested != 0) return requested;
+  const unsigned hw = std::thread::hardware_concurrency();
+  return hw == 0 ? 1 : hw;
+}
+
+/// Calls f(i) for i in [0, count) on up to `threads` threads. If calls throw, every item
+/// still runs and the exception of the lowest failing index is rethrown (deterministic).
+template <class F>
+void parallel_for(std::size_t count, unsigned threads, F&& f) {
+  std::vector<std::exception_ptr> errors(count);
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= count) return;
+      try {
+        f(i);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  const std::size_t helpers = std::min<std::size_t>(threads, count) > 0
+                                  ? std::min<std::size_t>(threads, count) - 1
+                                  : 0;
+  std::vector<std::thread> pool;
+  pool.reserve(helpers);
+  for (std::size_t k = 0; k < helpers; ++k) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+}  // namespace strata::slab3d

@@ -1,0 +1,32 @@
+// The per-plane stage seen from slab3d: every section triangulated once by delaunay2d
+// (steps (a)-(d)), then converted to the flat PlaneMesh that both of its slabs read.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "plane_mesh.hpp"
+#include "strata/delaunay2d/plane.hpp"
+#include "strata/delaunay2d/triangulation.hpp"
+#include "strata/geom/contours.hpp"
+#include "strata/slab3d/reconstruct.hpp"
+
+namespace strata::slab3d {
+
+/// The finite triangles of a refined, classified plane; ranks (section << 32) | vertex id.
+PlaneMesh plane_mesh_from(const delaunay2d::PlaneTriangulation& plane, std::uint32_t section);
+
+/// The finite triangles of a bare triangulation (no contours: every triangle inside, no
+/// contour edge), at height z. For tests and benchmarks of graph G.
+PlaneMesh plane_mesh_from(const delaunay2d::Triangulation& tri, double z, std::uint32_t section);
+
+/// Runs delaunay2d on every section (in parallel): (a)-(c), then, if
+/// options.skeleton_points, (d) with the external skeletons of both neighbours taken
+/// after their (c). Fills the point counters of stats. Throws InvalidInputError.
+std::vector<PlaneMesh> triangulate_planes(const geom::ContourStack& stack,
+                                          const ReconstructOptions& options, Statistics& stats);
+
+/// Sets m.out_edge from corner/twin (hull vertices get their outgoing hull half-edge).
+void set_out_edges(PlaneMesh& m);
+
+}  // namespace strata::slab3d

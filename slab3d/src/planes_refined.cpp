@@ -1,0 +1,80 @@
+// The per-plane stage with the refinements of delaunay2d (steps (a)-(d)).
+#include <memory>
+#include <string>
+
+#include "parallel.hpp"
+#include "plane_convert.hpp"
+#include "planes.hpp"
+
+namespace strata::slab3d {
+namespace {
+
+std::string located(const char* what, std::size_t section, const std::exception& e) {
+  return std::string(what) + " in section " + std::to_string(section) + ": " + e.what();
+}
+
+}  // namespace
+
+PlaneMesh plane_mesh_from(const delaunay2d::PlaneTriangulation& plane, std::uint32_t section) {
+  return detail::convert(plane.triangulation(), plane.z(), section,
+                 [&](delaunay2d::TriangleId t, std::uint32_t f, PlaneMesh& m) {
+                   m.inside[f] = plane.is_inside(t) ? 1 : 0;
+                   for (int j = 0; j < 3; ++j)
+                     m.contour[3 * f + j] =
+                         plane.edge_kind(t, (j + 2) % 3) == delaunay2d::EdgeKind::Contour;
+                 });
+}
+
+std::vector<PlaneMesh> triangulate_planes(const geom::ContourStack& stack,
+                                          const ReconstructOptions& options, Statistics& stats) {
+  using delaunay2d::PlaneTriangulation;
+  const std::size_t n = stack.sections.size();
+  const unsigned threads = resolve_threads(options.threads);
+  std::vector<std::unique_ptr<PlaneTriangulation>> planes(n);
+  parallel_for(n, threads, [&](std::size_t i) {  // (a) Delaunay, (b) containment, (c) obtuse
+    try {
+      planes[i] = std::make_unique<PlaneTriangulation>(stack.sections[i]);
+    } catch (const delaunay2d::DegenerateContourError& e) {
+      throw InvalidInputError(located("degenerate contour", i, e), i, e.contour());
+    } catch (const delaunay2d::RefinementError& e) {
+      throw InvalidInputError(located("contours cross or touch", i, e), i, e.contour());
+    } catch (const delaunay2d::CoordinateRangeError& e) {
+      throw InvalidInputError(located("coordinate out of range", i, e), i);
+    }
+  });
+  if (options.skeleton_points && n > 1) {  // (d) the neighbours' external skeletons
+    std::vector<std::vector<delaunay2d::Segment2>> segments(n);
+    parallel_for(n, threads, [&](std::size_t i) {
+      if (planes[i]->triangulation().dimension() < 2) return;
+      const delaunay2d::Box box = planes[i]->bounding_box();
+      for (std::size_t j : {i - 1, i + 1}) {
+        if (j >= n || planes[j]->triangulation().dimension() < 2) continue;  // i - 1 wraps
+        auto s = planes[j]->external_skeleton_segments(box);
+        segments[i].insert(segments[i].end(), s.begin(), s.end());
+      }
+    });
+    parallel_for(n, threads, [&](std::size_t i) {
+      if (segments[i].empty()) return;
+      try {
+        planes[i]->add_skeleton_points(segments[i]);
+      } catch (const delaunay2d::RefinementError& e) {
+        throw InvalidInputError(located("refinement failed", i, e), i, e.contour());
+      }
+    });
+  }
+  std::vector<PlaneMesh> meshes(n);
+  parallel_for(n, threads, [&](std::size_t i) {
+    meshes[i] = plane_mesh_from(*planes[i], static_cast<std::uint32_t>(i));
+  });
+  for (const auto& p : planes) {
+    const delaunay2d::PlaneStats& s = p->stats();
+    stats.contours += s.contours;
+    stats.points += s.contour_vertices;
+    stats.added_containment += s.added_containment;
+    stats.added_obtuse += s.added_obtuse;
+    stats.added_skeleton += s.added_skeleton;
+  }
+  return meshes;
+}
+
+}  // namespace strata::slab3d

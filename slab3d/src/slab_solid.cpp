@@ -1,0 +1,82 @@
+#include "slab_solid.hpp"
+
+#include <chrono>
+
+#include "elimination.hpp"
+#include "slab_check.hpp"
+#include "slab_graph.hpp"
+
+namespace strata::slab3d {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+SlabOutput process_slab(const PlaneMesh& lower, const PlaneMesh& upper, std::uint32_t lower_offset,
+                        std::uint32_t upper_offset, bool keep_tets, bool verify) {
+  SlabOutput out;
+  auto clock = std::chrono::steady_clock::now();
+  const SlabTets g = build_graph(lower, upper);  // (a) graph G
+  out.graph_seconds = seconds_since(clock);
+  out.graph = count_kept(g, std::vector<std::uint8_t>(g.size(), 1));
+  if (verify) {
+    const bool exhaustive = lower.vertex_count() + upper.vertex_count() <= 4000;
+    const SlabCheck c = check_slab_tiling(lower, upper, g, exhaustive);
+    if (!c.ok) out.verification.push_back("slab tiling: " + c.message);
+  }
+
+  clock = std::chrono::steady_clock::now();
+  std::vector<std::uint8_t> keep;
+  remove_outside(lower, upper, g, keep);  // (b) outside edges and facets
+  out.after_outside = count_kept(g, keep);
+  out.after_non_solid = remove_non_solid(g, keep);  // (c) non-solid connections
+  out.elimination_seconds = seconds_since(clock);
+
+  clock = std::chrono::steady_clock::now();
+  auto global = [&](std::uint32_t x) {
+    return x < g.lower_vertices ? lower_offset + x : upper_offset + (x - g.lower_vertices);
+  };
+  out.lower_covered.assign(lower.triangle_count(), 0);
+  out.upper_covered.assign(upper.triangle_count(), 0);
+  for (std::uint32_t t = 0; t < g.t1_count; ++t) out.lower_covered[t] = keep[t];
+  for (std::uint32_t t = 0; t < g.t2_count; ++t) out.upper_covered[t] = keep[g.t1_count + t];
+  for (std::uint32_t t = 0; t < g.size(); ++t) {  // (d) faces no other kept tet shares
+    if (!keep[t]) continue;
+    std::array<std::uint32_t, 4> v{global(g.v[t][0]), global(g.v[t][1]), global(g.v[t][2]),
+                                   global(g.v[t][3])};
+    for (int k = 0; k < 4; ++k) {
+      const std::int32_t nb = g.n[t][k];
+      if (nb == kPlaneFace || (nb >= 0 && keep[static_cast<std::uint32_t>(nb)])) continue;
+      out.faces.push_back(outward_face(v, k));
+    }
+    if (keep_tets) {
+      out.tets.push_back(v);
+      out.kinds.push_back(g.kind[t]);
+    }
+  }
+  out.surface_seconds = seconds_since(clock);
+
+  if (verify) {  // slice consistency, this slab's side: kept tets meet planes in the region
+    for (std::uint32_t t = 0; t < g.size(); ++t) {
+      if (!keep[t]) continue;
+      bool bad = false;
+      if (t < g.t1_count) bad = !lower.inside[t];
+      else if (t < g.first_t12()) bad = !upper.inside[t - g.t1_count];
+      else {
+        const std::size_t k = t - g.first_t12();
+        bad = lower.outside_edge(g.t12_lower_edge[k]) || upper.outside_edge(g.t12_upper_edge[k]);
+      }
+      if (bad) {
+        out.verification.push_back("a kept tet meets a plane outside its region (slab tet " +
+                                   std::to_string(t) + ")");
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace strata::slab3d

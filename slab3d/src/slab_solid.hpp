@@ -1,0 +1,49 @@
+// One slab from its two planes to its part of the solid: graph G, elimination (b) and (c),
+// and the faces of the kept tets that no other kept tet of the slab shares. Faces lying
+// in a plane are not emitted here: whether a region triangle is on the surface depends on
+// both slabs around its plane (see assemble in reconstruct.cpp).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "plane_mesh.hpp"
+#include "strata/geom/mesh.hpp"
+#include "strata/slab3d/reconstruct.hpp"
+
+namespace strata::slab3d {
+
+struct SlabOutput {
+  /// Outward faces (global vertex ids) not in a plane.
+  std::vector<std::array<std::uint32_t, 3>> faces;
+  /// Kept tets (global vertex ids, positively oriented) and their kinds, if requested.
+  std::vector<std::array<std::uint32_t, 4>> tets;
+  std::vector<geom::TetKind> kinds;
+  /// Per lower triangle: its t1 is kept. Per upper triangle: its t2 is kept.
+  std::vector<std::uint8_t> lower_covered;
+  std::vector<std::uint8_t> upper_covered;
+  TetCounts graph, after_outside;
+  std::vector<TetCounts> after_non_solid;
+  double graph_seconds = 0.0, elimination_seconds = 0.0, surface_seconds = 0.0;
+  std::vector<std::string> verification;  ///< failed checks (verify only)
+};
+
+/// Global vertex id of slab vertex x = offset of its plane + its id in the plane.
+/// verify: run check_slab_tiling and check that no kept tet meets a plane outside its
+/// region.
+SlabOutput process_slab(const PlaneMesh& lower, const PlaneMesh& upper, std::uint32_t lower_offset,
+                        std::uint32_t upper_offset, bool keep_tets, bool verify);
+
+/// The outward face opposite slot k of a positively oriented tet v.
+inline std::array<std::uint32_t, 3> outward_face(const std::array<std::uint32_t, 4>& v, int k) {
+  switch (k) {
+    case 0: return {v[1], v[3], v[2]};
+    case 1: return {v[0], v[2], v[3]};
+    case 2: return {v[0], v[3], v[1]};
+    default: return {v[0], v[1], v[2]};
+  }
+}
+
+}  // namespace strata::slab3d

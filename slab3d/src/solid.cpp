@@ -1,0 +1,131 @@
+#include "solid.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "parallel.hpp"
+#include "slab_solid.hpp"
+
+namespace strata::slab3d {
+namespace {
+
+void add(TetCounts& a, const TetCounts& b) {
+  a.t1 += b.t1;
+  a.t2 += b.t2;
+  a.t12 += b.t12;
+}
+
+}  // namespace
+
+void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions& options,
+                 Reconstruction& r) {
+  const std::size_t n = planes.size();
+  std::vector<std::uint32_t> offset(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    offset[i + 1] = offset[i] + static_cast<std::uint32_t>(planes[i].vertex_count());
+
+  // Per slab (independent): (a) graph G, (b) outside tets, (c) non-solid connections,
+  // (d) the faces of kept tets that no other kept tet shares.
+  const std::size_t slab_count = n > 1 ? n - 1 : 0;
+  std::vector<SlabOutput> slabs(slab_count);
+  parallel_for(slab_count, resolve_threads(options.threads), [&](std::size_t i) {
+    slabs[i] = process_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], options.keep_tets,
+                            options.verify);
+  });
+
+  // The surface: slab faces, then the caps, plane by plane.
+  const auto clock = std::chrono::steady_clock::now();
+  Statistics& st = r.stats;
+  std::vector<std::array<std::uint32_t, 3>> faces;
+  std::size_t passes = 0;
+  for (const SlabOutput& s : slabs) passes = std::max(passes, s.after_non_solid.size());
+  st.tets_after_non_solid.assign(passes, TetCounts{});
+  for (std::size_t i = 0; i < slab_count; ++i) {
+    const SlabOutput& s = slabs[i];
+    if (s.graph.total() > 0) ++st.slabs;
+    add(st.tets_graph, s.graph);
+    add(st.tets_after_outside, s.after_outside);
+    for (std::size_t p = 0; p < passes; ++p) {
+      if (!s.after_non_solid.empty())
+        add(st.tets_after_non_solid[p], s.after_non_solid[std::min(p, s.after_non_solid.size() - 1)]);
+    }
+    if (!s.after_non_solid.empty()) add(st.tets_kept, s.after_non_solid.back());
+    st.seconds.graph += s.graph_seconds;
+    st.seconds.elimination += s.elimination_seconds;
+    st.seconds.surface += s.surface_seconds;
+    for (const auto& m : s.verification)
+      st.verification.push_back("slab " + std::to_string(i) + ": " + m);
+    faces.insert(faces.end(), s.faces.begin(), s.faces.end());
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const PlaneMesh& p = planes[i];
+    const std::uint32_t o = offset[i];
+    for (std::uint32_t t = 0; t < p.triangle_count(); ++t) {
+      if (!p.inside[t]) continue;
+      const bool above = i + 1 < n && !slabs[i].lower_covered.empty() && slabs[i].lower_covered[t];
+      const bool below = i > 0 && !slabs[i - 1].upper_covered.empty() && slabs[i - 1].upper_covered[t];
+      const std::uint32_t* c = &p.corner[3 * t];
+      if (above && !below) {
+        faces.push_back({o + c[0], o + c[2], o + c[1]});  // solid above: faces down
+      } else if (below && !above) {
+        faces.push_back({o + c[0], o + c[1], o + c[2]});  // solid below: faces up
+      } else if (!above && !below) {
+        ++st.uncovered_region_triangles;
+        continue;
+      } else {
+        continue;
+      }
+      ++st.cap_triangles;
+    }
+  }
+  if (options.verify && st.uncovered_region_triangles > 0) {
+    st.verification.push_back("slice consistency: " + std::to_string(st.uncovered_region_triangles) +
+                              " region triangles are covered by no kept tet");
+  }
+
+  // Used vertices, in global order; surface and tets index them.
+  const std::uint32_t total = offset[n];
+  std::vector<std::uint32_t> index(total, 0xFFFFFFFFu);
+  for (const auto& f : faces)
+    for (std::uint32_t x : f) index[x] = 0;
+  auto point_of = [&](std::uint32_t x) {
+    std::size_t i = static_cast<std::size_t>(std::upper_bound(offset.begin(), offset.end(), x) - offset.begin()) - 1;
+    const geom::Point2& q = planes[i].points[x - offset[i]];
+    return geom::Point3{q.x, q.y, planes[i].z};
+  };
+  {
+    std::uint32_t next = 0;
+    for (std::uint32_t x = 0; x < total; ++x) {
+      if (index[x] != 0) continue;
+      index[x] = next++;
+      r.surface.vertices.push_back(point_of(x));
+    }
+  }
+  r.surface.triangles.reserve(faces.size());
+  for (const auto& f : faces) r.surface.triangles.push_back({index[f[0]], index[f[1]], index[f[2]]});
+  st.surface_triangles = r.surface.triangles.size();
+
+  if (options.keep_tets) {
+    std::vector<std::uint32_t> tindex(total, 0xFFFFFFFFu);
+    for (const SlabOutput& s : slabs)
+      for (const auto& t : s.tets)
+        for (std::uint32_t x : t) tindex[x] = 0;
+    std::uint32_t next = 0;
+    for (std::uint32_t x = 0; x < total; ++x) {
+      if (tindex[x] != 0) continue;
+      tindex[x] = next++;
+      r.tets.vertices.push_back(point_of(x));
+    }
+    for (std::size_t i = 0; i < slab_count; ++i) {
+      for (std::size_t k = 0; k < slabs[i].tets.size(); ++k) {
+        const auto& t = slabs[i].tets[k];
+        r.tets.tets.push_back({tindex[t[0]], tindex[t[1]], tindex[t[2]], tindex[t[3]]});
+        r.tets.kinds.push_back(slabs[i].kinds[k]);
+        r.tets.slabs.push_back(static_cast<std::uint32_t>(i));
+      }
+    }
+  }
+  st.seconds.surface += std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
+}
+
+}  // namespace strata::slab3d

@@ -1,0 +1,21 @@
+// The per-slab stage and the assembly of the solid, from already triangulated planes.
+// reconstruct() = validation + triangulate_planes() + build_solid(); tests call
+// build_solid() directly with hand-made planes.
+#pragma once
+
+#include <vector>
+
+#include "plane_mesh.hpp"
+#include "strata/slab3d/reconstruct.hpp"
+
+namespace strata::slab3d {
+
+/// planes[i] is section i (any may be empty). Runs every slab (graph G, elimination,
+/// faces) on the thread pool, then assembles the surface: the slabs' faces, plus every
+/// region triangle whose plane is covered by a kept tet from exactly one side (a cap,
+/// facing the uncovered side). Fills r.surface, r.tets and the tet, surface and timing
+/// statistics (seconds.graph / elimination / surface).
+void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions& options,
+                 Reconstruction& r);
+
+}  // namespace strata::slab3d
