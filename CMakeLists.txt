@@ -28,7 +28,9 @@ target_link_libraries(strata PRIVATE $<BUILD_INTERFACE:strata_flags>)
 find_package(Threads REQUIRED)
 target_link_libraries(strata PUBLIC Threads::Threads)
 set_target_properties(strata PROPERTIES VERSION ${PROJECT_VERSION} POSITION_INDEPENDENT_CODE ON)
-target_compile_definitions(strata PUBLIC STRATA_VERSION_STRING="${PROJECT_VERSION}")
+configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/strata/version.h @ONLY)
+target_include_directories(strata PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+                                         $<INSTALL_INTERFACE:include>)
 
 add_subdirectory(geom)
 add_subdirectory(delaunay2d)
@@ -57,6 +59,7 @@ foreach(module geom delaunay2d slab3d io)
     install(DIRECTORY ${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   endif()
 endforeach()
+install(FILES ${PROJECT_BINARY_DIR}/generated/strata/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/strata)
 install(EXPORT strataTargets NAMESPACE strata:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/strata)
 configure_package_config_file(cmake/strataConfig.cmake.in
   ${PROJECT_BINARY_DIR}/strataConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/strata)

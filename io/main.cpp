@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "strata/version.h"
 
 namespace strata::cli {
 std::vector<CommandEntry>& commands() {
