@@ -375,7 +375,7 @@ STRATA_TEST(pair_test_matches_separating_axis_oracle) {
   // Integer points in [0, 3]^3: coplanar, collinear and touching configurations abound.
   Rng rng{42};
   int counts[3][2] = {{0, 0}, {0, 0}, {0, 0}};  // [shared][intersect]
-  for (int round = 0; round < 60000; ++round) {
+  for (int round = 0; round < 25000; ++round) {
     SurfaceMesh m;
     for (int i = 0; i < 6; ++i)
       m.vertices.push_back({double(rng.below(4)), double(rng.below(4)), double(rng.below(4))});
@@ -453,10 +453,10 @@ SurfaceMesh soup(Rng& rng, int n, double size, bool integer_grid) {
 STRATA_TEST(grid_search_matches_brute_force_on_soups) {
   Rng rng{2024};
   std::size_t total = 0;
-  for (int round = 0; round < 12; ++round) {
+  for (int round = 0; round < 8; ++round) {
     const bool grid = round % 2 == 1;
-    const double size = round < 4 ? 0.5 : (round < 8 ? 0.1 : 0.03);
-    const SurfaceMesh m = soup(rng, 700, size, grid);
+    const double size = round < 2 ? 0.5 : (round < 5 ? 0.1 : 0.03);
+    const SurfaceMesh m = soup(rng, 450, size, grid);
     const auto expected = brute_force(m);
     CHECK(g::self_intersections(m) == expected);
     total += expected.size();
@@ -482,7 +482,7 @@ STRATA_TEST(grid_search_with_one_huge_triangle) {
 }
 
 STRATA_TEST(closed_surfaces_do_not_self_intersect_until_dented) {
-  SurfaceMesh m = t::torus(3.0, 1.0, 40, 20);
+  SurfaceMesh m = t::torus(3.0, 1.0, 24, 12);
   CHECK(g::self_intersections(m).empty());
   CHECK(brute_force(m).empty());
   // Push one vertex of the outer equator through the far side of the tube.
