@@ -266,6 +266,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersections(const Su
     const auto ci = static_cast<std::uint64_t>(std::min(c, 4.0e18));
     return std::min(ci, dims[k] - 1);
   };
+  std::uint64_t total = 0;
   for (;;) {
     bool fits = true;
     for (int k = 0; k < 3; ++k) {
@@ -274,7 +275,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersections(const Su
       dims[k] = fits ? static_cast<std::uint64_t>(d) : 1;
     }
     if (fits) {
-      std::uint64_t total = 0;
+      total = 0;
       for (const Box& b : boxes) {
         std::uint64_t cells = 1;
         for (int k = 0; k < 3; ++k) cells *= cell(b.hi[k], k) - cell(b.lo[k], k) + 1;
@@ -285,27 +286,37 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersections(const Su
     }
     if (h > max_extent) {  // one cell holds everything: cannot get coarser
       for (int k = 0; k < 3; ++k) dims[k] = 1;
+      total = n;
       break;
     }
     h *= 2;
   }
+
+  // Cell ranges of every box (dims[k] <= 2^20, so a cell index fits 32 bits).
+  struct CellRange {
+    std::uint32_t lo[3], hi[3];
+  };
+  std::vector<CellRange> ranges(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) {
+      ranges[i].lo[k] = static_cast<std::uint32_t>(cell(boxes[i].lo[k], k));
+      ranges[i].hi[k] = static_cast<std::uint32_t>(cell(boxes[i].hi[k], k));
+    }
 
   struct Entry {
     std::uint64_t cell;
     std::uint32_t tri;  // index into tris
   };
   std::vector<Entry> entries;
+  entries.reserve(total);
   const auto key = [&](std::uint64_t x, std::uint64_t y, std::uint64_t z) {
     return x + dims[0] * (y + dims[1] * z);
   };
   for (std::uint32_t i = 0; i < n; ++i) {
-    const Box& b = boxes[i];
-    const std::uint64_t x0 = cell(b.lo[0], 0), x1 = cell(b.hi[0], 0);
-    const std::uint64_t y0 = cell(b.lo[1], 1), y1 = cell(b.hi[1], 1);
-    const std::uint64_t z0 = cell(b.lo[2], 2), z1 = cell(b.hi[2], 2);
-    for (std::uint64_t z = z0; z <= z1; ++z)
-      for (std::uint64_t y = y0; y <= y1; ++y)
-        for (std::uint64_t x = x0; x <= x1; ++x) entries.push_back({key(x, y, z), i});
+    const CellRange& r = ranges[i];
+    for (std::uint64_t z = r.lo[2]; z <= r.hi[2]; ++z)
+      for (std::uint64_t y = r.lo[1]; y <= r.hi[1]; ++y)
+        for (std::uint64_t x = r.lo[0]; x <= r.hi[0]; ++x) entries.push_back({key(x, y, z), i});
   }
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
     return a.cell != b.cell ? a.cell < b.cell : a.tri < b.tri;
@@ -319,10 +330,12 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersections(const Su
       for (std::size_t j = i + 1; j < e && found.size() < max_pairs; ++j) {
         const std::uint32_t b = entries[j].tri;
         if (!boxes_overlap(boxes[a], boxes[b])) continue;
-        // Examine the pair only in the lowest cell the two boxes share.
-        const std::uint64_t first = key(cell(std::max(boxes[a].lo[0], boxes[b].lo[0]), 0),
-                                        cell(std::max(boxes[a].lo[1], boxes[b].lo[1]), 1),
-                                        cell(std::max(boxes[a].lo[2], boxes[b].lo[2]), 2));
+        // Examine the pair only in the lowest cell the two boxes share; cell() is
+        // monotone, so that is the cell of the larger lower corner.
+        const CellRange& ra = ranges[a];
+        const CellRange& rb = ranges[b];
+        const std::uint64_t first = key(std::max(ra.lo[0], rb.lo[0]), std::max(ra.lo[1], rb.lo[1]),
+                                        std::max(ra.lo[2], rb.lo[2]));
         if (first != entries[s].cell) continue;
         if (intersect(tris[a], tris[b])) found.emplace_back(std::min(ids[a], ids[b]), std::max(ids[a], ids[b]));
       }

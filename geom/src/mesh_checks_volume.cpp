@@ -14,6 +14,7 @@
 // multiple of 2^-606 (no subnormal rounding in two_product) and below 2^450.
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "mesh_checks_internal.hpp"
@@ -40,13 +41,18 @@ class ExactAccumulator {
   ExactAccumulator() : limbs_(kLimbs, 0) {}
 
   void add(double d) {
-    if (d == 0) return;
-    int exp = 0;
-    const double frac = std::frexp(d, &exp);  // d = frac * 2^exp, 0.5 <= |frac| < 1
-    const auto mant = static_cast<std::int64_t>(std::ldexp(frac, 53));  // exact, |mant| < 2^53
-    const int bit = exp - 53 + kBias;  // position of mant's lowest bit
-    const bool negative = mant < 0;
-    const auto mag = static_cast<std::uint64_t>(negative ? -mant : mant);
+    std::uint64_t bits;
+    std::memcpy(&bits, &d, sizeof bits);
+    const auto field = static_cast<int>((bits >> 52) & 0x7FF);
+    std::uint64_t mag = bits & ((std::uint64_t{1} << 52) - 1);
+    if (field == 0 && mag == 0) return;  // +-0
+    // d = +-mag * 2^(bit - 1074): normal numbers carry the hidden bit.
+    int bit = 0;
+    if (field != 0) {
+      mag |= std::uint64_t{1} << 52;
+      bit = field - 1;
+    }
+    const bool negative = (bits >> 63) != 0;
     const int limb = bit / 32;
     const int shift = bit % 32;
     // mag << shift spans three 32-bit digits.

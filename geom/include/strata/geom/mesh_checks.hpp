@@ -105,9 +105,12 @@ bool triangles_intersect(const SurfaceMesh& mesh, std::uint32_t s, std::uint32_t
 /// Pairs (s, t), s < t, with triangles_intersect(mesh, s, t), sorted; at most
 /// `max_pairs` of them (the first found in a fixed order, then sorted). Degenerate
 /// triangles are skipped. Candidates come from a uniform grid on the triangles' bounding
-/// boxes (cell size about the mean triangle extent), so the cost is near-linear for a
-/// surface whose triangles are of similar size; the exact test decides each candidate.
-/// Throws MeshCheckError (index or exactness range).
+/// boxes (cell size about the mean triangle extent, coarsened until the grid holds at
+/// most 16 entries per triangle), so the cost is near-linear for a surface whose
+/// triangles are of similar size (a few microseconds per triangle: strata-bench
+/// mesh-checks); the exact test decides each candidate. Worst case quadratic, when most
+/// bounding boxes overlap (a stack of large parallel triangles). Throws MeshCheckError
+/// (index or exactness range).
 std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersections(
     const SurfaceMesh& mesh, std::size_t max_pairs = std::numeric_limits<std::size_t>::max());
 
