@@ -83,10 +83,9 @@ class ExactAccumulator {
   }
 
  private:
-  // Bit 0 of the accumulator has weight 2^-1074 (kBias = 1074). The largest double has
-  // its top bit at 2^1023, i.e. accumulator bit 2097; 80 digits (2560 bits) leave more
-  // than 400 bits for carries.
-  static constexpr int kBias = 1074;
+  // Bit 0 of the accumulator has weight 2^-1074, the smallest subnormal; a double's
+  // mantissa then starts at bit (exponent field - 1), at most 2045, and ends below bit
+  // 2098; 80 digits (2560 bits) leave more than 400 bits for carries.
   static constexpr int kLimbs = 80;
   // Each add changes a limb by less than 2^32; limbs start a round in (-2^33, 2^33), so
   // 2^28 adds keep them below 2^61.
