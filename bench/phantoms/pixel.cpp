@@ -208,19 +208,22 @@ namespace {
 
 // r(theta) = base (1 + sum_k a_k cos(k theta + phi_k)), k = 2..5, given the direction
 // (c, s) = (cos theta, sin theta); cos(k theta), sin(k theta) by complex powers.
+// The phases drift with z: call at() once per section before radius().
 struct Wavy {
   double amp[4];
   double phase[4];
   double drift[4];
-  double radius(double c, double s, double base, double z_frac) const {
+  double pc[4], ps[4];  // cos and sin of the phases at the current z
+  void at(double z_frac) {
+    for (int k = 0; k < 4; ++k) detail::sincos_turns(phase[k] + drift[k] * z_frac, ps[k], pc[k]);
+  }
+  double radius(double c, double s, double base) const {
     double ck = c, sk = s, wave = 1.0;
     for (int k = 0; k < 4; ++k) {
       const double c2 = ck * c - sk * s, s2 = sk * c + ck * s;  // (k + 2) theta
       ck = c2;
       sk = s2;
-      double ps = 0.0, pc = 0.0;
-      detail::sincos_turns(phase[k] + drift[k] * z_frac, ps, pc);
-      wave += amp[k] * (ck * pc - sk * ps);
+      wave += amp[k] * (ck * pc[k] - sk * ps[k]);
     }
     return base * wave;
   }
@@ -253,21 +256,27 @@ Phantom pixel_organ(const Options& o) {
   const double k = o.points / 480.0;
   const double outer = 60.0 * k, cavity = 0.45 * outer, core = 0.15 * outer;
   const double z_outer = 60.0 * k, z_cavity = 0.6 * z_outer;
-  const Wavy wo = random_wavy(rng, 0.2), wc = random_wavy(rng, 0.2);
+  Wavy wo = random_wavy(rng, 0.2), wc = random_wavy(rng, 0.2);
+  double prepared = std::nan("");
   const int size = 2 * static_cast<int>(std::ceil(1.2 * outer)) + 6;
   const double cx = size / 2 + rng.unit(), cy = size / 2 + rng.unit();
   // The cavity stays inside the outline (0.45 * 1.2 sqrt(1 - (z / 0.6 Z)^2) is below
   // 0.8 sqrt(1 - (z / Z)^2) for every |z| < 0.6 Z) and the core inside the cavity.
   geom::ContourStack st = rasterize(size, -z_outer, z_outer, o.sections, [&](double x, double y, double z) {
+    if (!(z == prepared)) {
+      wo.at(z / z_outer);
+      wc.at(z / z_outer);
+      prepared = z;
+    }
     const double dx = x - cx, dy = y - cy;
     const double rho2 = dx * dx + dy * dy;
     if (rho2 + z * z < core * core) return true;
     const double rho = std::sqrt(rho2);
     const double c = rho > 0.0 ? dx / rho : 1.0, s = rho > 0.0 ? dy / rho : 0.0;
     const double fo = 1.0 - (z / z_outer) * (z / z_outer);
-    if (fo <= 0.0 || rho >= wo.radius(c, s, outer * std::sqrt(fo), z / z_outer)) return false;
+    if (fo <= 0.0 || rho >= wo.radius(c, s, outer * std::sqrt(fo))) return false;
     const double fc = 1.0 - (z / z_cavity) * (z / z_cavity);
-    return fc <= 0.0 || rho >= wc.radius(c, s, cavity * std::sqrt(fc), z / z_outer);
+    return fc <= 0.0 || rho >= wc.radius(c, s, cavity * std::sqrt(fc));
   });
   Truth t;
   t.components = 2;
