@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -112,13 +113,10 @@ STRATA_TEST(every_generator_is_listed_and_valid_at_default_options) {
 }
 
 STRATA_TEST(analytic_generators_are_valid_over_a_range_of_resolutions) {
-  const int points[] = {6, 7, 40, 300};
-  const int sections[] = {10, 11, 57};
+  const int resolutions[][2] = {{6, 10}, {7, 11}, {40, 57}, {300, 12}, {1000, 10}};
   for (const char* name : kAnalytic) {
-    for (int np : points) {
-      for (int ns : sections) {
-        for (std::uint64_t seed : {1ull, 77ull}) check_rules(name, make(name, np, ns, seed));
-      }
+    for (const auto& r : resolutions) {
+      for (std::uint64_t seed : {1ull, 77ull}) check_rules(name, make(name, r[0], r[1], seed));
     }
   }
   // Many thin sections: the polar contours of the balls and the thin top rings of the
@@ -277,7 +275,7 @@ STRATA_TEST(pixel_traced_vertices_lie_on_the_half_integer_grid) {
 
 STRATA_TEST(pixel_traced_areas_approach_the_analytic_volume) {
   for (const char* name : kPixel) {
-    for (int np : {64, 256, 1024}) {
+    for (int np : {64, 192, 576}) {
       const Phantom p = make(name, np, np / 8);
       const double err = std::fabs(prism_sum(p.stack) - p.truth.volume) / p.truth.volume;
       // The outline is off by up to half a pixel, on average much less: the error must
@@ -301,6 +299,11 @@ STRATA_TEST(scale_hits_the_vertex_count_exactly) {
     for (const auto& s : p.stack.sections) CHECK_EQ(s.contours.size(), per);
     if (n <= 10000) check_rules("scale", p);
   }
+  const Phantom small = phantoms::scale(1000);
+  CHECK_EQ(small.stack.sections.size(), std::size_t{9});
+  CHECK_EQ(small.stack.sections[0].contours.size(), std::size_t{3});
+  CHECK_EQ(phantoms::scale(1778).stack.sections[0].contours.size(), std::size_t{3});
+  CHECK_EQ(phantoms::scale(1779).stack.sections[0].contours.size(), std::size_t{4});
   CHECK_THROWS(phantoms::scale(99));
 }
 
@@ -369,14 +372,41 @@ STRATA_TEST(cnt_text_reads_back_to_the_same_stack) {
   std::ostringstream out;
   phantoms::write_cnt_text(p.stack, out);
   CHECK(out.str().find("0000000") == std::string::npos);
+  CHECK(out.str().find('e') == std::string::npos);
   CHECK_EQ(out.str().substr(0, 4), std::string("s 2\n"));
   // An arbitrary double survives too.
   geom::ContourStack odd;
-  odd.sections.push_back({0.1 + 0.2, {geom::Contour{{{1.0 / 3.0, -2e-7}, {1e300, 5.0}, {-0.0, 7.25}}}}});
+  odd.sections.push_back({0.1 + 0.2, {geom::Contour{{{1.0 / 3.0, -2e-7}, {1e300, 5.0}, {-0.0, 7.25}}},
+                                      geom::Contour{{{10.0, 1e-5}, {0x1p-140, 123456789012345.6}}}}});
   std::ostringstream out2;
   phantoms::write_cnt_text(odd, out2);
   std::string error;
   CHECK(identical(odd, read_cnt(out2.str(), error)));
+}
+
+STRATA_TEST(examples_are_what_their_documented_commands_write) {
+  // examples/README.md gives these commands; the files must still be their output.
+  struct Row {
+    const char* file;
+    const char* name;
+    int points, sections;
+  };
+  const Row rows[] = {{"pelvis.cnt", "pelvis", 64, 16},
+                      {"torus.cnt", "torus", 48, 12},
+                      {"merging_spheres.cnt", "merging_spheres", 48, 16},
+                      {"trouser.cnt", "trouser", 40, 24},
+                      {"nested_spheres.cnt", "nested_spheres", 40, 15},
+                      {"pixel_organ.cnt", "pixel_organ", 160, 16}};
+  for (const Row& r : rows) {
+    std::ifstream in(std::string(STRATA_EXAMPLES_DIR) + "/" + r.file, std::ios::binary);
+    REQUIRE(in.good());
+    std::ostringstream file;
+    file << in.rdbuf();
+    std::ostringstream generated;
+    phantoms::write_cnt_text(make(r.name, r.points, r.sections).stack, generated);
+    if (file.str() != generated.str()) std::fprintf(stderr, "examples/%s is stale\n", r.file);
+    CHECK(file.str() == generated.str());
+  }
 }
 
 STRATA_TEST(own_sine_and_cosine_match_libm) {

@@ -1,6 +1,7 @@
 // Shared pieces of the phantom library: point allocation, prism volume, the .cnt text
 // writer and the table of named generators.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <numeric>
@@ -72,12 +73,21 @@ double prism_volume(const geom::ContourStack& stack) {
 
 namespace {
 
-// Shortest "%.{p}g" that reads back to exactly v.
+// The shortest fixed-point text ("%.{p}f") that reads back to exactly v; for very
+// large or small magnitudes the shortest "%.{p}g".
 void append_number(std::string& out, double v) {
-  char buf[40];
-  for (int p = 1; p <= 17; ++p) {
-    std::snprintf(buf, sizeof buf, "%.*g", p, v);
-    if (std::strtod(buf, nullptr) == v) break;
+  char buf[64];
+  const double m = std::fabs(v);
+  if (v == 0.0 || (m >= 1e-5 && m < 1e15)) {
+    for (int p = 0; p <= 25; ++p) {
+      std::snprintf(buf, sizeof buf, "%.*f", p, v);
+      if (std::strtod(buf, nullptr) == v) break;
+    }
+  } else {
+    for (int p = 1; p <= 17; ++p) {
+      std::snprintf(buf, sizeof buf, "%.*g", p, v);
+      if (std::strtod(buf, nullptr) == v) break;
+    }
   }
   out += buf;
 }

@@ -32,7 +32,7 @@ Outline random_outline(Rng& rng) {
   Outline o{};
   double sum = 0.0;
   for (int k = 0; k < kHarmonics; ++k) {
-    o.amp[k] = rng.uniform(0.2, 1.0) / std::pow(k + 2.0, 1.3);
+    o.amp[k] = rng.uniform(0.2, 1.0) / ((k + 2.0) * std::sqrt(k + 2.0));  // ~ k^-1.5
     sum += o.amp[k];
     o.phase0[k] = rng.unit();
     o.phase_drift[k] = rng.uniform(-0.3, 0.3);
@@ -47,6 +47,11 @@ Outline random_outline(Rng& rng) {
   o.size_freq = rng.uniform(0.5, 1.5);
   o.size_phase = rng.unit();
   return o;
+}
+
+// Not std::hypot: only the correctly rounded operations, for identical output everywhere.
+double distance(double ax, double ay, double bx, double by) {
+  return std::sqrt((ax - bx) * (ax - bx) + (ay - by) * (ay - by));
 }
 
 double sin_turns(double t) {
@@ -202,13 +207,13 @@ geom::ContourStack build_organs(const Layout& layout, std::uint64_t seed) {
       const Track& tr = layout.tracks[static_cast<std::size_t>(it.track)];
       if (tr.role == Role::Hole) continue;
       const Lane& lane = layout.lanes[static_cast<std::size_t>(tr.lane)];
-      const double off = std::hypot(it.cx - lane.x, it.cy - lane.y);
+      const double off = distance(it.cx, it.cy, lane.x, lane.y);
       const double room = 0.97 * lane.radius - off;
       if (room <= 0.0) throw std::logic_error("strata::phantoms: contour centre outside its lane");
       if (it.max_r > room) shrink(it, room / it.max_r);
     }
     auto separate = [&](Item& a, Item& b) {
-      const double d = std::hypot(a.cx - b.cx, a.cy - b.cy);
+      const double d = distance(a.cx, a.cy, b.cx, b.cy);
       const double need = a.max_r + b.max_r;
       if (need > 0.95 * d) {
         shrink(a, 0.95 * d / need);
@@ -229,7 +234,7 @@ geom::ContourStack build_organs(const Layout& layout, std::uint64_t seed) {
       const int pi = item_of[static_cast<std::size_t>(th.parent)];
       if (pi < 0) throw std::logic_error("strata::phantoms: hole outside its parent's run");
       const Item& p = items[static_cast<std::size_t>(pi)];
-      const double off = std::hypot(h.cx - p.cx, h.cy - p.cy);
+      const double off = distance(h.cx, h.cy, p.cx, p.cy);
       const double room = 0.95 * inradius(p);
       if (off + h.max_r > room) {
         const double f = room / (off + h.max_r);

@@ -104,7 +104,11 @@ Phantom scale(std::uint64_t vertices, std::uint64_t seed) {
   detail::require(vertices >= 100 && vertices <= 1000000000ull,
                   "scale needs between 100 and 10^9 vertices");
   const double n = static_cast<double>(vertices);
-  const int contours = std::clamp(static_cast<int>(std::lround(2.0 * std::log10(n) - 3.0)), 3, 11);
+  // Contours per section: round(2 log10(vertices) - 3) clamped to [3, 11], from integer
+  // thresholds (ceil(10^((c + 2.5) / 2))) rather than libm's log10.
+  const std::uint64_t thresholds[] = {1779, 5624, 17783, 56235, 177828, 562342, 1778280, 5623414};
+  int contours = 3;
+  for (std::uint64_t t : thresholds) contours += vertices >= t ? 1 : 0;
   const int sections = std::max(2, static_cast<int>(std::lround(std::sqrt(n / (4.0 * contours)))));
   const double per_contour = n / (static_cast<double>(sections) * contours);
   const int holes = contours / 3;

@@ -144,11 +144,13 @@ std::vector<geom::Contour> trace_mask(const std::vector<std::uint8_t>& mask, int
 // ---- Scaling -----------------------------------------------------------------------------
 
 /// A stack with exactly `vertices` vertices in total, for scaling benchmarks: a grid of
-/// organ-like tubes crossing every section, a third of them with a lumen (hole). The
-/// numbers of sections, contours per section and points per contour grow with the
-/// total (about sqrt(vertices / (4 c)) sections of c contours, 4 c between 3 and 11
-/// growing with log10(vertices); e.g. 10^7 vertices: 477 sections, 11 contours,
-/// about 1900 points each). Throws std::invalid_argument if vertices < 100 or > 10^9.
+/// organ-like tubes crossing every section, a third of them with a lumen (hole). Each
+/// section holds c = round(2 log10(vertices) - 3) contours, clamped to [3, 11], and there
+/// are round(sqrt(vertices / (4 c))) sections (at least 2), so points per contour are
+/// about 4 times the sections: 10^3 vertices give 9 sections of 3 contours, 10^7 give
+/// 477 sections of 11 contours with about 1900 points each. Vertices are allotted by
+/// contour size (at least 6 each). Throws std::invalid_argument if vertices < 100 or
+/// > 10^9.
 Phantom scale(std::uint64_t vertices, std::uint64_t seed = 1);
 
 // ---- Helpers -----------------------------------------------------------------------------

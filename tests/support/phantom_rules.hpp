@@ -1,6 +1,6 @@
 // Brute-force checks of the input rules of strata on a contour stack, with the exact
-// predicate orient2d and exact coordinate comparisons only (O(n^2) per section, with a
-// bounding-box test first). Used by the phantom tests; slow on purpose, independent of
+// predicate orient2d and exact coordinate comparisons only: every pair of segments whose
+// bounding boxes meet is tested (O(n^2) in the worst case, a sweep over x in practice). Used by the phantom tests; slow on purpose, independent of
 // the library's own validation.
 #pragma once
 
@@ -104,16 +104,19 @@ inline std::string check_stack_rules(const geom::ContourStack& st) {
         if (pts[k] == pts[(k + 1) % pts.size()]) return cat + "repeated vertex";
       }
     }
+    // All pairs whose bounding boxes meet: sorted by left end, each segment is paired
+    // with the following ones until their left end passes its right end.
+    std::sort(segs.begin(), segs.end(), [](const Seg& u, const Seg& v) {
+      return std::min(u.a.x, u.b.x) < std::min(v.a.x, v.b.x);
+    });
     for (std::size_t x = 0; x < segs.size(); ++x) {
       const Seg& p = segs[x];
-      const double pxl = std::min(p.a.x, p.b.x), pxh = std::max(p.a.x, p.b.x);
+      const double pxh = std::max(p.a.x, p.b.x);
       const double pyl = std::min(p.a.y, p.b.y), pyh = std::max(p.a.y, p.b.y);
       for (std::size_t y = x + 1; y < segs.size(); ++y) {
         const Seg& q = segs[y];
-        if (std::max(q.a.x, q.b.x) < pxl || std::min(q.a.x, q.b.x) > pxh ||
-            std::max(q.a.y, q.b.y) < pyl || std::min(q.a.y, q.b.y) > pyh) {
-          continue;
-        }
+        if (std::min(q.a.x, q.b.x) > pxh) break;
+        if (std::max(q.a.y, q.b.y) < pyl || std::min(q.a.y, q.b.y) > pyh) continue;
         const std::string where = at + "segments " + std::to_string(p.contour) + ":" +
                                   std::to_string(p.index) + " and " + std::to_string(q.contour) +
                                   ":" + std::to_string(q.index);
