@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <numeric>
 #include <ostream>
 #include <stdexcept>
@@ -79,6 +80,16 @@ void append_number(std::string& out, double v) {
   char buf[64];
   const double m = std::fabs(v);
   if (v == 0.0 || (m >= 1e-5 && m < 1e15)) {
+    // Fast path for the generators' multiples of 0.001: three decimals, trailing zeros
+    // trimmed (the same decimal value, so it reads back the same).
+    std::snprintf(buf, sizeof buf, "%.3f", v);
+    if (std::strtod(buf, nullptr) == v) {
+      std::size_t len = std::strlen(buf);
+      while (buf[len - 1] == '0') --len;
+      if (buf[len - 1] == '.') --len;
+      out.append(buf, len);
+      return;
+    }
     for (int p = 0; p <= 25; ++p) {
       std::snprintf(buf, sizeof buf, "%.*f", p, v);
       if (std::strtod(buf, nullptr) == v) break;

@@ -79,6 +79,7 @@ struct Item {  // one contour: a track in one section
   double start;   // angle of the first vertex, in 1/n turns
   int n = 0;      // vertices
   std::vector<double> radius;
+  std::vector<double> dir_c, dir_s;  // direction of each vertex from the centre
   double max_r = 0.0, min_r = 0.0;
 };
 
@@ -167,18 +168,28 @@ geom::ContourStack build_organs(const Layout& layout, std::uint64_t seed) {
         amp[h] = o.amp[h] * (0.75 + 0.25 * c);
         phi[h] = o.phase0[h] + o.phase_drift[h] * it.t;
       }
-      const double axis = o.axis0 + o.axis_drift * it.t;
+      double axis_s = 0.0, axis_c = 0.0, phi_s[kHarmonics], phi_c[kHarmonics];
+      sincos_turns(o.axis0 + o.axis_drift * it.t, axis_s, axis_c);
+      for (int h = 0; h < kHarmonics; ++h) sincos_turns(phi[h], phi_s[h], phi_c[h]);
       it.radius.resize(static_cast<std::size_t>(it.n));
+      it.dir_c.resize(static_cast<std::size_t>(it.n));
+      it.dir_s.resize(static_cast<std::size_t>(it.n));
       for (int j = 0; j < it.n; ++j) {
-        const double theta = (j + it.start) / it.n;  // turns
-        double s = 0.0, c = 0.0;
-        sincos_turns(theta - axis, s, c);
+        double s1 = 0.0, c1 = 0.0;
+        sincos_turns((j + it.start) / it.n, s1, c1);
+        it.dir_c[static_cast<std::size_t>(j)] = c1;
+        it.dir_s[static_cast<std::size_t>(j)] = s1;
+        // Ellipse factor from the angle to the axis; harmonics cos(k theta + phi_k) from
+        // the powers of (cos theta, sin theta) by complex multiplication.
+        const double c = c1 * axis_c + s1 * axis_s, s = s1 * axis_c - c1 * axis_s;
         const double e = o.aspect / std::sqrt(o.aspect * o.aspect * c * c + s * s);
+        double ck = c1 * c1 - s1 * s1, sk = 2.0 * s1 * c1;  // k = 2
         double wave = 1.0;
         for (int h = 0; h < kHarmonics; ++h) {
-          double hs = 0.0, hc = 0.0;
-          sincos_turns((h + 2) * theta + phi[h], hs, hc);
-          wave += amp[h] * hc;
+          wave += amp[h] * (ck * phi_c[h] - sk * phi_s[h]);
+          const double cn = ck * c1 - sk * s1;
+          sk = sk * c1 + ck * s1;
+          ck = cn;
         }
         it.radius[static_cast<std::size_t>(j)] = it.base * e * wave;
       }
@@ -258,9 +269,9 @@ geom::ContourStack build_organs(const Layout& layout, std::uint64_t seed) {
       geom::Contour c;
       c.points.reserve(static_cast<std::size_t>(it.n));
       for (int j = 0; j < it.n; ++j) {
-        double s = 0.0, co = 0.0;
-        sincos_turns((j + it.start) / it.n, s, co);
-        const double r = it.radius[static_cast<std::size_t>(j)];
+        const std::size_t jj = static_cast<std::size_t>(j);
+        const double co = it.dir_c[jj], s = it.dir_s[jj];
+        const double r = it.radius[jj];
         c.points.push_back({quantize(it.cx + r * co), quantize(it.cy + r * s)});
       }
       if (layout.tracks[static_cast<std::size_t>(it.track)].role != Role::Hole) {
