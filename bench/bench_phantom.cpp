@@ -45,7 +45,8 @@ int run(const std::vector<std::string>& args) {
       usage();
       return 0;
     }
-    for (const auto& g : strata::phantoms::generators()) std::printf("%-18s %s\n", g.name, g.summary);
+    for (const auto& g : strata::phantoms::generators())
+      std::printf("%-18s %s\n", g.name, g.summary);
     return 0;
   }
   if (args.size() < 2) {
@@ -54,7 +55,8 @@ int run(const std::vector<std::string>& args) {
   }
   const auto* gen = strata::phantoms::find_generator(args[0]);
   if (gen == nullptr) {
-    std::fprintf(stderr, "strata-bench phantom: unknown phantom '%s' (try --list)\n", args[0].c_str());
+    std::fprintf(stderr, "strata-bench phantom: unknown phantom '%s' (try --list)\n",
+                 args[0].c_str());
     return 2;
   }
   strata::phantoms::Options options;
@@ -111,22 +113,25 @@ int run(const std::vector<std::string>& args) {
   const auto& t = p.truth;
   if (json) {
     std::printf(
-        "{\"phantom\": \"%s\", \"file\": \"%s\", \"sections\": %zu, \"contours\": %zu, \"points\": %zu, "
+        "{\"phantom\": \"%s\", \"file\": \"%s\", \"sections\": %zu, \"contours\": %zu, \"points\": "
+        "%zu, "
         "\"truth\": {\"volume\": %s, \"volume_between_planes\": %s, \"prism_volume\": %s, "
         "\"components\": %d, \"shells\": %d, \"genus\": %d}}\n",
-        gen->name, args[1].c_str(), p.stack.sections.size(), contours, points, number(t.volume).c_str(),
-        number(t.volume_between_planes).c_str(), number(t.prism_volume).c_str(), t.components,
-        t.shells, t.genus);
+        gen->name, args[1].c_str(), p.stack.sections.size(), contours, points,
+        number(t.volume).c_str(), number(t.volume_between_planes).c_str(),
+        number(t.prism_volume).c_str(), t.components, t.shells, t.genus);
   } else {
-    std::printf("%s -> %s: %zu sections, %zu contours, %zu points; volume %s, between planes %s, "
-                "prism %s; components %d, shells %d, genus %d\n",
-                gen->name, args[1].c_str(), p.stack.sections.size(), contours, points,
-                number(t.volume).c_str(), number(t.volume_between_planes).c_str(),
-                number(t.prism_volume).c_str(), t.components, t.shells, t.genus);
+    std::printf(
+        "%s -> %s: %zu sections, %zu contours, %zu points; volume %s, between planes %s, "
+        "prism %s; components %d, shells %d, genus %d\n",
+        gen->name, args[1].c_str(), p.stack.sections.size(), contours, points,
+        number(t.volume).c_str(), number(t.volume_between_planes).c_str(),
+        number(t.prism_volume).c_str(), t.components, t.shells, t.genus);
   }
   return 0;
 }
 
-const strata::bench::Command kCommand{"phantom", "write a phantom stack as .cnt (--list: names)", &run};
+const strata::bench::Command kCommand{"phantom", "write a phantom stack as .cnt (--list: names)",
+                                      &run};
 
 }  // namespace

@@ -56,8 +56,8 @@ double prism_sum(const geom::ContourStack& st) {
   double v = 0.0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const double lo = i == 0 ? s[0].z - 0.5 * (s[1].z - s[0].z) : 0.5 * (s[i - 1].z + s[i].z);
-    const double hi = i + 1 == s.size() ? s[i].z + 0.5 * (s[i].z - s[i - 1].z)
-                                        : 0.5 * (s[i].z + s[i + 1].z);
+    const double hi =
+        i + 1 == s.size() ? s[i].z + 0.5 * (s[i].z - s[i - 1].z) : 0.5 * (s[i].z + s[i + 1].z);
     v += test::region_area(s[i]) * (hi - lo);
   }
   return v;
@@ -79,9 +79,9 @@ void check_rules(const char* name, const Phantom& p) {
   CHECK(why.empty());
 }
 
-const char* const kAnalytic[] = {"sphere",          "ellipsoid", "cylinder",      "sheared_cylinder",
-                                 "torus",           "merging_spheres", "trouser", "hollow_sphere",
-                                 "nested_spheres",  "islands"};
+const char* const kAnalytic[] = {
+    "sphere",          "ellipsoid", "cylinder",      "sheared_cylinder", "torus",  "spindle_torus",
+    "merging_spheres", "trouser",   "hollow_sphere", "nested_spheres",   "islands"};
 const char* const kPaper[] = {"pelvis", "knee", "heart", "head"};
 const char* const kPixel[] = {"pixel_torus", "pixel_spheres", "pixel_organ"};
 
@@ -108,7 +108,7 @@ STRATA_TEST(every_generator_is_listed_and_valid_at_default_options) {
     check_rules(g.name, p);
     CHECK_EQ(phantoms::find_generator(g.name), &g);
   }
-  CHECK_EQ(n, std::size_t{18});
+  CHECK_EQ(n, std::size_t{19});
   CHECK(phantoms::find_generator("no_such_phantom") == nullptr);
 }
 
@@ -121,7 +121,8 @@ STRATA_TEST(analytic_generators_are_valid_over_a_range_of_resolutions) {
   }
   // Many thin sections: the polar contours of the balls and the thin top rings of the
   // torus, close to the transitions where two discs merge.
-  for (const char* name : {"sphere", "torus", "merging_spheres", "trouser", "nested_spheres"}) {
+  for (const char* name :
+       {"sphere", "torus", "spindle_torus", "merging_spheres", "trouser", "nested_spheres"}) {
     check_rules(name, make(name, 64, 801));
   }
 }
@@ -131,8 +132,10 @@ STRATA_TEST(paper_sized_stand_ins_hit_the_paper_counts) {
     const char* name;
     std::size_t sections, contours, points;
   };
-  const Row rows[] = {{"pelvis", 23, 84, 2059}, {"knee", 42, 106, 2028},
-                      {"heart", 29, 58, 1222}, {"head", 17, 25, 856}};
+  const Row rows[] = {{"pelvis", 23, 84, 2059},
+                      {"knee", 42, 106, 2028},
+                      {"heart", 29, 58, 1222},
+                      {"head", 17, 25, 856}};
   for (const Row& r : rows) {
     for (std::uint64_t seed : {1ull, 2ull, 12345ull}) {
       const Phantom p = make(r.name, 64, 16, seed);
@@ -194,13 +197,13 @@ STRATA_TEST(section_areas_approach_the_analytic_volume) {
       const Phantom p = make(name, np, ns < 10 ? 10 : ns);
       REQUIRE(!std::isnan(p.truth.volume));
       const double err = std::fabs(prism_sum(p.stack) - p.truth.volume) / p.truth.volume;
-      const double err_between =
-          std::fabs(trapezoid_sum(p.stack) - p.truth.volume_between_planes) / p.truth.volume_between_planes;
+      const double err_between = std::fabs(trapezoid_sum(p.stack) - p.truth.volume_between_planes) /
+                                 p.truth.volume_between_planes;
       // Four times the points and sections: the error must shrink about 16 times.
       const double tol = 0.1 / (1 << (4 * level));  // 0.1, 0.00625, 0.00039
       if (std::getenv("PHANTOM_VERBOSE") || err > tol || err_between > tol) {
-        std::fprintf(stderr, "%s level %d: error %g, between planes %g, tolerance %g\n", name, level, err,
-                     err_between, tol);
+        std::fprintf(stderr, "%s level %d: error %g, between planes %g, tolerance %g\n", name,
+                     level, err, err_between, tol);
       }
       CHECK(err <= tol);
       CHECK(err_between <= tol);
@@ -215,9 +218,11 @@ STRATA_TEST(analytic_topology_is_reported) {
     const char* name;
     int components, shells, genus;
   };
-  const Row rows[] = {{"sphere", 1, 1, 0},          {"torus", 1, 1, 1},          {"hollow_sphere", 1, 2, 0},
-                      {"nested_spheres", 2, 3, 0},  {"islands", 6, 6, 0},        {"trouser", 1, 1, 0},
-                      {"merging_spheres", 1, 1, 0}, {"pixel_torus", 1, 1, 1},    {"pixel_organ", 2, 3, 0}};
+  const Row rows[] = {{"sphere", 1, 1, 0},          {"torus", 1, 1, 1},
+                      {"hollow_sphere", 1, 2, 0},   {"nested_spheres", 2, 3, 0},
+                      {"islands", 6, 6, 0},         {"trouser", 1, 1, 0},
+                      {"merging_spheres", 1, 1, 0}, {"pixel_torus", 1, 1, 1},
+                      {"pixel_organ", 2, 3, 0},     {"spindle_torus", 1, 1, 0}};
   for (const Row& r : rows) {
     const Phantom p = make(r.name, 64, 20);
     CHECK_EQ(p.truth.components, r.components);
@@ -240,6 +245,11 @@ STRATA_TEST(analytic_topology_is_reported) {
   bool two = false;
   for (const auto& s : tr.stack.sections) two = two || s.contours.size() == 2;
   CHECK(two);
+  // The spindle torus: rings at both ends, a disc in the middle.
+  const Phantom sp = make("spindle_torus", 32, 21);
+  CHECK_EQ(sp.stack.sections.front().contours.size(), std::size_t{2});
+  CHECK_EQ(sp.stack.sections[10].contours.size(), std::size_t{1});
+  CHECK_EQ(sp.stack.sections.back().contours.size(), std::size_t{2});
   // Every island ball meets at least two planes.
   const Phantom is = make("islands", 16, 10);
   std::size_t contours = 0;
@@ -281,7 +291,8 @@ STRATA_TEST(pixel_traced_areas_approach_the_analytic_volume) {
       // The outline is off by up to half a pixel, on average much less: the error must
       // shrink at least as fast as the pixel does relative to the object.
       const double tol = 2.0 / np;
-      if (std::getenv("PHANTOM_VERBOSE") || err > tol) std::fprintf(stderr, "%s at %d points: error %g, tolerance %g\n", name, np, err, tol);
+      if (std::getenv("PHANTOM_VERBOSE") || err > tol)
+        std::fprintf(stderr, "%s at %d points: error %g, tolerance %g\n", name, np, err, tol);
       CHECK(err <= tol);
     }
   }
@@ -376,8 +387,9 @@ STRATA_TEST(cnt_text_reads_back_to_the_same_stack) {
   CHECK_EQ(out.str().substr(0, 4), std::string("s 2\n"));
   // An arbitrary double survives too.
   geom::ContourStack odd;
-  odd.sections.push_back({0.1 + 0.2, {geom::Contour{{{1.0 / 3.0, -2e-7}, {1e300, 5.0}, {-0.0, 7.25}}},
-                                      geom::Contour{{{10.0, 1e-5}, {0x1p-140, 123456789012345.6}}}}});
+  odd.sections.push_back({0.1 + 0.2,
+                          {geom::Contour{{{1.0 / 3.0, -2e-7}, {1e300, 5.0}, {-0.0, 7.25}}},
+                           geom::Contour{{{10.0, 1e-5}, {0x1p-140, 123456789012345.6}}}}});
   std::ostringstream out2;
   phantoms::write_cnt_text(odd, out2);
   std::string error;

@@ -18,7 +18,9 @@ namespace {
 struct Mask {
   int w, h;
   std::vector<std::uint8_t> px;
-  bool at(int i, int j) const { return i >= 0 && j >= 0 && i < w && j < h && px[static_cast<std::size_t>(j * w + i)]; }
+  bool at(int i, int j) const {
+    return i >= 0 && j >= 0 && i < w && j < h && px[static_cast<std::size_t>(j * w + i)];
+  }
 };
 
 // Components of inside pixels (8-connected) plus components of outside pixels

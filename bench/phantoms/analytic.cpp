@@ -15,11 +15,11 @@ namespace strata::phantoms {
 
 namespace {
 
+using detail::ball_slab;
+using detail::kPi;
 using detail::quantize;
 using detail::require;
 using detail::Rng;
-using detail::ball_slab;
-using detail::kPi;
 using detail::slice_centre;
 
 constexpr double kMinSpacing = 0.01;  // never put two vertices of a contour closer than this
@@ -58,8 +58,8 @@ void add_star(geom::Section& section, double cx, double cy, int n, double phase,
   section.contours.push_back(std::move(c));
 }
 
-void add_circle(geom::Section& section, double cx, double cy, double r, int points,
-                double phase, int depth) {
+void add_circle(geom::Section& section, double cx, double cy, double r, int points, double phase,
+                int depth) {
   add_star(section, cx, cy, vertex_count(points, r), phase, depth,
            [r](double, double) { return r; });
 }
@@ -94,7 +94,8 @@ void add_two_disc_union(geom::Section& section, double cx, double cy, double vx,
 // rounded polygons neither touch nor pinch: |dist - 2r| >= 0.02 afterwards.
 double keep_off_tangency(double r, double dist) {
   if (dist <= 0.0) return r;
-  if (std::fabs(dist - 2.0 * r) < 0.02) return dist < 2.0 * r ? 0.5 * dist + 0.011 : 0.5 * dist - 0.011;
+  if (std::fabs(dist - 2.0 * r) < 0.02)
+    return dist < 2.0 * r ? 0.5 * dist + 0.011 : 0.5 * dist - 0.011;
   return r;
 }
 
@@ -225,6 +226,39 @@ Phantom torus(const Options& o) {
   return finish(std::move(st), t);
 }
 
+Phantom spindle_torus(const Options& o) {
+  check_options(o, 2);
+  Rng rng(o.seed, 11);
+  const double big = 15.0, r = 25.0;
+  auto half_width = [&](double z) { return std::sqrt(r * r - z * z); };
+  geom::ContourStack st;
+  for (int i = 0; i < o.sections; ++i) {
+    geom::Section sec;
+    sec.z = slice_centre(-r, r, i, o.sections);
+    const double s = half_width(sec.z);
+    const double phase = rng.unit();
+    // A hole too small to sample (radius below ~0.01) is left out: the disc is closed.
+    const int n = s < big ? vertex_count(o.points, big - s) : 0;
+    if (n >= 6) {  // annulus, both rings on the same rays (see torus)
+      add_star(sec, 0.0, 0.0, n, phase, 0, [&](double, double) { return big + s; });
+      add_star(sec, 0.0, 0.0, n, phase, 1, [&](double, double) { return big - s; });
+    } else {
+      add_circle(sec, 0.0, 0.0, big + s, o.points, phase, 0);
+    }
+    st.sections.push_back(std::move(sec));
+  }
+  Truth t = topology(1, 1, 0);
+  auto area = [&](double z) {
+    const double s = half_width(std::min(std::fabs(z), r));
+    const double in = std::max(0.0, big - s);
+    return kPi * ((big + s) * (big + s) - in * in);
+  };
+  const double zk = std::sqrt(r * r - big * big);
+  t.volume = integrate(area, -r, r, {-zk, zk});
+  t.volume_between_planes = integrate(area, first_z(st), last_z(st), {-zk, zk});
+  return finish(std::move(st), t);
+}
+
 Phantom merging_spheres(const Options& o) {
   check_options(o, 2);
   Rng rng(o.seed, 6);
@@ -244,7 +278,8 @@ Phantom merging_spheres(const Options& o) {
   }
   Truth t = topology(1, 1, 0);
   const double gap = 2.0 * d;
-  t.volume = 8.0 / 3.0 * kPi * r * r * r - kPi * (4.0 * r + gap) * (2.0 * r - gap) * (2.0 * r - gap) / 12.0;
+  t.volume = 8.0 / 3.0 * kPi * r * r * r -
+             kPi * (4.0 * r + gap) * (2.0 * r - gap) * (2.0 * r - gap) / 12.0;
   const double zk = std::sqrt(r * r - d * d);
   t.volume_between_planes = integrate(
       [&](double z) {
@@ -373,8 +408,8 @@ Phantom islands(const Options& o) {
     for (const Ball& ball : balls) {
       const double dz = sec.z - ball.z;
       if (dz * dz < ball.r * ball.r) {
-        add_circle(sec, ball.x, ball.y, std::sqrt(ball.r * ball.r - dz * dz), o.points,
-                   rng.unit(), 0);
+        add_circle(sec, ball.x, ball.y, std::sqrt(ball.r * ball.r - dz * dz), o.points, rng.unit(),
+                   0);
       }
     }
     st.sections.push_back(std::move(sec));

@@ -150,6 +150,8 @@ const std::vector<Generator>& generators() {
       {"cylinder", "upright cylinder, radius 40, height 100", &cylinder},
       {"sheared_cylinder", "the cylinder sheared by x += 0.6 z, y += 0.2 z", &sheared_cylinder},
       {"torus", "torus lying flat (annuli), radii 50 and 20", &torus},
+      {"spindle_torus", "apple-shaped spindle torus: rings at top and bottom, discs between",
+       &spindle_torus},
       {"merging_spheres", "two overlapping balls: 2 -> 1 -> 2 contours", &merging_spheres},
       {"trouser", "three legs parting: 1 -> 2 -> 3 contours", &trouser},
       {"hollow_sphere", "ball with a cavity (annuli in the middle)", &hollow_sphere},

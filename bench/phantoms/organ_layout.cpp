@@ -4,12 +4,13 @@
 // 0.25. Star-shaped from the centre by construction, so sampling at equal angles gives
 // a simple polygon; containment of holes and separation of branches are enforced on
 // the sampled radii with the bound below.
+#include "phantoms/organ_layout.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
 
-#include "phantoms/organ_layout.hpp"
 #include "phantoms/support.hpp"
 
 namespace strata::phantoms::detail {
@@ -84,8 +85,7 @@ struct Item {  // one contour: a track in one section
 };
 
 double track_t(const Track& tr, int i) {
-  return tr.last == tr.first ? 0.5
-                             : static_cast<double>(i - tr.first) / (tr.last - tr.first);
+  return tr.last == tr.first ? 0.5 : static_cast<double>(i - tr.first) / (tr.last - tr.first);
 }
 
 }  // namespace
@@ -100,8 +100,8 @@ geom::ContourStack build_organs(const Layout& layout, std::uint64_t seed) {
   std::vector<LaneMotion> motion;
   for (std::size_t l = 0; l < layout.lanes.size(); ++l) {
     Rng rng(seed, 500 + l);
-    motion.push_back({rng.uniform(0.3, 1.2), rng.unit(), rng.uniform(0.3, 1.2), rng.unit(),
-                      rng.unit()});
+    motion.push_back(
+        {rng.uniform(0.3, 1.2), rng.unit(), rng.uniform(0.3, 1.2), rng.unit(), rng.unit()});
   }
   const double span = std::max(1, layout.sections - 1);
 
@@ -159,7 +159,8 @@ geom::ContourStack build_organs(const Layout& layout, std::uint64_t seed) {
       it.t = track_t(tr, i);
       it.n = counts[next_count++];
       const Outline& o = outlines[static_cast<std::size_t>(k)];
-      Rng rng(seed ^ 0x5EEDull, (static_cast<std::uint64_t>(i) << 20) + static_cast<std::uint64_t>(k));
+      Rng rng(seed ^ 0x5EEDull,
+              (static_cast<std::uint64_t>(i) << 20) + static_cast<std::uint64_t>(k));
       it.start = rng.unit();
       double amp[kHarmonics], phi[kHarmonics];
       for (int h = 0; h < kHarmonics; ++h) {

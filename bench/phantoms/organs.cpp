@@ -80,12 +80,9 @@ Phantom heart(const Options& o) {
   l.spacing = 5.0;
   l.points = 1222;
   l.lanes = {{0.0, 0.0, 60.0}, {0.0, 95.0, 30.0}};
-  l.tracks = {whole(0, 0, 20),
-              hole(0, 0, 2, 17, -0.15, 0.0, 0.17),
-              hole(0, 0, 5, 14, 0.16, 0.03, 0.15),
-              whole(1, 21, 25),
-              branch(Role::Left, 1, 26, 28),
-              branch(Role::Right, 1, 26, 28)};
+  l.tracks = {
+      whole(0, 0, 20),  hole(0, 0, 2, 17, -0.15, 0.0, 0.17), hole(0, 0, 5, 14, 0.16, 0.03, 0.15),
+      whole(1, 21, 25), branch(Role::Left, 1, 26, 28),       branch(Role::Right, 1, 26, 28)};
   return realize(l, o.seed);
 }
 
@@ -121,8 +118,8 @@ Phantom scale(std::uint64_t vertices, std::uint64_t seed) {
   l.spacing = 2.0;
   l.points = static_cast<long long>(vertices);
   for (int k = 0; k < lanes; ++k) {
-    l.lanes.push_back({(k % columns) * (2.0 * radius + 10.0), (k / columns) * (2.0 * radius + 10.0),
-                       radius});
+    l.lanes.push_back(
+        {(k % columns) * (2.0 * radius + 10.0), (k / columns) * (2.0 * radius + 10.0), radius});
     const int parent = static_cast<int>(l.tracks.size());
     l.tracks.push_back(whole(k, 0, sections - 1));
     if (k < holes) l.tracks.push_back(hole(parent, k, 0, sections - 1, 0.0, 0.0, 0.45));

@@ -57,9 +57,9 @@ struct Phantom {
 /// Parameters shared by the generators. Each generator documents how it reads them;
 /// the paper-sized stand-ins ignore points and sections (their counts are fixed).
 struct Options {
-  int points = 64;          ///< vertices per contour (pixel-traced: of the largest contour, about)
-  int sections = 16;        ///< number of sections
-  std::uint64_t seed = 1;   ///< selects the random outlines; same seed, same stack
+  int points = 64;         ///< vertices per contour (pixel-traced: of the largest contour, about)
+  int sections = 16;       ///< number of sections
+  std::uint64_t seed = 1;  ///< selects the random outlines; same seed, same stack
 };
 
 // ---- Analytic solids (star-shaped contours sampled at equal angles) -------------------
@@ -82,6 +82,11 @@ Phantom sheared_cylinder(const Options& options);
 /// Torus lying flat (axis along z), major radius 50, minor radius 20: every section is
 /// an annulus (two nested contours), thinning towards the top and bottom. Genus 1.
 Phantom torus(const Options& options);
+/// Spindle torus (major radius 15 < minor radius 25, axis along z), filled: an apple
+/// with a dimple at top and bottom. The sections near the top and bottom are rings
+/// (annuli around the dimple), the middle ones discs: the hole closes and reopens
+/// between sections. Genus 0 (a ball topologically).
+Phantom spindle_torus(const Options& options);
 /// Two balls of radius 40 centred at (-25, 0, 0) and (25, 0, 0): the sections near the
 /// poles are two discs, the middle ones their union (branching 2 -> 1 -> 2).
 Phantom merging_spheres(const Options& options);
@@ -138,8 +143,7 @@ Phantom pixel_organ(const Options& options);
 /// NUAGES-style (outer boundaries clockwise, holes counter-clockwise). Contours come in
 /// the order of their lowest-then-leftmost edge. Throws std::invalid_argument if the
 /// sizes disagree or width or height is not positive.
-std::vector<geom::Contour> trace_mask(const std::vector<std::uint8_t>& mask, int width,
-                                      int height);
+std::vector<geom::Contour> trace_mask(const std::vector<std::uint8_t>& mask, int width, int height);
 
 // ---- Scaling -----------------------------------------------------------------------------
 

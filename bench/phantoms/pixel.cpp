@@ -116,7 +116,8 @@ geom::ContourStack rasterize(int size, double lo, double hi, int sections, Insid
     sec.z = detail::slice_centre(lo, hi, s, sections);
     for (int j = 0; j < size; ++j) {
       for (int i = 0; i < size; ++i) {
-        mask[static_cast<std::size_t>(j) * static_cast<std::size_t>(size) + static_cast<std::size_t>(i)] =
+        mask[static_cast<std::size_t>(j) * static_cast<std::size_t>(size) +
+             static_cast<std::size_t>(i)] =
             inside(static_cast<double>(i), static_cast<double>(j), sec.z) ? 1 : 0;
       }
     }
@@ -175,7 +176,8 @@ Phantom pixel_spheres(const Options& o) {
   t.shells = 1;
   t.genus = 0;
   const double gap = 2.0 * d;
-  t.volume = 8.0 / 3.0 * kPi * r * r * r - kPi * (4.0 * r + gap) * (2.0 * r - gap) * (2.0 * r - gap) / 12.0;
+  t.volume = 8.0 / 3.0 * kPi * r * r * r -
+             kPi * (4.0 * r + gap) * (2.0 * r - gap) * (2.0 * r - gap) / 12.0;
   // Between the planes: Simpson's rule on the exact section area (two discs minus their
   // lens), split where the discs start to overlap.
   auto area = [&](double z) {
@@ -262,22 +264,23 @@ Phantom pixel_organ(const Options& o) {
   const double cx = size / 2 + rng.unit(), cy = size / 2 + rng.unit();
   // The cavity stays inside the outline (0.45 * 1.2 sqrt(1 - (z / 0.6 Z)^2) is below
   // 0.8 sqrt(1 - (z / Z)^2) for every |z| < 0.6 Z) and the core inside the cavity.
-  geom::ContourStack st = rasterize(size, -z_outer, z_outer, o.sections, [&](double x, double y, double z) {
-    if (!(z == prepared)) {
-      wo.at(z / z_outer);
-      wc.at(z / z_outer);
-      prepared = z;
-    }
-    const double dx = x - cx, dy = y - cy;
-    const double rho2 = dx * dx + dy * dy;
-    if (rho2 + z * z < core * core) return true;
-    const double rho = std::sqrt(rho2);
-    const double c = rho > 0.0 ? dx / rho : 1.0, s = rho > 0.0 ? dy / rho : 0.0;
-    const double fo = 1.0 - (z / z_outer) * (z / z_outer);
-    if (fo <= 0.0 || rho >= wo.radius(c, s, outer * std::sqrt(fo))) return false;
-    const double fc = 1.0 - (z / z_cavity) * (z / z_cavity);
-    return fc <= 0.0 || rho >= wc.radius(c, s, cavity * std::sqrt(fc));
-  });
+  geom::ContourStack st =
+      rasterize(size, -z_outer, z_outer, o.sections, [&](double x, double y, double z) {
+        if (!(z == prepared)) {
+          wo.at(z / z_outer);
+          wc.at(z / z_outer);
+          prepared = z;
+        }
+        const double dx = x - cx, dy = y - cy;
+        const double rho2 = dx * dx + dy * dy;
+        if (rho2 + z * z < core * core) return true;
+        const double rho = std::sqrt(rho2);
+        const double c = rho > 0.0 ? dx / rho : 1.0, s = rho > 0.0 ? dy / rho : 0.0;
+        const double fo = 1.0 - (z / z_outer) * (z / z_outer);
+        if (fo <= 0.0 || rho >= wo.radius(c, s, outer * std::sqrt(fo))) return false;
+        const double fc = 1.0 - (z / z_cavity) * (z / z_cavity);
+        return fc <= 0.0 || rho >= wc.radius(c, s, cavity * std::sqrt(fc));
+      });
   Truth t;
   t.components = 2;
   t.shells = 3;
@@ -285,8 +288,9 @@ Phantom pixel_organ(const Options& o) {
   const double lo = st.sections.front().z, hi = st.sections.back().z;
   const double fo = wo.area_factor() * outer * outer / (z_outer * z_outer);
   const double fc = wc.area_factor() * cavity * cavity / (z_cavity * z_cavity);
-  t.volume = 4.0 / 3.0 * kPi * (fo * z_outer * z_outer * z_outer - fc * z_cavity * z_cavity * z_cavity +
-                                core * core * core);
+  t.volume =
+      4.0 / 3.0 * kPi *
+      (fo * z_outer * z_outer * z_outer - fc * z_cavity * z_cavity * z_cavity + core * core * core);
   t.volume_between_planes = fo * detail::ball_slab(z_outer, 0.0, lo, hi) -
                             fc * detail::ball_slab(z_cavity, 0.0, lo, hi) +
                             detail::ball_slab(core, 0.0, lo, hi);

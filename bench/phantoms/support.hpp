@@ -54,36 +54,48 @@ class Rng {
 /// [-1/8, 1/8] turn, then Taylor polynomials (error below 1e-16). Identical on every
 /// IEEE-754 platform when the compiler does not contract into fused multiply-adds.
 inline void sincos_turns(double t, double& s, double& c) {
-  const double f = t - std::floor(t);                // [0, 1), exact
-  const double q = std::floor(f * 4.0 + 0.5);         // quadrant 0..4
-  const double r = f - q * 0.25;                      // [-1/8, 1/8], exact (Sterbenz)
-  const double x = r * 6.283185307179586;            // |x| <= pi/4
+  const double f = t - std::floor(t);          // [0, 1), exact
+  const double q = std::floor(f * 4.0 + 0.5);  // quadrant 0..4
+  const double r = f - q * 0.25;               // [-1/8, 1/8], exact (Sterbenz)
+  const double x = r * 6.283185307179586;      // |x| <= pi/4
   const double x2 = x * x;
   // sin x = x (1 - x^2/3! + x^4/5! - ...), cos x = 1 - x^2/2! + ..., up to x^17 / x^18.
-  double ps = 1.0 / 355687428096000.0;                // 1/17!
-  ps = 1.0 / 1307674368000.0 - x2 * ps;              // 1/15!
-  ps = 1.0 / 6227020800.0 - x2 * ps;                 // 1/13!
-  ps = 1.0 / 39916800.0 - x2 * ps;                   // 1/11!
-  ps = 1.0 / 362880.0 - x2 * ps;                     // 1/9!
-  ps = 1.0 / 5040.0 - x2 * ps;                       // 1/7!
-  ps = 1.0 / 120.0 - x2 * ps;                        // 1/5!
-  ps = 1.0 / 6.0 - x2 * ps;                          // 1/3!
+  double ps = 1.0 / 355687428096000.0;   // 1/17!
+  ps = 1.0 / 1307674368000.0 - x2 * ps;  // 1/15!
+  ps = 1.0 / 6227020800.0 - x2 * ps;     // 1/13!
+  ps = 1.0 / 39916800.0 - x2 * ps;       // 1/11!
+  ps = 1.0 / 362880.0 - x2 * ps;         // 1/9!
+  ps = 1.0 / 5040.0 - x2 * ps;           // 1/7!
+  ps = 1.0 / 120.0 - x2 * ps;            // 1/5!
+  ps = 1.0 / 6.0 - x2 * ps;              // 1/3!
   const double sn = x - x * x2 * ps;
-  double pc = 1.0 / 6402373705728000.0;               // 1/18!
-  pc = 1.0 / 20922789888000.0 - x2 * pc;             // 1/16!
-  pc = 1.0 / 87178291200.0 - x2 * pc;                // 1/14!
-  pc = 1.0 / 479001600.0 - x2 * pc;                  // 1/12!
-  pc = 1.0 / 3628800.0 - x2 * pc;                    // 1/10!
-  pc = 1.0 / 40320.0 - x2 * pc;                      // 1/8!
-  pc = 1.0 / 720.0 - x2 * pc;                        // 1/6!
-  pc = 1.0 / 24.0 - x2 * pc;                         // 1/4!
-  pc = 0.5 - x2 * pc;                                // 1/2!
+  double pc = 1.0 / 6402373705728000.0;   // 1/18!
+  pc = 1.0 / 20922789888000.0 - x2 * pc;  // 1/16!
+  pc = 1.0 / 87178291200.0 - x2 * pc;     // 1/14!
+  pc = 1.0 / 479001600.0 - x2 * pc;       // 1/12!
+  pc = 1.0 / 3628800.0 - x2 * pc;         // 1/10!
+  pc = 1.0 / 40320.0 - x2 * pc;           // 1/8!
+  pc = 1.0 / 720.0 - x2 * pc;             // 1/6!
+  pc = 1.0 / 24.0 - x2 * pc;              // 1/4!
+  pc = 0.5 - x2 * pc;                     // 1/2!
   const double cs = 1.0 - x2 * pc;
   switch (static_cast<int>(q) & 3) {
-    case 0: s = sn; c = cs; break;
-    case 1: s = cs; c = -sn; break;
-    case 2: s = -sn; c = -cs; break;
-    default: s = -cs; c = sn; break;
+    case 0:
+      s = sn;
+      c = cs;
+      break;
+    case 1:
+      s = cs;
+      c = -sn;
+      break;
+    case 2:
+      s = -sn;
+      c = -cs;
+      break;
+    default:
+      s = -cs;
+      c = sn;
+      break;
   }
 }
 

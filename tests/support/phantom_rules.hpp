@@ -1,7 +1,7 @@
 // Brute-force checks of the input rules of strata on a contour stack, with the exact
 // predicate orient2d and exact coordinate comparisons only: every pair of segments whose
-// bounding boxes meet is tested (O(n^2) in the worst case, a sweep over x in practice). Used by the phantom tests; slow on purpose, independent of
-// the library's own validation.
+// bounding boxes meet is tested (O(n^2) in the worst case, a sweep over x in practice). Used by the
+// phantom tests; slow on purpose, independent of the library's own validation.
 #pragma once
 
 #include <algorithm>
@@ -132,9 +132,8 @@ inline std::string check_stack_rules(const geom::ContourStack& st) {
             // Adjacent: they share one vertex; they must not fold back over each other.
             if (n == 3) continue;  // a triangle with non-zero area is simple
             if (geom::orient2d(*pa, *shared, *qb) == 0) {
-              const bool back = (pa->x != shared->x)
-                                    ? ((pa->x < shared->x) == (qb->x < shared->x))
-                                    : ((pa->y < shared->y) == (qb->y < shared->y));
+              const bool back = (pa->x != shared->x) ? ((pa->x < shared->x) == (qb->x < shared->x))
+                                                     : ((pa->y < shared->y) == (qb->y < shared->y));
               if (back) return where + " fold back";
             }
             continue;
