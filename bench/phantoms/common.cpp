@@ -1,8 +1,10 @@
 // Shared pieces of the phantom library: point allocation, prism volume, the .cnt text
 // writer and the table of named generators.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <numeric>
 #include <ostream>
 #include <stdexcept>
@@ -72,12 +74,31 @@ double prism_volume(const geom::ContourStack& stack) {
 
 namespace {
 
-// Shortest "%.{p}g" that reads back to exactly v.
+// The shortest fixed-point text ("%.{p}f") that reads back to exactly v; for very
+// large or small magnitudes the shortest "%.{p}g".
 void append_number(std::string& out, double v) {
-  char buf[40];
-  for (int p = 1; p <= 17; ++p) {
-    std::snprintf(buf, sizeof buf, "%.*g", p, v);
-    if (std::strtod(buf, nullptr) == v) break;
+  char buf[64];
+  const double m = std::fabs(v);
+  if (v == 0.0 || (m >= 1e-5 && m < 1e15)) {
+    // Fast path for the generators' multiples of 0.001: three decimals, trailing zeros
+    // trimmed (the same decimal value, so it reads back the same).
+    std::snprintf(buf, sizeof buf, "%.3f", v);
+    if (std::strtod(buf, nullptr) == v) {
+      std::size_t len = std::strlen(buf);
+      while (buf[len - 1] == '0') --len;
+      if (buf[len - 1] == '.') --len;
+      out.append(buf, len);
+      return;
+    }
+    for (int p = 0; p <= 25; ++p) {
+      std::snprintf(buf, sizeof buf, "%.*f", p, v);
+      if (std::strtod(buf, nullptr) == v) break;
+    }
+  } else {
+    for (int p = 1; p <= 17; ++p) {
+      std::snprintf(buf, sizeof buf, "%.*g", p, v);
+      if (std::strtod(buf, nullptr) == v) break;
+    }
   }
   out += buf;
 }
@@ -129,6 +150,8 @@ const std::vector<Generator>& generators() {
       {"cylinder", "upright cylinder, radius 40, height 100", &cylinder},
       {"sheared_cylinder", "the cylinder sheared by x += 0.6 z, y += 0.2 z", &sheared_cylinder},
       {"torus", "torus lying flat (annuli), radii 50 and 20", &torus},
+      {"spindle_torus", "apple-shaped spindle torus: rings at top and bottom, discs between",
+       &spindle_torus},
       {"merging_spheres", "two overlapping balls: 2 -> 1 -> 2 contours", &merging_spheres},
       {"trouser", "three legs parting: 1 -> 2 -> 3 contours", &trouser},
       {"hollow_sphere", "ball with a cavity (annuli in the middle)", &hollow_sphere},
