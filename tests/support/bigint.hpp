@@ -18,6 +18,16 @@ class BigInt {
 
   BigInt() = default;
   explicit BigInt(std::int64_t v);
+  // Copies only the limbs in use (the capacity is large, values are usually small).
+  BigInt(const BigInt& o) : size_(o.size_), neg_(o.neg_) {
+    for (int i = 0; i < size_; ++i) limb_[i] = o.limb_[i];
+  }
+  BigInt& operator=(const BigInt& o) {
+    size_ = o.size_;
+    neg_ = o.neg_;
+    for (int i = 0; i < size_; ++i) limb_[i] = o.limb_[i];
+    return *this;
+  }
 
   /// (negative ? -1 : 1) * m * 2^shift, shift >= 0. Throws std::overflow_error if it
   /// does not fit.

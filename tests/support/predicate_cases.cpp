@@ -358,6 +358,35 @@ void Tally::summary() const {
                mismatches_);
 }
 
+CrossCase make_cross_case(Gen& gen, Family2 fam, const bool (&on_first)[6]) {
+  CrossCase c;
+  gen.make(fam, c.p, 6);
+  const int plane_p = gen.range(0, 1);
+  geom::Rank index[2] = {static_cast<geom::Rank>(gen.range(0, 3)),
+                         static_cast<geom::Rank>(gen.range(0, 3))};
+  for (int i = 0; i < 6; ++i) {
+    if (on_first[i] || !gen.coin(3)) continue;
+    int j = gen.range(0, 5);
+    while (!on_first[j]) j = gen.range(0, 5);
+    c.p[i] = c.p[j];
+  }
+  int order[6] = {0, 1, 2, 3, 4, 5};
+  std::shuffle(order, order + 6, gen.engine());  // index order within a plane is random
+  const double z1 = double(gen.range(-3, 3)), z2 = z1 + (gen.coin(2) ? 1.0 : -2.0);
+  for (int k = 0; k < 6; ++k) {
+    const int i = order[k];
+    const int plane = on_first[i] ? plane_p : 1 - plane_p;
+    c.r[i] = (static_cast<geom::Rank>(plane) << 32) | index[plane];
+    index[plane] += 1 + static_cast<geom::Rank>(gen.range(0, 2));
+    c.z[i] = on_first[i] ? z1 : z2;
+  }
+  return c;
+}
+
+std::string CrossCase::describe(Family2 f) const {
+  return std::string(name(f)) + ": " + hex(p, 6) + " " + ranks_text(r, 6);
+}
+
 std::string hex(const Point2* p, int n) {
   std::string s;
   char buf[96];

@@ -105,6 +105,20 @@ class Tally {
   std::size_t mismatches_ = 0;
 };
 
+/// Six 2D points for the cross-plane predicates: the slots with on_first[i] lie on one
+/// plane P, the others on the other plane Q. Ranks follow slab3d, (plane << 32) | index,
+/// with P = 0 or 1 at random and distinct random indices within a plane; z[i] is the
+/// height of slot i's plane (distinct small integers). Points of Q are often copies of
+/// points of P (a structure contoured identically on both planes).
+struct CrossCase {
+  geom::Point2 p[6];
+  geom::Rank r[6];
+  double z[6];
+  geom::Point3 lifted(int i) const { return {p[i].x, p[i].y, z[i]}; }
+  std::string describe(Family2 f) const;
+};
+CrossCase make_cross_case(Gen& gen, Family2 fam, const bool (&on_first)[6]);
+
 std::string hex(const geom::Point2* p, int n);
 std::string hex(const geom::Point3* p, int n);
 std::string ranks_text(const geom::Rank* r, int n);

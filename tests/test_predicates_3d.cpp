@@ -1,0 +1,65 @@
+// Differential test of orient3d (and of orient3d and insphere at the limits of the
+// exactness range) against the independent BigInt evaluator (tests/support/exact_eval).
+// Zero mismatches allowed. Full counts (>= 10^6 cases per predicate) run in Release; see
+// predicate_cases.hpp.
+#include <cmath>
+
+#include "check.hpp"
+#include "exact_eval.hpp"
+#include "predicate_cases.hpp"
+#include "strata/geom/predicates.hpp"
+
+namespace geom = strata::geom;
+namespace ex = strata::test::exact;
+namespace cs = strata::test::cases;
+using geom::Point3;
+
+namespace {
+constexpr std::size_t kPerFamily = 115000;  // x 9 families, + the grids below
+}
+
+STRATA_TEST(orient3d_matches_exact_evaluator) {
+  cs::Tally tally("orient3d");
+  cs::Gen gen(11);
+  Point3 p[4];
+  for (int f = 0; f < static_cast<int>(cs::Family3::kCount); ++f) {
+    const auto fam = static_cast<cs::Family3>(f);
+    for (std::size_t i = 0, n = cs::count(kPerFamily); i < n; ++i) {
+      gen.make(fam, p, 4);
+      tally.check(geom::orient3d(p[0], p[1], p[2], p[3]), ex::orient3d(p[0], p[1], p[2], p[3]),
+                  [&] { return std::string(cs::name(fam)) + ": " + cs::hex(p, 4); });
+    }
+  }
+  // The 3D analogue of the classic grid: a near (0.5, 0.5, 0.5) on the line x = y = z,
+  // which lies in the plane of b, c, d.
+  const Point3 b{12, 12, 12}, c{24, 24, 24}, d{0, 0, 1};
+  for (int i = 0; i < 256; ++i)
+    for (int j = 0; j < 256; ++j) {
+      const Point3 a{0.5 + i * 0x1p-53, 0.5 + j * 0x1p-53, 0.5};
+      const Point3 t[2][4] = {{a, b, c, d}, {b, d, a, c}};
+      for (const auto& s : t)
+        tally.check(geom::orient3d(s[0], s[1], s[2], s[3]), ex::orient3d(s[0], s[1], s[2], s[3]),
+                    [&] { return "grid: " + cs::hex(s, 4); });
+    }
+  tally.summary();
+  CHECK_EQ(tally.mismatches(), 0u);
+}
+
+STRATA_TEST(exactness_range_extremes_3d) {
+  cs::Tally tally("3d range extremes");
+  const double lo = geom::kMinMagnitude, hi = std::nextafter(geom::kMaxMagnitude, 0.0);
+  const double vals[] = {0.0, lo, -lo, hi, -hi, 1.0, std::nextafter(lo, 1.0), 3 * lo, hi / 3};
+  cs::Gen gen(13);
+  for (std::size_t i = 0, n = cs::count(100000); i < n; ++i) {
+    Point3 p[5];
+    for (auto& q : p) q = {vals[gen.range(0, 8)], vals[gen.range(0, 8)], vals[gen.range(0, 8)]};
+    auto d = [&] { return cs::hex(p, 5); };
+    tally.check(geom::orient3d(p[0], p[1], p[2], p[3]), ex::orient3d(p[0], p[1], p[2], p[3]), d);
+    tally.check(geom::insphere(p[0], p[1], p[2], p[3], p[4]),
+                ex::insphere(p[0], p[1], p[2], p[3], p[4]), d);
+  }
+  tally.summary();
+  CHECK_EQ(tally.mismatches(), 0u);
+}
+
+STRATA_TEST_MAIN()
