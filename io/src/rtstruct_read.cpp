@@ -102,14 +102,14 @@ std::vector<geom::Point3> parse_contour_data(dicom::Parser& p, const Event& e) {
       if (*first == '+') ++first;
       double v = 0.0;
       const auto r = std::from_chars(first, last, v);
-      const std::string token = s.substr(b, t - b);
+      auto token = [&] { return s.substr(b, t - b); };
       if (first == last || r.ec != std::errc{} || r.ptr != last || !std::isfinite(v))
         p.fail(at, e.tag,
                "value " + std::to_string(values.size() + 1) + " of Contour Data is not a finite "
-               "decimal number: " + quote(token));
+               "decimal number: " + quote(token()));
       if (!geom::in_exact_range(v))
         p.fail(at, e.tag,
-               "value " + std::to_string(values.size() + 1) + " of Contour Data, " + token +
+               "value " + std::to_string(values.size() + 1) + " of Contour Data, " + token() +
                    ", is outside the supported range (zero or 2^-150 <= |v| < 2^150)");
       values.push_back(v);
       if (j >= n) break;
