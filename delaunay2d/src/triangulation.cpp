@@ -176,6 +176,7 @@ inline void relink(std::vector<Triangle>& tris, TriangleId t, TriangleId from, T
 // (v0, v1, v2) -> (v0, v1, p), (v1, v2, p), (v2, v0, p), each with p at index 2.
 void Triangulation::split_face(TriangleId t, VertexId p) {
   const Triangle old = triangles_[t];
+  log_touched(old.v[0], old.v[1], old.v[2], p);
   const TriangleId t1 = static_cast<TriangleId>(triangles_.size());
   const TriangleId t2 = t1 + 1;
   triangles_.push_back({{old.v[1], old.v[2], p}, {t2, t, old.n[0]}});
@@ -213,7 +214,8 @@ void Triangulation::split_edge(TriangleId t, int e, VertexId p) {
   // In u = (w, b, a): index of b is f+1, of a is f+2.
   const TriangleId un_b = uold.n[kNext[f]];  // across (a, w)
   const TriangleId un_a = uold.n[kPrev[f]];  // across (w, b)
-  log_removed(a, b);
+  log_touched(a, b, c, w);
+  log_touched(p, kInfiniteVertex, kInfiniteVertex, kInfiniteVertex);
   const TriangleId t1 = static_cast<TriangleId>(triangles_.size());
   const TriangleId u1 = t1 + 1;
   triangles_[t] = {{c, a, p}, {u1, t1, tn_b}};
@@ -248,7 +250,7 @@ void Triangulation::flip(TriangleId t, int i) {
   const VertexId d = uold.v[j];
   const TriangleId un_b = uold.n[kNext[j]];  // across (a, d)
   const TriangleId un_a = uold.n[kPrev[j]];  // across (d, b)
-  log_removed(a, b);
+  log_touched(p, a, b, d);
   triangles_[t] = {{p, a, d}, {un_b, u, tn_b}};
   triangles_[u] = {{p, d, b}, {un_a, tn_a, t}};
   relink(triangles_, un_b, u, t);
@@ -332,6 +334,16 @@ void Triangulation::insert_pending(VertexId v) {
 
 // ---- insertion --------------------------------------------------------------------------
 
+void Triangulation::place(VertexId v, const Location& loc) {
+  if (loc.kind == Location::Kind::Edge) {
+    split_edge(loc.triangle, loc.index, v);
+  } else {
+    split_face(loc.triangle, v);
+  }
+  legalize(v);
+  last_ = v;
+}
+
 InsertResult Triangulation::insert_point(const geom::Point2& p, TriangleId start) {
   check_range(p);
   ++stats_.insertions;
@@ -361,13 +373,32 @@ InsertResult Triangulation::insert_point(const geom::Point2& p, TriangleId start
   const VertexId v = static_cast<VertexId>(points_.size());
   points_.push_back(p);
   vertex_triangle_.push_back(kNoTriangle);
-  if (loc.kind == Location::Kind::Edge) {
-    split_edge(loc.triangle, loc.index, v);
-  } else {
-    split_face(loc.triangle, v);
+  place(v, loc);
+  return {v, true};
+}
+
+InsertResult Triangulation::insert_reserved(VertexId v, TriangleId start) {
+  const geom::Point2& p = points_[v];
+  ++stats_.insertions;
+  if (dimension_ < 2) {
+    const auto it = std::lower_bound(
+        pending_.begin(), pending_.end(), p,
+        [this](VertexId a, const geom::Point2& q) { return lex_less(points_[a], q); });
+    if (it != pending_.end() && points_[*it] == p) {
+      ++stats_.duplicates;
+      return {*it, false};
+    }
+    insert_pending(v);
+    last_ = v;
+    return {v, true};
   }
-  legalize(v);
-  last_ = v;
+  const Location loc = locate(p, start);
+  stats_.walk_steps += loc.steps;
+  if (loc.kind == Location::Kind::Vertex) {
+    ++stats_.duplicates;
+    return {triangles_[loc.triangle].v[loc.index], false};
+  }
+  place(v, loc);
   return {v, true};
 }
 
@@ -411,25 +442,11 @@ Triangulation Triangulation::from_points(const std::vector<geom::Point2>& points
       local[i] = local[representative[i]];
     }
   }
-  tri.stats_.insertions = n;
   tri.stats_.duplicates = n - tri.points_.size();
   tri.vertex_triangle_.assign(tri.points_.size(), kNoTriangle);
   const std::vector<std::uint32_t> sorted = hilbert_order(tri.points_);
-  for (const std::uint32_t v : sorted) {
-    if (tri.dimension_ < 2) {
-      tri.insert_pending(v);
-    } else {
-      const Location loc = tri.locate(tri.points_[v], kNoTriangle);
-      tri.stats_.walk_steps += loc.steps;
-      if (loc.kind == Location::Kind::Edge) {
-        tri.split_edge(loc.triangle, loc.index, v);
-      } else {
-        tri.split_face(loc.triangle, v);
-      }
-      tri.legalize(v);
-    }
-    tri.last_ = v;
-  }
+  for (const std::uint32_t v : sorted) tri.insert_reserved(v, kNoTriangle);
+  tri.stats_.insertions = n;
   if (ids != nullptr) *ids = std::move(local);
   return tri;
 }

@@ -21,6 +21,7 @@
 // contour then runs through it (it becomes a contour vertex of kind Containment/Obtuse).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -111,7 +112,12 @@ class RefinementError : public std::runtime_error {
 
 struct PlaneOptions {
   bool containment = true;  ///< run step (b) (classification needs it; off only for benchmarks)
-  bool obtuse = true;       ///< run step (c)
+  bool obtuse = true;       ///< run step (c) (needs containment)
+  /// Step (a) inserts each contour coarse to fine (every 2^k-th vertex, then the
+  /// midpoints, ...), each vertex located from its already inserted contour neighbour:
+  /// O(1) location like plain contour order, but without its quadratic flip cascades on
+  /// long smooth contours. false: plain contour order (for the benchmark).
+  bool coarse_to_fine = true;
 };
 
 /// Counters for the report (Figure 17 of the paper) and the benchmark.
@@ -122,6 +128,8 @@ struct PlaneStats {
   std::size_t added_containment = 0;   ///< step (b)
   std::size_t added_obtuse = 0;        ///< step (c)
   std::size_t added_skeleton = 0;      ///< step (d)
+  std::size_t unresolved_obtuse = 0;   ///< obtuse angles (c) left: projection hit a vertex
+  std::size_t refinement_passes = 0;   ///< rounds of (b) + (c) until nothing changed
   std::uint64_t walk_steps = 0;        ///< location walk, summed over all insertions
   std::uint64_t insertions = 0;        ///< located points (walk_steps / insertions = mean)
 };
@@ -167,9 +175,9 @@ class PlaneTriangulation {
   /// Circumcentre of finite triangle t (a constructed point: for placing points and
   /// drawing, never for deciding).
   geom::Point2 circumcenter(TriangleId t) const;
-  /// The EVS as segments between circumcentres, rays cut where they leave `clip` (a ray
-  /// whose origin lies outside clip is cut at length zero and dropped; segments are not
-  /// clipped). This is the input of step (d) for the neighbour planes.
+  /// The EVS as segments between circumcentres and rays from them, all clipped to `clip`
+  /// (pieces outside it are dropped). This is the input of step (d) for the neighbour
+  /// planes: pass a box that covers their regions (e.g. the union of bounding boxes).
   std::vector<Segment2> external_skeleton_segments(const Box& clip) const;
   /// Bounding box of the vertices (all zero when empty).
   Box bounding_box() const;
@@ -192,8 +200,15 @@ class PlaneTriangulation {
 
  private:
   void build(const std::vector<geom::Contour>& contours);
-  void refine();
+  void refine(std::vector<VertexId> work);
+  void restore_containment(std::vector<VertexId>& work, std::vector<VertexId>& touched);
+  bool fix_obtuse_angles(std::vector<VertexId>& work, std::vector<VertexId>& touched);
   void classify();
+  VertexId split_missing_piece(VertexId a);
+  VertexId insert_on_piece(VertexId a, const geom::Point2& p, VertexKind kind);
+  VertexId add_vertex_record(VertexKind kind, std::uint32_t contour);
+  bool has_edge(VertexId a, VertexId b) const;
+  bool obtuse_opposite(VertexId a, VertexId b, VertexId c) const;
 
   double z_ = 0.0;
   PlaneOptions options_;
@@ -201,6 +216,7 @@ class PlaneTriangulation {
   std::vector<VertexKind> kind_;
   std::vector<std::uint32_t> contour_;
   std::vector<VertexId> next_;
+  std::vector<VertexId> prev_;
   std::vector<std::vector<VertexId>> contour_vertices_;
   std::vector<std::uint8_t> inside_;
   std::vector<std::uint8_t> contour_edge_bits_;  // per triangle: bit i = edge i is contour

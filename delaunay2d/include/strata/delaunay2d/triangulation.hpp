@@ -170,9 +170,13 @@ class Triangulation {
   Validation validate() const;
 
  private:
-  friend class PlaneTriangulation;  // reads the log of removed edges during refinement
+  friend class PlaneTriangulation;  // reads the log of touched vertices during refinement
 
   InsertResult insert_point(const geom::Point2& p, TriangleId start);
+  // Inserts vertex v whose point is already in points_ (ids reserved ahead, as by
+  // from_points). If it duplicates a vertex, returns that one; v is then left unused.
+  InsertResult insert_reserved(VertexId v, TriangleId start);
+  void place(VertexId v, const Location& loc);
   void insert_pending(VertexId v);
   void build_fan(VertexId q);
   void split_face(TriangleId t, VertexId p);
@@ -185,8 +189,14 @@ class Triangulation {
   void set_vertex_triangle(VertexId v, TriangleId t) {
     if (v != kInfiniteVertex) vertex_triangle_[v] = t;
   }
-  void log_removed(VertexId a, VertexId b) {
-    if (removed_edges_ != nullptr) removed_edges_->push_back({a, b});
+  // Records the vertices of triangles rewritten by a split or flip (when logging is on):
+  // any edge whose triangles changed has both endpoints among them.
+  void log_touched(VertexId a, VertexId b, VertexId c, VertexId d) {
+    if (touched_ != nullptr) {
+      for (const VertexId v : {a, b, c, d}) {
+        if (v != kInfiniteVertex) touched_->push_back(v);
+      }
+    }
   }
 
   std::vector<geom::Point2> points_;
@@ -197,7 +207,7 @@ class Triangulation {
   int dimension_ = -1;
   TriangulationStats stats_;
   std::vector<std::uint32_t> flip_stack_;
-  std::vector<std::array<VertexId, 2>>* removed_edges_ = nullptr;  // edges destroyed, if set
+  std::vector<VertexId>* touched_ = nullptr;  // see log_touched
 };
 
 }  // namespace strata::delaunay2d

@@ -1,0 +1,786 @@
+// A plane of contours: steps (a)-(c) of Boissonnat & Geiger, classification, skeletons.
+//
+// Contours are kept as cyclic vertex lists (next_/prev_), "pieces" (v, next_[v]) being
+// the pieces of the input segments between the vertices inserted on them. Refinement is
+// one worklist of pieces: a piece that is not a Delaunay edge is split (b); a piece that
+// is an edge but sees an obtuse angle in its inside triangle gets the projection of the
+// opposite vertex (c). Every insertion puts the pieces it destroyed (edges flipped or
+// split away, logged by the triangulation) back on the list. The inside side of each
+// contour is fixed once by the nesting-parity flood fill after (b): along one simple
+// contour the region stays on the same side.
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "hilbert.hpp"
+#include "strata/delaunay2d/plane.hpp"
+#include "strata/geom/predicates.hpp"
+
+namespace strata::delaunay2d {
+
+namespace {
+
+constexpr int kNext[3] = {1, 2, 0};
+constexpr int kPrev[3] = {2, 0, 1};
+
+double dist2(const geom::Point2& a, const geom::Point2& b) {
+  const double dx = a.x - b.x;
+  const double dy = a.y - b.y;
+  return dx * dx + dy * dy;
+}
+
+// Constructed points stay in the exact range: a coordinate too small to be exact is 0
+// (it only moves a placed point by less than 2^-150).
+geom::Point2 snap(geom::Point2 p) {
+  if (std::fabs(p.x) < geom::kMinMagnitude) p.x = 0.0;
+  if (std::fabs(p.y) < geom::kMinMagnitude) p.y = 0.0;
+  return p;
+}
+
+geom::Point2 lerp(const geom::Point2& a, const geom::Point2& b, double t) {
+  return snap({a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t});
+}
+
+double segment_distance(const geom::Point2& x, const geom::Point2& a, const geom::Point2& b) {
+  const double dx = b.x - a.x;
+  const double dy = b.y - a.y;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((x.x - a.x) * dx + (x.y - a.y) * dy) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::sqrt(dist2(x, {a.x + dx * t, a.y + dy * t}));
+}
+
+// Liang-Barsky: the parameter range [t0, t1] of p + t d (t0 >= lo) inside the box.
+bool clip(const Box& box, const geom::Point2& p, const geom::Point2& d, double& t0, double& t1) {
+  const double ps[4] = {-d.x, d.x, -d.y, d.y};
+  const double qs[4] = {p.x - box.lo.x, box.hi.x - p.x, p.y - box.lo.y, box.hi.y - p.y};
+  for (int i = 0; i < 4; ++i) {
+    if (ps[i] == 0) {
+      if (qs[i] < 0) return false;
+      continue;
+    }
+    const double r = qs[i] / ps[i];
+    if (ps[i] < 0) {
+      t0 = std::max(t0, r);
+    } else {
+      t1 = std::min(t1, r);
+    }
+  }
+  return t0 <= t1 && std::isfinite(t0) && std::isfinite(t1);
+}
+
+bool finite_point(const geom::Point2& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+}  // namespace
+
+// ---- construction -----------------------------------------------------------------------
+
+PlaneTriangulation::PlaneTriangulation(const geom::Section& section, const PlaneOptions& options)
+    : PlaneTriangulation(section.contours, section.z, options) {}
+
+PlaneTriangulation::PlaneTriangulation(const std::vector<geom::Contour>& contours, double z,
+                                       const PlaneOptions& options)
+    : z_(z), options_(options) {
+  build(contours);
+  std::vector<VertexId> work(tri_.vertex_count());
+  for (std::size_t v = 0; v < work.size(); ++v) work[v] = static_cast<VertexId>(v);
+  refine(std::move(work));
+}
+
+void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
+  const std::uint32_t count = static_cast<std::uint32_t>(contours.size());
+  stats_.contours = count;
+  contour_vertices_.resize(count);
+  std::vector<geom::Point2> all;
+  std::vector<std::pair<std::uint32_t, std::size_t>> origin;  // contour, input index
+  std::vector<std::size_t> first(count + 1, 0);
+  for (std::uint32_t c = 0; c < count; ++c) {
+    const std::vector<geom::Point2>& pts = contours[c].points;
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      if (!geom::in_exact_range(pts[k])) {
+        throw CoordinateRangeError("contour " + std::to_string(c) + " vertex " +
+                                       std::to_string(k) +
+                                       ": coordinate outside the exact range of the predicates",
+                                   pts[k]);
+      }
+    }
+    const std::size_t base = all.size();
+    first[c] = base;
+    std::vector<VertexId>& map = contour_vertices_[c];
+    map.resize(pts.size());
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      if (all.size() > base && all.back() == pts[k]) {
+        ++stats_.merged_duplicates;
+      } else {
+        all.push_back(pts[k]);
+        origin.push_back({c, k});
+      }
+      map[k] = static_cast<VertexId>(all.size() - 1);
+    }
+    while (all.size() - base > 1 && all.back() == all[base]) {
+      const VertexId gone = static_cast<VertexId>(all.size() - 1);
+      for (VertexId& m : map) {
+        if (m == gone) m = static_cast<VertexId>(base);
+      }
+      all.pop_back();
+      origin.pop_back();
+      ++stats_.merged_duplicates;
+    }
+    const std::size_t m = all.size() - base;
+    if (m < 3) {
+      throw DegenerateContourError("contour " + std::to_string(c) + " has " + std::to_string(m) +
+                                       " distinct vertices (at least 3 needed)",
+                                   c, 0);
+    }
+    bool flat = true;
+    for (std::size_t j = base + 2; j < all.size() && flat; ++j) {
+      flat = geom::orient2d(all[base], all[base + 1], all[j]) == 0;
+    }
+    if (flat) {
+      throw DegenerateContourError("contour " + std::to_string(c) + " has all its vertices collinear",
+                                   c, 0);
+    }
+  }
+  first[count] = all.size();
+  const std::size_t n = all.size();
+  stats_.contour_vertices = n;
+  kind_.assign(n, VertexKind::Contour);
+  contour_.resize(n);
+  next_.resize(n);
+  prev_.resize(n);
+  for (std::uint32_t c = 0; c < count; ++c) {
+    const std::size_t base = first[c];
+    const std::size_t m = first[c + 1] - base;
+    for (std::size_t j = 0; j < m; ++j) {
+      contour_[base + j] = c;
+      next_[base + j] = static_cast<VertexId>(base + (j + 1) % m);
+      prev_[base + j] = static_cast<VertexId>(base + (j + m - 1) % m);
+    }
+  }
+  tri_.reserve(n + n / 2 + 16);
+  tri_.points_ = std::move(all);
+  tri_.vertex_triangle_.assign(n, kNoTriangle);
+
+  // Contours in a spatial order of their first vertices, so that the walk from the end of
+  // one contour to the start of the next stays short.
+  std::vector<geom::Point2> starts(count);
+  for (std::uint32_t c = 0; c < count; ++c) starts[c] = tri_.points_[first[c]];
+  const std::vector<std::uint32_t> order = hilbert_order(starts);
+  for (const std::uint32_t c : order) {
+    const std::size_t base = first[c];
+    const std::size_t m = first[c + 1] - base;
+    const auto insert_one = [&](std::size_t j, std::size_t hint_j, bool hinted) {
+      const VertexId v = static_cast<VertexId>(base + j);
+      const TriangleId start =
+          hinted ? tri_.vertex_triangle_[static_cast<VertexId>(base + hint_j)] : kNoTriangle;
+      const InsertResult r = tri_.insert_reserved(v, start);
+      if (!r.inserted) {
+        const auto& here = origin[v];
+        const auto& there = origin[r.vertex];
+        throw DegenerateContourError(
+            "contour " + std::to_string(here.first) + " vertex " + std::to_string(here.second) +
+                " equals contour " + std::to_string(there.first) + " vertex " +
+                std::to_string(there.second) + " (contours touch)",
+            here.first, here.second);
+      }
+    };
+    if (!options_.coarse_to_fine) {
+      for (std::size_t j = 0; j < m; ++j) insert_one(j, 0, false);
+      continue;
+    }
+    std::size_t stride = 1;
+    while (stride < m) stride <<= 1;
+    insert_one(0, 0, false);
+    for (std::size_t s = stride / 2; s >= 1; s >>= 1) {
+      for (std::size_t j = s; j < m; j += 2 * s) insert_one(j, j - s, true);
+      if (s == 1) break;
+    }
+  }
+  stats_.insertions = tri_.stats().insertions;
+  stats_.walk_steps = tri_.stats().walk_steps;
+}
+
+VertexId PlaneTriangulation::add_vertex_record(VertexKind kind, std::uint32_t contour) {
+  kind_.push_back(kind);
+  contour_.push_back(contour);
+  next_.push_back(kInfiniteVertex);
+  prev_.push_back(kInfiniteVertex);
+  return static_cast<VertexId>(kind_.size() - 1);
+}
+
+// Inserts p on the piece (a, next_[a]). Returns the new vertex, or kInfiniteVertex if p
+// equals an existing vertex (nothing changes then).
+VertexId PlaneTriangulation::insert_on_piece(VertexId a, const geom::Point2& p, VertexKind kind) {
+  const VertexId b = next_[a];
+  const InsertResult r = tri_.insert_near(p, a);
+  if (!r.inserted) return kInfiniteVertex;
+  const VertexId m = add_vertex_record(kind, contour_[a]);
+  next_[a] = m;
+  prev_[m] = a;
+  next_[m] = b;
+  prev_[b] = m;
+  if (kind == VertexKind::Containment) ++stats_.added_containment;
+  if (kind == VertexKind::Obtuse) ++stats_.added_obtuse;
+  return m;
+}
+
+bool PlaneTriangulation::has_edge(VertexId a, VertexId b) const {
+  const TriangleId start = tri_.incident_triangle(a);
+  if (start == kNoTriangle) return false;
+  TriangleId t = start;
+  do {
+    const Triangle& tr = tri_.triangle(t);
+    const int i = tr.v[0] == a ? 0 : tr.v[1] == a ? 1 : 2;
+    if (tr.v[kNext[i]] == b || tr.v[kPrev[i]] == b) return true;
+    t = tr.n[kNext[i]];
+  } while (t != start);
+  return false;
+}
+
+// Angle at c in triangle (a, b, c) exceeds 90 degrees: (a - c) . (b - c) < 0, evaluated
+// exactly as the cross product (a - c) x (rot(b) - rot(c)) with rot(x, y) = (-y, x).
+bool PlaneTriangulation::obtuse_opposite(VertexId a, VertexId b, VertexId c) const {
+  const geom::Point2& pa = tri_.point(a);
+  const geom::Point2& pb = tri_.point(b);
+  const geom::Point2& pc = tri_.point(c);
+  return geom::cross_of_differences(pc, pa, {-pc.y, pc.x}, {-pb.y, pb.x}) < 0;
+}
+
+// ---- refinement ---------------------------------------------------------------------------
+
+namespace {
+
+// Split point of a missing piece (p, q): at a power-of-two distance from p when only p is
+// an input vertex (concentric shells: pieces of segments meeting at p are cut at the
+// same radii, so they stop encroaching on each other), symmetrically for q, else the
+// midpoint.
+geom::Point2 split_point(const geom::Point2& p, bool p_input, const geom::Point2& q, bool q_input) {
+  if (p_input == q_input) return snap({p.x * 0.5 + q.x * 0.5, p.y * 0.5 + q.y * 0.5});
+  const geom::Point2& anchor = p_input ? p : q;
+  const geom::Point2& other = p_input ? q : p;
+  const double len = std::sqrt(dist2(anchor, other));
+  int e = 0;
+  const double f = std::frexp(len * 0.5, &e);  // len / 2 = f 2^e, f in [0.5, 1)
+  const double d = std::ldexp(1.0, f < 0.70710678118654752 ? e - 1 : e);
+  const double t = d / len;
+  if (!(t > 0 && t < 1)) return snap({p.x * 0.5 + q.x * 0.5, p.y * 0.5 + q.y * 0.5});
+  return lerp(anchor, other, t);
+}
+
+}  // namespace
+
+void PlaneTriangulation::refine(std::vector<VertexId> work) {
+  if (!options_.containment || tri_.dimension() < 2) {
+    classify();
+    return;
+  }
+  std::vector<VertexId> touched;
+  tri_.touched_ = &touched;
+  try {
+    ++stats_.refinement_passes;
+    restore_containment(work, touched);
+    classify();
+    if (options_.obtuse) {
+      ++stats_.refinement_passes;
+      for (std::size_t v = 0; v < next_.size(); ++v) {
+        if (next_[v] != kInfiniteVertex) work.push_back(static_cast<VertexId>(v));
+      }
+      if (fix_obtuse_angles(work, touched)) classify();
+    }
+  } catch (...) {
+    tri_.touched_ = nullptr;
+    throw;
+  }
+  tri_.touched_ = nullptr;
+  stats_.unresolved_obtuse = 0;
+  if (options_.obtuse) {
+    for (const ContourEdge& e : contour_edges_) {
+      const Triangle& t = tri_.triangle(e.inside);
+      const VertexId c = t.v[0] != e.a && t.v[0] != e.b ? t.v[0]
+                         : t.v[1] != e.a && t.v[1] != e.b ? t.v[1]
+                                                          : t.v[2];
+      if (obtuse_opposite(e.a, e.b, c)) ++stats_.unresolved_obtuse;
+    }
+  }
+  stats_.insertions = tri_.stats().insertions;
+  stats_.walk_steps = tri_.stats().walk_steps;
+}
+
+namespace {
+// Pieces whose edge or adjacent triangles may have changed: those at touched vertices.
+void requeue(std::vector<VertexId>& touched, const std::vector<VertexId>& next,
+             const std::vector<VertexId>& prev, std::vector<VertexId>& work) {
+  for (const VertexId v : touched) {
+    if (v >= next.size() || next[v] == kInfiniteVertex) continue;
+    work.push_back(v);
+    work.push_back(prev[v]);
+  }
+  touched.clear();
+}
+}  // namespace
+
+// Splits the piece (a, next_[a]), which is not an edge; returns the new vertex.
+VertexId PlaneTriangulation::split_missing_piece(VertexId a) {
+  const VertexId b = next_[a];
+  const geom::Point2 pa = tri_.point(a);
+  const geom::Point2 pb = tri_.point(b);
+  const geom::Point2 m =
+      split_point(pa, kind_[a] == VertexKind::Contour, pb, kind_[b] == VertexKind::Contour);
+  if (m == pa || m == pb) {
+    throw RefinementError("contour " + std::to_string(contour_[a]) +
+                              ": a piece too short to split is still not a Delaunay edge "
+                              "(contours cross or touch)",
+                          contour_[a]);
+  }
+  const VertexId id = insert_on_piece(a, m, VertexKind::Containment);
+  if (id == kInfiniteVertex) {
+    throw RefinementError("contour " + std::to_string(contour_[a]) +
+                              ": a split point falls on an existing vertex (contours touch)",
+                          contour_[a]);
+  }
+  if (stats_.added_containment + stats_.added_obtuse > 64 * stats_.contour_vertices + 100000) {
+    throw RefinementError("contour " + std::to_string(contour_[a]) +
+                              ": refinement exceeded its budget (contours cross?)",
+                          contour_[a]);
+  }
+  return id;
+}
+
+// Step (b) alone: split pieces until each is an edge.
+void PlaneTriangulation::restore_containment(std::vector<VertexId>& work,
+                                             std::vector<VertexId>& touched) {
+  touched.clear();
+  while (!work.empty()) {
+    const VertexId a = work.back();
+    work.pop_back();
+    const VertexId b = next_[a];
+    if (b == kInfiniteVertex || has_edge(a, b)) continue;
+    const VertexId id = split_missing_piece(a);
+    work.push_back(a);
+    work.push_back(id);
+    requeue(touched, next_, prev_, work);
+  }
+}
+
+// Steps (b) and (c) together on one worklist; needs the inside side of each contour
+// (classify() after a first containment pass). Returns whether anything was inserted.
+bool PlaneTriangulation::fix_obtuse_angles(std::vector<VertexId>& work,
+                                           std::vector<VertexId>& touched) {
+  std::vector<std::uint8_t> inside_left(stats_.contours, 1);
+  for (const ContourEdge& e : contour_edges_) inside_left[e.contour] = next_[e.a] == e.b ? 1 : 0;
+  const std::size_t budget = 64 * stats_.contour_vertices + 100000;
+  bool inserted = false;
+  touched.clear();
+  while (!work.empty()) {
+    const VertexId a = work.back();
+    work.pop_back();
+    const VertexId b = next_[a];
+    if (b == kInfiniteVertex) continue;
+    if (!has_edge(a, b)) {
+      const VertexId id = split_missing_piece(a);
+      work.push_back(a);
+      work.push_back(id);
+      requeue(touched, next_, prev_, work);
+      inserted = true;
+      continue;
+    }
+    // The inside triangle: the one with the directed edge a->b if the region is on the
+    // left of this contour's direction, else the one with b->a.
+    int e = 0;
+    const bool left = inside_left[contour_[a]] != 0;
+    const TriangleId t = left ? tri_.find_edge(a, b, &e) : tri_.find_edge(b, a, &e);
+    if (t == kNoTriangle || tri_.is_infinite(t)) continue;
+    const VertexId c = tri_.triangle(t).v[e];
+    if (!obtuse_opposite(a, b, c)) continue;
+    const geom::Point2 pa = tri_.point(a);
+    const geom::Point2 pb = tri_.point(b);
+    const geom::Point2 pc = tri_.point(c);
+    const double dx = pb.x - pa.x;
+    const double dy = pb.y - pa.y;
+    const double s = ((pc.x - pa.x) * dx + (pc.y - pa.y) * dy) / (dx * dx + dy * dy);
+    const geom::Point2 h = lerp(pa, pb, std::clamp(s, 0.0, 1.0));
+    if (h == pa || h == pb) continue;  // unresolvable at this precision; counted later
+    const VertexId id = insert_on_piece(a, h, VertexKind::Obtuse);
+    if (id == kInfiniteVertex) continue;
+    inserted = true;
+    if (stats_.added_containment + stats_.added_obtuse > budget) {
+      throw RefinementError("contour " + std::to_string(contour_[a]) +
+                                ": refinement exceeded its budget",
+                            contour_[a]);
+    }
+    work.push_back(a);
+    work.push_back(id);
+    requeue(touched, next_, prev_, work);
+  }
+  return inserted;
+}
+
+// ---- classification -------------------------------------------------------------------------
+
+void PlaneTriangulation::classify() {
+  const std::size_t f = tri_.triangle_count();
+  inside_.assign(f, 0);
+  contour_edge_bits_.assign(f, 0);
+  contour_edges_.clear();
+  if (tri_.dimension() < 2) return;
+  for (std::size_t v = 0; v < next_.size(); ++v) {
+    const VertexId w = next_[v];
+    if (w == kInfiniteVertex) continue;
+    int e = 0;
+    const TriangleId t = tri_.find_edge(static_cast<VertexId>(v), w, &e);
+    if (t == kNoTriangle) continue;  // containment disabled: not an edge
+    const TriangleId u = tri_.triangle(t).n[e];
+    const Triangle& ut = tri_.triangle(u);
+    const int j = ut.n[0] == t ? 0 : ut.n[1] == t ? 1 : 2;
+    contour_edge_bits_[t] |= static_cast<std::uint8_t>(1u << e);
+    contour_edge_bits_[u] |= static_cast<std::uint8_t>(1u << j);
+  }
+  // Flood fill from the unbounded region (outside), toggling across contour edges.
+  std::vector<std::uint8_t> seen(f, 0);
+  std::vector<TriangleId> stack;
+  for (TriangleId t = 0; t < f; ++t) {
+    if (tri_.is_infinite(t)) {
+      seen[t] = 1;
+      stack.push_back(t);
+      break;
+    }
+  }
+  while (!stack.empty()) {
+    const TriangleId t = stack.back();
+    stack.pop_back();
+    const Triangle& tr = tri_.triangle(t);
+    for (int i = 0; i < 3; ++i) {
+      const TriangleId u = tr.n[i];
+      if (seen[u]) continue;
+      seen[u] = 1;
+      inside_[u] = static_cast<std::uint8_t>(inside_[t] ^ ((contour_edge_bits_[t] >> i) & 1u));
+      stack.push_back(u);
+    }
+  }
+  for (TriangleId t = 0; t < f; ++t) {
+    if (tri_.is_infinite(t)) inside_[t] = 0;
+  }
+  // Contour edges, region on the left, contour by contour along next_.
+  for (std::uint32_t c = 0; c < contour_vertices_.size(); ++c) {
+    const VertexId start = contour_vertices_[c][0];
+    VertexId a = start;
+    do {
+      const VertexId b = next_[a];
+      int e = 0;
+      const TriangleId t = tri_.find_edge(a, b, &e);
+      if (t != kNoTriangle) {
+        const TriangleId u = tri_.triangle(t).n[e];
+        if (inside_[t]) {
+          contour_edges_.push_back({a, b, c, t, u});
+        } else {
+          contour_edges_.push_back({b, a, c, u, t});
+        }
+      }
+      a = b;
+    } while (a != start);
+  }
+}
+
+// ---- queries ------------------------------------------------------------------------------
+
+VertexId PlaneTriangulation::contour_vertex(std::uint32_t contour, std::size_t index) const {
+  return contour_vertices_.at(contour).at(index);
+}
+
+EdgeKind PlaneTriangulation::edge_kind(TriangleId t, int i) const {
+  if ((contour_edge_bits_[t] >> i) & 1u) return EdgeKind::Contour;
+  return inside_[t] ? EdgeKind::Inside : EdgeKind::Outside;
+}
+
+std::vector<VoronoiEdge> PlaneTriangulation::internal_skeleton() const {
+  std::vector<VoronoiEdge> out;
+  for (TriangleId t = 0; t < tri_.triangle_count(); ++t) {
+    if (!inside_[t]) continue;
+    const Triangle& tr = tri_.triangle(t);
+    for (int i = 0; i < 3; ++i) {
+      const TriangleId u = tr.n[i];
+      if (u < t || ((contour_edge_bits_[t] >> i) & 1u)) continue;
+      out.push_back({t, u, tr.v[kNext[i]], tr.v[kPrev[i]]});
+    }
+  }
+  return out;
+}
+
+std::vector<VoronoiEdge> PlaneTriangulation::external_skeleton() const {
+  std::vector<VoronoiEdge> out;
+  for (TriangleId t = 0; t < tri_.triangle_count(); ++t) {
+    if (inside_[t] || tri_.is_infinite(t)) continue;
+    const Triangle& tr = tri_.triangle(t);
+    for (int i = 0; i < 3; ++i) {
+      const TriangleId u = tr.n[i];
+      if ((contour_edge_bits_[t] >> i) & 1u) continue;
+      if (!tri_.is_infinite(u) && u < t) continue;
+      out.push_back({t, u, tr.v[kNext[i]], tr.v[kPrev[i]]});
+    }
+  }
+  return out;
+}
+
+geom::Point2 PlaneTriangulation::circumcenter(TriangleId t) const {
+  const Triangle& tr = tri_.triangle(t);
+  const geom::Point2& a = tri_.point(tr.v[0]);
+  const geom::Point2& b = tri_.point(tr.v[1]);
+  const geom::Point2& c = tri_.point(tr.v[2]);
+  const double bx = b.x - a.x, by = b.y - a.y;
+  const double cx = c.x - a.x, cy = c.y - a.y;
+  const double b2 = bx * bx + by * by;
+  const double c2 = cx * cx + cy * cy;
+  const double d = 2 * (bx * cy - by * cx);
+  return {a.x + (cy * b2 - by * c2) / d, a.y + (bx * c2 - cx * b2) / d};
+}
+
+std::vector<Segment2> PlaneTriangulation::external_skeleton_segments(const Box& box) const {
+  std::vector<Segment2> out;
+  for (const VoronoiEdge& e : external_skeleton()) {
+    const geom::Point2 c0 = circumcenter(e.t0);
+    if (!finite_point(c0)) continue;
+    geom::Point2 d;
+    double t0 = 0.0;
+    double t1 = 1.0;
+    if (tri_.is_infinite(e.t1)) {
+      const geom::Point2& a = tri_.point(e.a);
+      const geom::Point2& b = tri_.point(e.b);
+      d = {b.y - a.y, -(b.x - a.x)};  // right of a->b: out of the hull
+      t1 = INFINITY;
+    } else {
+      const geom::Point2 c1 = circumcenter(e.t1);
+      if (!finite_point(c1)) continue;
+      d = {c1.x - c0.x, c1.y - c0.y};
+    }
+    if (!clip(box, c0, d, t0, t1)) continue;
+    const geom::Point2 p{c0.x + d.x * t0, c0.y + d.y * t0};
+    const geom::Point2 q{c0.x + d.x * t1, c0.y + d.y * t1};
+    if (finite_point(p) && finite_point(q)) out.push_back({p, q});
+  }
+  return out;
+}
+
+Box PlaneTriangulation::bounding_box() const {
+  Box box{{0, 0}, {0, 0}};
+  const auto& pts = tri_.points();
+  if (pts.empty()) return box;
+  box.lo = box.hi = pts[0];
+  for (const geom::Point2& p : pts) {
+    box.lo.x = std::min(box.lo.x, p.x);
+    box.lo.y = std::min(box.lo.y, p.y);
+    box.hi.x = std::max(box.hi.x, p.x);
+    box.hi.y = std::max(box.hi.y, p.y);
+  }
+  return box;
+}
+
+// ---- step (d) ----------------------------------------------------------------------------
+
+namespace {
+
+// Nearest vertex to x by greedy descent from `start` (in a Delaunay triangulation a
+// vertex that is not the nearest has a nearer neighbour). Placement only.
+VertexId nearest_vertex(const Triangulation& t, const geom::Point2& x, VertexId start) {
+  VertexId v = start;
+  double best = dist2(x, t.point(v));
+  for (;;) {
+    VertexId next = v;
+    const TriangleId first = t.incident_triangle(v);
+    TriangleId tri = first;
+    do {
+      const Triangle& tr = t.triangle(tri);
+      const int i = tr.v[0] == v ? 0 : tr.v[1] == v ? 1 : 2;
+      const VertexId w = tr.v[kNext[i]];
+      if (w != kInfiniteVertex) {
+        const double d = dist2(x, t.point(w));
+        if (d < best) {
+          best = d;
+          next = w;
+        }
+      }
+      tri = tr.n[kNext[i]];
+    } while (tri != first);
+    if (next == v) return v;
+    v = next;
+  }
+}
+
+double circumradius(const Triangulation& t, TriangleId id) {
+  const Triangle& tr = t.triangle(id);
+  const geom::Point2& a = t.point(tr.v[0]);
+  const geom::Point2& b = t.point(tr.v[1]);
+  const geom::Point2& c = t.point(tr.v[2]);
+  const double ab = std::sqrt(dist2(a, b));
+  const double bc = std::sqrt(dist2(b, c));
+  const double ca = std::sqrt(dist2(c, a));
+  const double cross = std::fabs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+  return cross > 0 ? ab * bc * ca / (2 * cross) : INFINITY;
+}
+
+}  // namespace
+
+std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>& segments) {
+  if (tri_.dimension() < 2 || segments.empty()) return 0;
+  // Decisions about where the region is and how far the contour is are taken on the plane
+  // as it is now (after (c)); spacing between new points on the growing triangulation.
+  const Triangulation base = tri_;
+  const std::vector<std::uint8_t> base_inside = inside_;
+  const std::vector<std::uint8_t> base_bits = contour_edge_bits_;
+  const Box box = bounding_box();
+  const double diag = std::sqrt(dist2(box.lo, box.hi));
+  std::size_t added = 0;
+  VertexId hint = 0;
+  for (const Segment2& s : segments) {
+    if (!finite_point(s.a) || !finite_point(s.b)) continue;
+    const geom::Point2 d{s.b.x - s.a.x, s.b.y - s.a.y};
+    double t0 = 0.0;
+    double t1 = 1.0;
+    if (!clip(box, s.a, d, t0, t1)) continue;
+    const geom::Point2 a{s.a.x + d.x * t0, s.a.y + d.y * t0};
+    const geom::Point2 b{s.a.x + d.x * t1, s.a.y + d.y * t1};
+    const double len = std::sqrt(dist2(a, b));
+    if (!(len > 0)) continue;
+    const double min_step = std::max(len / 1024, diag * 1e-6);
+    for (double u = 0; u <= len;) {
+      const geom::Point2 x = lerp(a, b, u / len);
+      double step = min_step;
+      const Location loc = base.locate(x, base.incident_triangle(hint));
+      stats_.walk_steps += loc.steps;
+      const bool in_face = loc.kind == Location::Kind::Face && base_inside[loc.triangle];
+      const bool in_edge = loc.kind == Location::Kind::Edge && base_inside[loc.triangle] &&
+                           !((base_bits[loc.triangle] >> loc.index) & 1u);
+      if (loc.kind != Location::Kind::Outside && loc.kind != Location::Kind::None) {
+        const Triangle& tr = base.triangle(loc.triangle);
+        VertexId start = tr.v[0] != kInfiniteVertex ? tr.v[0] : tr.v[1];
+        const VertexId near = nearest_vertex(base, x, start);
+        hint = near;
+        double contour_distance = std::sqrt(dist2(x, base.point(near)));
+        if (next_[near] != kInfiniteVertex) {
+          contour_distance = std::min(
+              {contour_distance, segment_distance(x, base.point(near), base.point(next_[near])),
+               segment_distance(x, base.point(prev_[near]), base.point(near))});
+        }
+        step = std::max(step, contour_distance * 0.5);
+        if (in_face || in_edge) {
+          const double spacing = 0.5 * circumradius(base, loc.triangle);
+          const VertexId now = nearest_vertex(tri_, x, near);
+          if (contour_distance >= spacing && std::sqrt(dist2(x, tri_.point(now))) >= spacing &&
+              geom::in_exact_range(x)) {
+            const InsertResult r = tri_.insert_near(x, now);
+            if (r.inserted) {
+              add_vertex_record(VertexKind::Skeleton, kNoContour);
+              ++added;
+              ++stats_.added_skeleton;
+            }
+          }
+          step = std::max(step, spacing * 0.5);
+        }
+      }
+      u += step;
+    }
+  }
+  if (added == 0) return 0;
+  std::vector<VertexId> work;
+  for (std::size_t v = 0; v < next_.size(); ++v) {
+    if (next_[v] != kInfiniteVertex) work.push_back(static_cast<VertexId>(v));
+  }
+  refine(std::move(work));
+  return added;
+}
+
+// ---- validation ----------------------------------------------------------------------------
+
+Validation PlaneTriangulation::validate() const {
+  const auto fail = [](std::string message) { return Validation{false, std::move(message)}; };
+  Validation base = tri_.validate();
+  if (!base.ok) return base;
+  const std::size_t n = tri_.vertex_count();
+  if (kind_.size() != n || contour_.size() != n || next_.size() != n || prev_.size() != n) {
+    return fail("per-vertex arrays differ in size from the vertex count");
+  }
+  const std::size_t f = tri_.triangle_count();
+  if (inside_.size() != f || contour_edge_bits_.size() != f) {
+    return fail("per-triangle arrays differ in size from the triangle count");
+  }
+  // Contour cycles: next_/prev_ inverse, each contour one cycle through all its vertices.
+  std::vector<std::size_t> on_contour(contour_vertices_.size(), 0);
+  for (std::size_t v = 0; v < n; ++v) {
+    const bool skeleton = kind_[v] == VertexKind::Skeleton;
+    if (skeleton != (next_[v] == kInfiniteVertex) || skeleton != (contour_[v] == kNoContour)) {
+      return fail("vertex " + std::to_string(v) + ": kind, contour and links disagree");
+    }
+    if (skeleton) continue;
+    if (next_[v] >= n || prev_[next_[v]] != v || contour_[next_[v]] != contour_[v]) {
+      return fail("vertex " + std::to_string(v) + ": broken contour links");
+    }
+    ++on_contour[contour_[v]];
+  }
+  for (std::uint32_t c = 0; c < contour_vertices_.size(); ++c) {
+    std::size_t length = 0;
+    VertexId v = contour_vertices_[c][0];
+    do {
+      v = next_[v];
+      ++length;
+    } while (v != contour_vertices_[c][0] && length <= n);
+    if (length != on_contour[c]) return fail("contour " + std::to_string(c) + " is not one cycle");
+  }
+  if (tri_.dimension() < 2) return {};
+  // Contour pieces are edges (if (b) ran), marked on both sides, separating inside from
+  // outside; no other edge separates; marks count twice the pieces.
+  std::size_t pieces = 0;
+  for (std::size_t v = 0; v < n; ++v) {
+    if (next_[v] == kInfiniteVertex) continue;
+    ++pieces;
+    int e = 0;
+    TriangleId t = tri_.find_edge(static_cast<VertexId>(v), next_[v], &e);
+    if (t == kNoTriangle) {
+      if (!options_.containment) continue;
+      return fail("contour piece " + std::to_string(v) + "-" + std::to_string(next_[v]) +
+                  " is not a Delaunay edge");
+    }
+    if (!((contour_edge_bits_[t] >> e) & 1u)) return fail("contour piece not marked");
+  }
+  std::size_t marks = 0;
+  for (TriangleId t = 0; t < f; ++t) {
+    const Triangle& tr = tri_.triangle(t);
+    if (tri_.is_infinite(t) && inside_[t]) return fail("infinite triangle marked inside");
+    for (int i = 0; i < 3; ++i) {
+      const bool mark = (contour_edge_bits_[t] >> i) & 1u;
+      marks += mark ? 1 : 0;
+      const TriangleId u = tr.n[i];
+      const Triangle& ut = tri_.triangle(u);
+      const int j = ut.n[0] == t ? 0 : ut.n[1] == t ? 1 : 2;
+      if (mark != (((contour_edge_bits_[u] >> j) & 1u) != 0)) {
+        return fail("contour mark not symmetric");
+      }
+      if (options_.containment && (mark == (inside_[t] == inside_[u]))) {
+        return fail("triangles " + std::to_string(t) + ", " + std::to_string(u) +
+                    (mark ? ": a contour edge does not separate inside from outside"
+                          : ": inside and outside triangles meet across a non-contour edge"));
+      }
+    }
+  }
+  if (options_.containment && marks != 2 * pieces) return fail("contour marks on non-pieces");
+  if (!options_.containment) return {};
+  // contour_edges(): one per piece, region on the left.
+  if (contour_edges_.size() != pieces) return fail("contour_edges() misses pieces");
+  for (const ContourEdge& e : contour_edges_) {
+    int k = 0;
+    if (tri_.find_edge(e.a, e.b, &k) != e.inside || !inside_[e.inside] || inside_[e.outside] ||
+        tri_.triangle(e.inside).n[k] != e.outside) {
+      return fail("contour edge " + std::to_string(e.a) + "-" + std::to_string(e.b) +
+                  " has the region on the wrong side");
+    }
+    if (options_.obtuse) {
+      const VertexId c = tri_.triangle(e.inside).v[k];
+      if (obtuse_opposite(e.a, e.b, c)) {
+        return fail("obtuse angle opposite contour piece " + std::to_string(e.a) + "-" +
+                    std::to_string(e.b) + " in its inside triangle (IVS may leave the region)");
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace strata::delaunay2d

@@ -1,0 +1,334 @@
+// The refined plane (steps (a)-(d)): validate() after each step on phantom-like contours,
+// classification against an independent even-odd test, skeleton properties, errors.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "check.hpp"
+#include "d2d_brute.hpp"
+#include "d2d_shapes.hpp"
+#include "strata/delaunay2d/plane.hpp"
+#include "strata/geom/predicates.hpp"
+
+using namespace strata::delaunay2d;
+using strata::geom::Contour;
+using strata::geom::Point2;
+using namespace strata::test;
+
+namespace {
+
+void require_valid(const PlaneTriangulation& p, const char* what) {
+  const Validation v = p.validate();
+  if (!v.ok) std::fprintf(stderr, "%s: %s\n", what, v.message.c_str());
+  REQUIRE(v.ok);
+}
+
+// Even-odd parity of q against the refined contour pieces (exact orient2d, half-open
+// rule on y); q must not lie on a piece.
+bool inside_by_crossings(const PlaneTriangulation& p, const Point2& q) {
+  bool in = false;
+  for (const ContourEdge& e : p.contour_edges()) {
+    const Point2& a = p.point(e.a);
+    const Point2& b = p.point(e.b);
+    if ((a.y > q.y) == (b.y > q.y)) continue;
+    // Crossing of the ray to +x: q is left of the upward-directed segment.
+    const int o = a.y < b.y ? strata::geom::orient2d(a, b, q) : strata::geom::orient2d(b, a, q);
+    if (o > 0) in = !in;
+  }
+  return in;
+}
+
+// Every finite triangle whose centroid is strictly inside it: is_inside agrees with the
+// even-odd crossing count.
+std::size_t check_classification(const PlaneTriangulation& p) {
+  const Triangulation& t = p.triangulation();
+  std::size_t checked = 0;
+  const std::size_t stride = std::max<std::size_t>(1, t.triangle_count() / 400);
+  for (TriangleId i = 0; i < t.triangle_count(); i += static_cast<TriangleId>(stride)) {
+    if (t.is_infinite(i)) {
+      CHECK(!p.is_inside(i));
+      continue;
+    }
+    const auto& v = t.triangle(i).v;
+    const Point2 a = t.point(v[0]), b = t.point(v[1]), c = t.point(v[2]);
+    const Point2 g{(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3};
+    if (strata::geom::orient2d(a, b, g) <= 0 || strata::geom::orient2d(b, c, g) <= 0 ||
+        strata::geom::orient2d(c, a, g) <= 0) {
+      continue;
+    }
+    CHECK_EQ(p.is_inside(i), inside_by_crossings(p, g));
+    ++checked;
+  }
+  return checked;
+}
+
+double contour_distance(const PlaneTriangulation& p, const Point2& q) {
+  double best = INFINITY;
+  for (const ContourEdge& e : p.contour_edges()) {
+    const Point2& a = p.point(e.a);
+    const Point2& b = p.point(e.b);
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    double s = ((q.x - a.x) * dx + (q.y - a.y) * dy) / (dx * dx + dy * dy);
+    s = std::clamp(s, 0.0, 1.0);
+    best = std::min(best, std::hypot(q.x - a.x - s * dx, q.y - a.y - s * dy));
+  }
+  return best;
+}
+
+// After (c): the Voronoi vertex of every inside triangle lies in the region (or on its
+// boundary up to rounding: right triangles made by (c) have it on the contour).
+void check_ivs_inside(const PlaneTriangulation& p, double scale) {
+  const Triangulation& t = p.triangulation();
+  for (TriangleId i = 0; i < t.triangle_count(); ++i) {
+    if (!p.is_inside(i)) continue;
+    const Point2 c = p.circumcenter(i);
+    if (!inside_by_crossings(p, c)) {
+      const double d = contour_distance(p, c);
+      if (!(d <= 1e-9 * scale)) std::fprintf(stderr, "circumcentre %g outside\n", d);
+      CHECK(d <= 1e-9 * scale);
+    }
+  }
+}
+
+std::size_t real_edge_count(const Triangulation& t) {
+  std::size_t e = 0;
+  for (TriangleId i = 0; i < t.triangle_count(); ++i) {
+    const Triangle& tr = t.triangle(i);
+    for (int k = 0; k < 3; ++k) {
+      const VertexId a = tr.v[(k + 1) % 3], b = tr.v[(k + 2) % 3];
+      if (a != kInfiniteVertex && b != kInfiniteVertex && a < b) ++e;
+    }
+  }
+  return e;
+}
+
+void check_plane(const std::vector<Contour>& contours, const char* what, double scale) {
+  for (const bool coarse : {true, false}) {
+    PlaneOptions only_a;
+    only_a.containment = false;
+    only_a.obtuse = false;
+    only_a.coarse_to_fine = coarse;
+    const PlaneTriangulation a(contours, 0.0, only_a);
+    require_valid(a, what);
+    PlaneOptions only_ab = only_a;
+    only_ab.containment = true;
+    const PlaneTriangulation ab(contours, 0.0, only_ab);
+    require_valid(ab, what);
+    CHECK(check_classification(ab) > 0);
+    PlaneOptions all;
+    all.coarse_to_fine = coarse;
+    const PlaneTriangulation abc(contours, 0.0, all);
+    require_valid(abc, what);
+    CHECK(check_classification(abc) > 0);
+    CHECK_EQ(abc.stats().unresolved_obtuse, 0u);
+    check_ivs_inside(abc, scale);
+    // Every real edge is exactly one of contour / inside (IVS) / outside (EVS).
+    CHECK_EQ(abc.internal_skeleton().size() + abc.external_skeleton().size() +
+                 abc.contour_edges().size(),
+             real_edge_count(abc.triangulation()));
+    for (const VoronoiEdge& e : abc.internal_skeleton()) {
+      CHECK(abc.is_inside(e.t0) && abc.is_inside(e.t1));
+      CHECK(abc.triangulation().find_edge(e.a, e.b) == e.t0);
+    }
+    for (const VoronoiEdge& e : abc.external_skeleton()) {
+      CHECK(!abc.is_inside(e.t0) && !abc.is_inside(e.t1) &&
+            !abc.triangulation().is_infinite(e.t0));
+    }
+    // Kinds: added points are tagged and lie on their contour's pieces.
+    std::size_t containment = 0, obtuse = 0;
+    for (VertexId v = 0; v < abc.vertex_count(); ++v) {
+      containment += abc.kind(v) == VertexKind::Containment;
+      obtuse += abc.kind(v) == VertexKind::Obtuse;
+    }
+    CHECK_EQ(containment, abc.stats().added_containment);
+    CHECK_EQ(obtuse, abc.stats().added_obtuse);
+    CHECK_EQ(abc.vertex_count(), abc.stats().contour_vertices + containment + obtuse);
+    // (a) does not depend on the insertion order (ranks are the ids, reserved up front),
+    // and is the brute-force Delaunay triangulation for small inputs.
+    if (a.vertex_count() <= 60) {
+      CHECK(triangle_set(a.triangulation()) ==
+            brute_force_delaunay(a.triangulation().points()));
+    }
+    CHECK(triangle_set(a.triangulation()) ==
+          triangle_set(Triangulation::from_points(a.triangulation().points())));
+  }
+}
+
+}  // namespace
+
+STRATA_TEST(square_and_triangle) {
+  check_plane({Contour{{{0, 0}, {4, 0}, {4, 4}, {0, 4}}}}, "square", 4);
+  check_plane({Contour{{{0, 0}, {0, 4}, {4, 4}, {4, 0}}}}, "square cw", 4);
+  check_plane({Contour{{{0, 0}, {10, 0}, {5, 0.5}}}}, "flat triangle", 10);
+}
+
+STRATA_TEST(circles_and_nested_rings) {
+  check_plane({circle(0, 0, 10, 64)}, "circle", 10);
+  check_plane({circle(0, 0, 10, 2000)}, "fine circle", 10);
+  check_plane({circle(0, 0, 10, 64), reversed(circle(0.5, 0, 6, 40)), circle(0, 0.3, 3, 30),
+               reversed(circle(0, 0, 1, 12))},
+              "nested rings", 10);
+  check_plane({circle(0, 0, 1, 30), circle(2.5, 0, 1, 30), circle(0, 2.5, 1, 7)}, "three disks",
+              4);
+}
+
+STRATA_TEST(stars_with_sharp_spikes_terminate) {
+  check_plane({star(0, 0, 3, 10, 6, 20.0)}, "star tip 20", 10);
+  for (const double tip : {5.0, 1.0, 0.5, 0.1}) {
+    const std::string what = "star tip " + std::to_string(tip);
+    check_plane({star(0, 0, 3, 10, 12, tip)}, what.c_str(), 10);
+    const PlaneTriangulation crowded({star(0, 0, 3, 10, 12, tip, 6)}, 0.0);
+    require_valid(crowded, (what + " subdivided").c_str());
+    CHECK(crowded.stats().added_containment > 0);
+    std::fprintf(stderr, "%s subdivided: %zu containment, %zu obtuse points\n", what.c_str(),
+                 crowded.stats().added_containment, crowded.stats().added_obtuse);
+    check_plane({star(0, 0, 3, 10, 12, tip, 3)}, what.c_str(), 10);
+  }
+  check_plane({star(0, 0, 2, 10, 40, 1.0), reversed(circle(0, 0, 1, 20))}, "star with hole", 10);
+}
+
+STRATA_TEST(combs) {
+  check_plane({comb(8, 1, 1, 10, 2)}, "comb", 20);
+  check_plane({comb(20, 0.25, 0.05, 30, 1)}, "thin comb", 30);
+}
+
+STRATA_TEST(pixel_traced_shapes) {
+  const auto disk = traced_disk(12);
+  REQUIRE(disk.size() == 1);
+  check_plane(disk, "traced disk", 12);
+  const auto ring = traced_annulus(14, 7);
+  REQUIRE(ring.size() == 2);
+  check_plane(ring, "traced annulus", 14);
+}
+
+STRATA_TEST(duplicates_and_degenerate_contours) {
+  // Consecutive duplicates (also first == last) are merged and counted.
+  const Contour dup{{{0, 0}, {0, 0}, {4, 0}, {4, 4}, {4, 4}, {0, 4}, {0, 0}}};
+  const PlaneTriangulation p({dup}, 1.5);
+  require_valid(p, "merged duplicates");
+  CHECK_EQ(p.stats().merged_duplicates, 3u);
+  CHECK_EQ(p.stats().contour_vertices, 4u);
+  CHECK_EQ(p.contour_vertex(0, 1), p.contour_vertex(0, 0));
+  CHECK_EQ(p.contour_vertex(0, 6), p.contour_vertex(0, 0));
+  CHECK_EQ(p.z(), 1.5);
+  // Degenerate contours are typed errors naming the contour.
+  const auto throws_degenerate = [](const std::vector<Contour>& cs, std::uint32_t contour) {
+    try {
+      PlaneTriangulation q(cs, 0.0);
+    } catch (const DegenerateContourError& e) {
+      return e.contour() == contour;
+    }
+    return false;
+  };
+  CHECK(throws_degenerate({Contour{{{0, 0}, {1, 0}, {0, 0}}}}, 0));
+  CHECK(throws_degenerate({circle(0, 0, 10, 8), Contour{{{0, 0}, {1, 1}, {2, 2}}}}, 1));
+  CHECK(throws_degenerate({Contour{{{0, 0}, {4, 0}, {2, 2}, {4, 4}, {0, 4}, {2, 2}}}}, 0));
+  CHECK(throws_degenerate({Contour{{{0, 0}, {4, 0}, {4, 4}}}, Contour{{{4, 4}, {8, 4}, {8, 8}}}},
+                          1));
+  CHECK(throws_degenerate({Contour{}}, 0));
+  CHECK_THROWS(PlaneTriangulation({Contour{{{0, 0}, {1e200, 0}, {0, 1}}}}, 0.0));
+  // Crossing contours: containment cannot finish; a typed error, not a hang.
+  bool refinement_error = false;
+  try {
+    PlaneTriangulation q({Contour{{{0, 0}, {4, 0}, {4, 4}, {0, 4}}},
+                          Contour{{{2, 2}, {6, 2}, {6, 6}, {2, 6}}}},
+                         0.0);
+  } catch (const RefinementError&) {
+    refinement_error = true;
+  }
+  CHECK(refinement_error);
+  // An empty section is an empty plane.
+  const PlaneTriangulation empty(std::vector<Contour>{}, 0.0);
+  CHECK(empty.validate().ok);
+  CHECK_EQ(empty.vertex_count(), 0u);
+}
+
+STRATA_TEST(contour_order_location_is_constant_time) {
+  // A long smooth contour of varying curvature: coarse-to-fine with contour-neighbour
+  // hints keeps both the walk and the flips O(1) per vertex.
+  Contour c;
+  const int n = 50000;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * 3.14159265358979323846 * i / n;
+    c.points.push_back({std::cos(a) * (1 + 0.1 * std::sin(7 * a)), std::sin(a)});
+  }
+  PlaneOptions only_a;
+  only_a.containment = false;
+  only_a.obtuse = false;
+  const PlaneTriangulation p({c}, 0.0, only_a);
+  require_valid(p, "smooth contour");
+  const double walk = double(p.stats().walk_steps) / double(p.stats().insertions);
+  const double flips = double(p.triangulation().stats().flips) / n;
+  std::fprintf(stderr, "mean walk %.2f, flips %.2f per vertex\n", walk, flips);
+  CHECK(walk < 4.0);
+  CHECK(flips < 6.0);
+}
+
+STRATA_TEST(skeleton_points_follow_the_neighbours_evs) {
+  // Plane A: two disks side by side; plane B: one blob covering both. The EVS of A,
+  // projected on B, separates the two lobes; (d) puts points along it inside B.
+  const PlaneTriangulation a({circle(-2, 0, 1.5, 60), circle(2, 0, 1.5, 60)}, 0.0);
+  require_valid(a, "plane A");
+  PlaneTriangulation b({circle(0, 0, 4, 120)}, 1.0);
+  require_valid(b, "plane B");
+  Box box = b.bounding_box();
+  const auto segments = a.external_skeleton_segments(box);
+  REQUIRE(!segments.empty());
+  for (const Segment2& s : segments) {
+    CHECK(s.a.x >= box.lo.x && s.a.x <= box.hi.x && s.b.y >= box.lo.y && s.b.y <= box.hi.y);
+  }
+  const std::size_t before = b.vertex_count();
+  const std::size_t added = b.add_skeleton_points(segments);
+  require_valid(b, "plane B after (d)");
+  CHECK(added > 0);
+  CHECK_EQ(b.stats().added_skeleton, added);
+  std::size_t skeleton = 0;
+  for (VertexId v = 0; v < b.vertex_count(); ++v) {
+    if (b.kind(v) != VertexKind::Skeleton) continue;
+    ++skeleton;
+    CHECK_EQ(b.contour(v), kNoContour);
+    CHECK(inside_by_crossings(b, b.point(v)));
+    CHECK(contour_distance(b, b.point(v)) > 0.05);
+    // Along the separating line x = 0 (the bisector of the two disks).
+    CHECK(std::fabs(b.point(v).x) < 0.5);
+  }
+  CHECK_EQ(skeleton, added);
+  CHECK(b.vertex_count() >= before + added);
+  check_classification(b);
+  CHECK_EQ(b.stats().unresolved_obtuse, 0u);
+  // Far-away or degenerate segments change nothing.
+  PlaneTriangulation c({circle(0, 0, 4, 120)}, 1.0);
+  CHECK_EQ(c.add_skeleton_points({Segment2{{100, 100}, {200, 100}}, Segment2{{0, 0}, {0, 0}}}),
+           0u);
+  require_valid(c, "untouched");
+}
+
+STRATA_TEST(random_polygons_validate) {
+  // Star-shaped random polygons (radius varies per vertex), with random holes.
+  Rng rng(11);
+  for (int round = 0; round < 150; ++round) {
+    const int n = 3 + static_cast<int>(rng.below(60));
+    Contour c;
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * 3.14159265358979323846 * (i + 0.8 * rng.unit()) / n;
+      const double r = 5 + 5 * rng.unit();
+      c.points.push_back({r * std::cos(a), r * std::sin(a)});
+    }
+    std::vector<Contour> cs{c};
+    double clearance = INFINITY;  // distance from the origin to the polygon
+    for (int i = 0; i < n; ++i) {
+      const Point2 p = c.points[i], q = c.points[(i + 1) % n];
+      const double dx = q.x - p.x, dy = q.y - p.y;
+      const double s = std::clamp(-(p.x * dx + p.y * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+      clearance = std::min(clearance, std::hypot(p.x + s * dx, p.y + s * dy));
+    }
+    if (rng.below(2) && clearance > 1) {
+      cs.push_back(circle(0, 0, clearance * (0.3 + 0.6 * rng.unit()), 5 + int(rng.below(20))));
+    }
+    check_plane(cs, "random polygon", 10);
+  }
+}
+
+STRATA_TEST_MAIN()
