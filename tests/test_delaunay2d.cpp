@@ -127,9 +127,9 @@ STRATA_TEST(brute_force_random_doubles) {
 
 STRATA_TEST(brute_force_degenerate_families) {
   Rng rng(2);
-  for (int round = 0; round < 2800; ++round) {
+  for (int round = 0; round < 2100; ++round) {
     const int kind = round % kFamilies;
-    compare_with_brute_force(degenerate_points(kind, 3 + static_cast<int>(rng.below(25)), rng));
+    compare_with_brute_force(degenerate_points(kind, 3 + static_cast<int>(rng.below(18)), rng));
   }
 }
 

@@ -95,6 +95,10 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
   std::vector<geom::Point2> all;
   std::vector<std::pair<std::uint32_t, std::size_t>> origin;  // contour, input index
   std::vector<std::size_t> first(count + 1, 0);
+  std::size_t total = 0;
+  for (const geom::Contour& c : contours) total += c.points.size();
+  all.reserve(total);
+  origin.reserve(total);
   for (std::uint32_t c = 0; c < count; ++c) {
     const std::vector<geom::Point2>& pts = contours[c].points;
     for (std::size_t k = 0; k < pts.size(); ++k) {
@@ -162,6 +166,22 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
   tri_.points_ = std::move(all);
   tri_.vertex_triangle_.assign(n, kNoTriangle);
 
+  if (options_.spatial_order) {
+    for (const std::uint32_t v : hilbert_order(tri_.points_)) {
+      const InsertResult r = tri_.insert_reserved(v, kNoTriangle);
+      if (!r.inserted) {
+        throw DegenerateContourError(
+            "contour " + std::to_string(origin[v].first) + " vertex " +
+                std::to_string(origin[v].second) + " equals contour " +
+                std::to_string(origin[r.vertex].first) + " vertex " +
+                std::to_string(origin[r.vertex].second) + " (contours touch)",
+            origin[v].first, origin[v].second);
+      }
+    }
+    stats_.insertions = tri_.stats().insertions;
+    stats_.walk_steps = tri_.stats().walk_steps;
+    return;
+  }
   // Contours in a spatial order of their first vertices, so that the walk from the end of
   // one contour to the start of the next stays short.
   std::vector<geom::Point2> starts(count);
@@ -271,7 +291,13 @@ geom::Point2 split_point(const geom::Point2& p, bool p_input, const geom::Point2
 }  // namespace
 
 void PlaneTriangulation::refine(std::vector<VertexId> work) {
-  if (!options_.containment || tri_.dimension() < 2) {
+  if (!options_.containment) {  // (a) only: nothing is classified
+    inside_.assign(tri_.triangle_count(), 0);
+    contour_edge_bits_.assign(tri_.triangle_count(), 0);
+    contour_edges_.clear();
+    return;
+  }
+  if (tri_.dimension() < 2) {
     classify();
     return;
   }
@@ -732,10 +758,10 @@ Validation PlaneTriangulation::validate() const {
   for (std::size_t v = 0; v < n; ++v) {
     if (next_[v] == kInfiniteVertex) continue;
     ++pieces;
+    if (!options_.containment) continue;
     int e = 0;
     TriangleId t = tri_.find_edge(static_cast<VertexId>(v), next_[v], &e);
     if (t == kNoTriangle) {
-      if (!options_.containment) continue;
       return fail("contour piece " + std::to_string(v) + "-" + std::to_string(next_[v]) +
                   " is not a Delaunay edge");
     }

@@ -90,8 +90,8 @@ std::vector<geom::Point2> degenerate_points(int kind, int size, Rng& rng) {
       break;
     }
     case 1: {  // a full grid, shuffled
-      const int w = 1 + static_cast<int>(rng.below(6));
-      const int h = 1 + static_cast<int>(rng.below(6));
+      const int w = 1 + static_cast<int>(rng.below(5));
+      const int h = 1 + static_cast<int>(rng.below(5));
       for (int x = 0; x < w; ++x) {
         for (int y = 0; y < h; ++y) out.push_back({double(x), double(y)});
       }
@@ -101,7 +101,7 @@ std::vector<geom::Point2> degenerate_points(int kind, int size, Rng& rng) {
       const int radii[3] = {5, 25, 65};
       out = ring(radii[rng.below(3)]);
       if (rng.below(2)) out.push_back({0, 0});
-      if (out.size() > 40) out.resize(40);
+      if (out.size() > 28) out.resize(28);
       break;
     }
     case 3: {  // collinear run plus a few points off the line

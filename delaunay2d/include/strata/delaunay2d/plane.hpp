@@ -111,13 +111,19 @@ class RefinementError : public std::runtime_error {
 };
 
 struct PlaneOptions {
-  bool containment = true;  ///< run step (b) (classification needs it; off only for benchmarks)
+  /// Run step (b). Off (only for benchmarks of (a)) nothing is classified: every
+  /// triangle reads outside and contour_edges() is empty.
+  bool containment = true;
   bool obtuse = true;       ///< run step (c) (needs containment)
   /// Step (a) inserts each contour coarse to fine (every 2^k-th vertex, then the
   /// midpoints, ...), each vertex located from its already inserted contour neighbour:
   /// O(1) location like plain contour order, but without its quadratic flip cascades on
   /// long smooth contours. false: plain contour order (for the benchmark).
   bool coarse_to_fine = true;
+  /// Step (a) inserts all contour vertices in one spatial (Hilbert) order instead, for
+  /// contours given in no useful order. Same triangulation (ranks are the ids, which
+  /// stay in contour order); only the cost differs.
+  bool spatial_order = false;
 };
 
 /// Counters for the report (Figure 17 of the paper) and the benchmark.

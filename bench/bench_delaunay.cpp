@@ -1,0 +1,180 @@
+// strata-bench delaunay: per-vertex cost of the per-plane triangulation.
+//
+// Input: a grid of wobbly closed contours (1000 vertices each, or fewer for small n), n
+// vertices in all. Orders:
+//   contour  PlaneTriangulation in contour order (coarse to fine along each contour,
+//            located from the contour neighbour): (a), and (a)-(c).
+//   sorted   the same plane with spatial_order (one Hilbert order over all vertices).
+//   random   the vertices shuffled, inserted one by one by Triangulation::insert (the walk
+//            from the previous vertex has no locality: O(sqrt n) steps; only up to
+//            --max-random vertices, 2e5 by default).
+// Reported: processor-time microseconds per input vertex for (a) and for (a)-(c), mean walk steps per
+// located point, points added by (b) and (c) in % of the input.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <string>
+#include <vector>
+
+#include "bench.hpp"
+#include "strata/delaunay2d/plane.hpp"
+#include "strata/delaunay2d/triangulation.hpp"
+
+namespace {
+
+using strata::delaunay2d::PlaneOptions;
+using strata::delaunay2d::PlaneTriangulation;
+using strata::delaunay2d::Triangulation;
+using strata::geom::Contour;
+using strata::geom::Point2;
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::vector<Contour> make_contours(std::size_t n) {
+  const std::size_t per = std::min<std::size_t>(n, 1000);
+  const std::size_t count = (n + per - 1) / per;
+  const std::size_t side = static_cast<std::size_t>(std::ceil(std::sqrt(double(count))));
+  std::vector<Contour> out;
+  std::size_t left = n;
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t m = std::min(per, left);
+    left -= m;
+    const double cx = 10.0 * double(k % side);
+    const double cy = 10.0 * double(k / side);
+    const double phase = 0.7 * double(k);
+    Contour c;
+    c.points.reserve(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      const double a = 2 * kPi * double(i) / double(m);
+      const double r = 4.0 * (1 + 0.2 * std::sin(3 * a + phase) + 0.08 * std::sin(11 * a));
+      c.points.push_back({cx + r * std::cos(a), cy + r * std::sin(a)});
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+// Processor time, not wall time: the machine is shared, and the work is single-threaded.
+double seconds_since(std::clock_t t0) { return double(std::clock() - t0) / CLOCKS_PER_SEC; }
+
+struct Run {
+  std::size_t n = 0;
+  const char* order = "";
+  double us_a = 0;
+  double us_abc = -1;  // < 0: not measured
+  double walk = 0;
+  double containment_pct = -1;
+  double obtuse_pct = -1;
+};
+
+Run run_plane(const std::vector<Contour>& contours, std::size_t n, bool spatial) {
+  Run r;
+  r.n = n;
+  r.order = spatial ? "sorted" : "contour";
+  PlaneOptions a_only;
+  a_only.containment = false;
+  a_only.obtuse = false;
+  a_only.spatial_order = spatial;
+  auto t0 = std::clock();
+  {
+    const PlaneTriangulation p(contours, 0.0, a_only);
+    r.us_a = seconds_since(t0) * 1e6 / double(n);
+    r.walk = double(p.stats().walk_steps) / double(std::max<std::uint64_t>(1, p.stats().insertions));
+  }
+  PlaneOptions all;
+  all.spatial_order = spatial;
+  t0 = std::clock();
+  const PlaneTriangulation p(contours, 0.0, all);
+  r.us_abc = seconds_since(t0) * 1e6 / double(n);
+  r.containment_pct = 100.0 * double(p.stats().added_containment) / double(n);
+  r.obtuse_pct = 100.0 * double(p.stats().added_obtuse) / double(n);
+  return r;
+}
+
+Run run_random(const std::vector<Contour>& contours, std::size_t n) {
+  std::vector<Point2> pts;
+  pts.reserve(n);
+  for (const Contour& c : contours) pts.insert(pts.end(), c.points.begin(), c.points.end());
+  std::uint64_t state = 88172645463325252ull;
+  for (std::size_t i = pts.size(); i > 1; --i) {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    std::swap(pts[i - 1], pts[state % i]);
+  }
+  Run r;
+  r.n = n;
+  r.order = "random";
+  const auto t0 = std::clock();
+  Triangulation t;
+  t.reserve(n);
+  for (const Point2& p : pts) t.insert(p);
+  r.us_a = seconds_since(t0) * 1e6 / double(n);
+  r.walk = double(t.stats().walk_steps) / double(n);
+  return r;
+}
+
+std::string number(double v) {
+  if (v < 0) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+int run(const std::vector<std::string>& args) {
+  bool json = false;
+  std::size_t max_n = 1000000;
+  std::size_t max_random = 200000;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--json") {
+      json = true;
+    } else if (args[i] == "--max" && i + 1 < args.size()) {
+      max_n = static_cast<std::size_t>(std::atof(args[++i].c_str()));
+    } else if (args[i] == "--max-random" && i + 1 < args.size()) {
+      max_random = static_cast<std::size_t>(std::atof(args[++i].c_str()));
+    } else {
+      std::fprintf(stderr,
+                   "usage: strata-bench delaunay [--json] [--max N] [--max-random N]\n"
+                   "  sizes 1e3, 1e4, ... up to N (default 1e6; 1e7 takes ~1 min)\n");
+      return 2;
+    }
+  }
+  std::vector<Run> runs;
+  for (std::size_t n = 1000; n <= max_n; n *= 10) {
+    const std::vector<Contour> contours = make_contours(n);
+    runs.push_back(run_plane(contours, n, false));
+    runs.push_back(run_plane(contours, n, true));
+    if (n <= max_random) runs.push_back(run_random(contours, n));
+    if (!json) {
+      for (std::size_t k = runs.size() - (n <= max_random ? 3 : 2); k < runs.size(); ++k) {
+        const Run& r = runs[k];
+        std::printf("n=%-9zu %-8s (a) %7.3f us/vertex  (a)-(c) %7s us/vertex  walk %6.2f  "
+                    "added: containment %s%%, obtuse %s%%\n",
+                    r.n, r.order, r.us_a, number(r.us_abc).c_str(), r.walk,
+                    number(r.containment_pct).c_str(), number(r.obtuse_pct).c_str());
+      }
+      std::fflush(stdout);
+    }
+  }
+  if (json) {
+    std::printf("{\"machine\": %s, \"runs\": [", strata::bench::machine_json().c_str());
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const Run& r = runs[k];
+      std::printf("%s\n  {\"n\": %zu, \"order\": \"%s\", \"us_per_vertex_a\": %s, "
+                  "\"us_per_vertex_abc\": %s, \"walk_steps_mean\": %s, \"added_pct\": "
+                  "{\"containment\": %s, \"obtuse\": %s}}",
+                  k ? "," : "", r.n, r.order, number(r.us_a).c_str(), number(r.us_abc).c_str(),
+                  number(r.walk).c_str(), number(r.containment_pct).c_str(),
+                  number(r.obtuse_pct).c_str());
+    }
+    std::printf("\n]}\n");
+  }
+  return 0;
+}
+
+const strata::bench::Command kCommand{"delaunay", "per-plane Delaunay + refinements, us per vertex",
+                                      &run};
+
+}  // namespace
