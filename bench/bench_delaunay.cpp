@@ -1,7 +1,7 @@
 // strata-bench delaunay: per-vertex cost of the per-plane triangulation.
 //
-// Input: a grid of wobbly closed contours (1000 vertices each, or fewer for small n), n
-// vertices in all. Orders:
+// Input: a grid of wobbly closed contours with radial noise (1000 vertices each, or fewer
+// for small n), n vertices in all. Orders:
 //   contour  PlaneTriangulation in contour order (coarse to fine along each contour,
 //            located from the contour neighbour): (a), and (a)-(c).
 //   sorted   the same plane with spatial_order (one Hilbert order over all vertices).
@@ -46,9 +46,17 @@ std::vector<Contour> make_contours(std::size_t n) {
     const double phase = 0.7 * double(k);
     Contour c;
     c.points.reserve(m);
+    std::uint64_t noise = 0x9E3779B97F4A7C15ull * (k + 1);
     for (std::size_t i = 0; i < m; ++i) {
+      noise ^= noise << 13;
+      noise ^= noise >> 7;
+      noise ^= noise << 17;
+      // Radial noise of +-1.5% of the radius: a traced boundary, not a smooth curve, so
+      // that (b) and (c) have work to do.
+      const double jitter = 0.03 * (double(noise >> 11) * 0x1p-53 - 0.5);
       const double a = 2 * kPi * double(i) / double(m);
-      const double r = 4.0 * (1 + 0.2 * std::sin(3 * a + phase) + 0.08 * std::sin(11 * a));
+      const double r =
+          4.0 * (1 + 0.2 * std::sin(3 * a + phase) + 0.08 * std::sin(11 * a) + jitter);
       c.points.push_back({cx + r * std::cos(a), cy + r * std::sin(a)});
     }
     out.push_back(std::move(c));

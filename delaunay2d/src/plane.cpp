@@ -190,10 +190,28 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
   for (const std::uint32_t c : order) {
     const std::size_t base = first[c];
     const std::size_t m = first[c + 1] - base;
-    const auto insert_one = [&](std::size_t j, std::size_t hint_j, bool hinted) {
+    // Start the walk at a triangle of the edge between the two contour neighbours already
+    // inserted (if it is an edge; else at one around the first): the new vertex lies
+    // next to it, so the walk takes one or two steps.
+    const auto start_near = [&](VertexId h1, VertexId h2) {
+      const TriangleId first = tri_.vertex_triangle_[h1];
+      if (first == kNoTriangle) return first;
+      TriangleId t = first;
+      do {
+        const Triangle& tr = tri_.triangles_[t];
+        const int i = tr.v[0] == h1 ? 0 : tr.v[1] == h1 ? 1 : 2;
+        if (tr.v[kNext[i]] == h2 || tr.v[kPrev[i]] == h2) return t;
+        t = tr.n[kNext[i]];
+      } while (t != first);
+      return first;
+    };
+    const auto insert_one = [&](std::size_t j, std::size_t hint_j, std::size_t other_j,
+                                bool hinted) {
       const VertexId v = static_cast<VertexId>(base + j);
       const TriangleId start =
-          hinted ? tri_.vertex_triangle_[static_cast<VertexId>(base + hint_j)] : kNoTriangle;
+          hinted ? start_near(static_cast<VertexId>(base + hint_j),
+                              static_cast<VertexId>(base + other_j))
+                 : kNoTriangle;
       const InsertResult r = tri_.insert_reserved(v, start);
       if (!r.inserted) {
         const auto& here = origin[v];
@@ -206,14 +224,14 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
       }
     };
     if (!options_.coarse_to_fine) {
-      for (std::size_t j = 0; j < m; ++j) insert_one(j, 0, false);
+      for (std::size_t j = 0; j < m; ++j) insert_one(j, 0, 0, false);
       continue;
     }
     std::size_t stride = 1;
     while (stride < m) stride <<= 1;
-    insert_one(0, 0, false);
+    insert_one(0, 0, 0, false);
     for (std::size_t s = stride / 2; s >= 1; s >>= 1) {
-      for (std::size_t j = s; j < m; j += 2 * s) insert_one(j, j - s, true);
+      for (std::size_t j = s; j < m; j += 2 * s) insert_one(j, j - s, j + s < m ? j + s : 0, true);
       if (s == 1) break;
     }
   }
