@@ -8,6 +8,29 @@ inline bool in_plane(const SlabTets& g, std::uint32_t x, int p) {
   return (x < g.lower_vertices) == (p == 0);
 }
 
+/// A quick sufficient test: a kept tet with a facet in plane p is reachable from t
+/// across faces containing sigma = t's vertices in p in at most two steps (one for a t12:
+/// its neighbours across the faces holding its edge; two for a t1 / t2 at its apex,
+/// through a t12 holding the apex). When it fails, the full search decides.
+bool touches_facet_tet(const SlabTets& g, const std::vector<std::uint8_t>& keep, std::uint32_t t, int p,
+                       int size, geom::TetKind facet_kind) {
+  auto kept_kind = [&](std::int32_t nb, geom::TetKind kind) {
+    return nb >= 0 && keep[static_cast<std::uint32_t>(nb)] && g.kind[static_cast<std::uint32_t>(nb)] == kind;
+  };
+  // Slots of a t12 whose faces hold its edge in plane p: the faces opposite its two
+  // vertices in the other plane (lower vertices are slots 0, 1; upper 2, 3).
+  const int other0 = p == 0 ? 2 : 0;
+  if (size == 2) return kept_kind(g.n[t][other0], facet_kind) || kept_kind(g.n[t][other0 + 1], facet_kind);
+  // A t1 (apex in the upper plane) or a t2 (apex in the lower plane): slot 3 is the apex.
+  for (int k = 0; k < 3; ++k) {
+    const std::int32_t u = g.n[t][k];
+    if (!kept_kind(u, geom::TetKind::T12)) continue;
+    const std::uint32_t w = static_cast<std::uint32_t>(u);
+    if (kept_kind(g.n[w][other0], facet_kind) || kept_kind(g.n[w][other0 + 1], facet_kind)) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 TetCounts count_kept(const SlabTets& g, const std::vector<std::uint8_t>& keep) {
@@ -55,6 +78,7 @@ std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::vector<std::uint
           if (in_plane(g, x, p)) sigma[size++] = x;
         if (size == 3) continue;
         const geom::TetKind facet_kind = p == 0 ? geom::TetKind::T1 : geom::TetKind::T2;
+        if (touches_facet_tet(g, keep, t, p, size, facet_kind)) continue;  // the common case
         // The kept tets around sigma reachable across faces containing sigma.
         ++search;
         component.clear();

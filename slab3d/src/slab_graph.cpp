@@ -113,6 +113,200 @@ void link_around_edge(SlabTets& g, std::vector<ChainEnd>& ends, bool hull_edge) 
   if (hull_faces != (hull_edge ? 1 : 0)) inconsistent("a chain around an edge is not closed");
 }
 
+/// Walks the Voronoi edge of one lower edge ab across the upper Voronoi cells.
+///
+/// The cell of upper site s is bounded by the Voronoi vertices of the triangles around s
+/// (circumcentres; two rays at a hull vertex). The bisector of ab crosses the cell
+/// boundary where consecutive Voronoi vertices lie on different sides of it, and the side
+/// of the circumcentre of a triangle T is one exact predicate:
+/// nearer_to_circumcenter_sos(T, a, b). So from the entry edge we scan around s to the
+/// next side change (the exit), then check with crossing_excludes_sos that the crossing
+/// still lies on the Voronoi edge of ab (else the edge ends inside this cell). Sides are
+/// cached per upper triangle for the current lower edge.
+class EdgeWalker {
+ public:
+  EdgeWalker(const PlaneMesh& lower, const PlaneMesh& upper)
+      : lower_(lower), upper_(upper), side_(upper.triangle_count(), 0), stamp_(upper.triangle_count(), 0) {}
+
+  /// Starts the walk of lower half-edge e (its twin, if any, gives the other end).
+  void begin(std::uint32_t e) {
+    ++walk_;
+    ia_ = lower_.corner[e];
+    ib_ = lower_.corner[next_he(e)];
+    a_ = lower_.points[ia_];
+    b_ = lower_.points[ib_];
+    ra_ = lower_.rank(ia_);
+    rb_ = lower_.rank(ib_);
+    io1_ = lower_.corner[prev_he(e)];
+    const std::int32_t te = lower_.twin[e];
+    io2_ = te >= 0 ? lower_.corner[prev_he(static_cast<std::uint32_t>(te))] : kNone;
+  }
+
+  /// The Voronoi edge of ab, inside the cell of s (entered across the cell edge shared
+  /// with `came`, or starting inside the cell when came == kNone), leaves the cell across
+  /// the upper Voronoi edge of sw: returns true with w and a half-edge h of sw.
+  bool exit(std::uint32_t s, std::uint32_t came, std::uint32_t& w, std::uint32_t& h) {
+    out_.clear();
+    const std::uint32_t start = upper_.out_edge[s];
+    std::uint32_t e = start;
+    bool hull = false;
+    for (;;) {
+      out_.push_back(e);
+      const std::int32_t t = upper_.twin[prev_he(e)];
+      if (t < 0) {
+        hull = true;
+        break;
+      }
+      e = static_cast<std::uint32_t>(t);
+      if (e == start) break;
+    }
+    s_ = s;
+    m_ = out_.size();
+    hull_ = hull;
+    const std::size_t edges = hull ? m_ + 1 : m_;
+    std::size_t k = kNoEdge;
+    if (came == kNone) {
+      for (std::size_t i = 0; i < edges && k == kNoEdge; ++i)
+        if (crosses(i) && on_lower_edge(neighbour(i))) k = i;
+      if (k == kNoEdge) return false;
+    } else {
+      std::size_t j = 0;
+      while (j < edges && neighbour(j) != came) ++j;
+      if (j == edges) inconsistent("a walk entered a cell from a non-neighbour");
+      if (!hull) {
+        for (std::size_t d = 1; d < m_ && k == kNoEdge; ++d)
+          if (crosses((j + d) % m_)) k = (j + d) % m_;
+      } else {
+        for (std::size_t i = j + 1; i < edges && k == kNoEdge; ++i)
+          if (crosses(i)) k = i;
+        for (std::size_t i = j; i-- > 0 && k == kNoEdge;)
+          if (crosses(i)) k = i;
+      }
+      if (k == kNoEdge || !on_lower_edge(neighbour(k))) return false;
+    }
+    w = neighbour(k);
+    h = k < m_ ? out_[k] : prev_he(out_[m_ - 1]);
+    return true;
+  }
+
+  std::uint32_t a() const { return ia_; }
+  std::uint32_t b() const { return ib_; }
+  /// The upper cell where the last walk ended.
+  std::uint32_t end_cell() const { return end_; }
+  void set_end_cell(std::uint32_t s) { end_ = s; }
+
+ private:
+  static constexpr std::size_t kNoEdge = static_cast<std::size_t>(-1);
+
+  // Cell edge i of s: the Voronoi edge of (s, neighbour(i)). For an interior s it joins
+  // the circumcentres of triangles i-1 and i (cyclically); at a hull vertex edge 0 and
+  // edge m are the rays of the two hull edges.
+  std::uint32_t neighbour(std::size_t i) const {
+    return i < m_ ? upper_.corner[next_he(out_[i])] : upper_.corner[prev_he(out_[m_ - 1])];
+  }
+  bool crosses(std::size_t i) {
+    int before, after;
+    if (hull_) {
+      before = i == 0 ? ray_side(true) : tri_side(out_[i - 1] / 3);
+      after = i == m_ ? ray_side(false) : tri_side(out_[i] / 3);
+    } else {
+      before = tri_side(out_[(i + m_ - 1) % m_] / 3);
+      after = tri_side(out_[i] / 3);
+    }
+    return before != after;
+  }
+  // +1 if a is nearer than b to the circumcentre of upper triangle t, else -1.
+  int tri_side(std::uint32_t t) {
+    if (stamp_[t] == walk_) return side_[t];
+    const std::uint32_t* c = &upper_.corner[3 * t];
+    const int sd = geom::nearer_to_circumcenter_sos(upper_.points[c[0]], upper_.rank(c[0]), upper_.points[c[1]],
+                                                    upper_.rank(c[1]), upper_.points[c[2]], upper_.rank(c[2]), a_,
+                                                    ra_, b_, rb_);
+    if (sd == 0) inconsistent("a circumcentre on both sides of a bisector");
+    stamp_[t] = walk_;
+    side_[t] = static_cast<std::int8_t>(sd);
+    return sd;
+  }
+  // Side of the far end of a hull ray of s: the ray of hull edge s -> w (first) or
+  // w -> s (last) points to the right of that edge, and far along direction d the
+  // nearer of a, b is a iff d . (b - a) < 0, the sign of -(b - a) x (edge). A ray
+  // parallel to the bisector stays on the side of its origin.
+  int ray_side(bool first) {
+    const geom::Point2& ps = upper_.points[s_];
+    const int c = first ? geom::cross_of_differences(a_, b_, ps, upper_.points[neighbour(0)])
+                        : geom::cross_of_differences(a_, b_, upper_.points[neighbour(m_)], ps);
+    if (c != 0) return -c;
+    return tri_side(out_[first ? 0 : m_ - 1] / 3);
+  }
+  // The crossing of the bisectors of ab and sw lies on the Voronoi edge of ab.
+  bool on_lower_edge(std::uint32_t w) const {
+    const geom::Point2 &ps = upper_.points[s_], &pw = upper_.points[w];
+    const geom::Rank rs = upper_.rank(s_), rw = upper_.rank(w);
+    if (geom::crossing_excludes_sos(a_, ra_, b_, rb_, ps, rs, pw, rw, lower_.points[io1_], lower_.rank(io1_)) <= 0)
+      return false;
+    return io2_ == kNone ||
+           geom::crossing_excludes_sos(a_, ra_, b_, rb_, ps, rs, pw, rw, lower_.points[io2_], lower_.rank(io2_)) > 0;
+  }
+
+  const PlaneMesh& lower_;
+  const PlaneMesh& upper_;
+  std::vector<std::int8_t> side_;
+  std::vector<std::uint32_t> stamp_;
+  std::uint32_t walk_ = 0;
+  std::uint32_t end_ = 0;
+  std::vector<std::uint32_t> out_;
+  std::uint32_t s_ = 0;
+  std::size_t m_ = 0;
+  bool hull_ = false;
+  std::uint32_t ia_ = 0, ib_ = 0, io1_ = 0, io2_ = 0;
+  geom::Point2 a_, b_;
+  geom::Rank ra_ = 0, rb_ = 0;
+};
+
+/// The t12 along the Voronoi edge of lower half-edge e, from the circumcentre of e's
+/// triangle (in the upper cell `apex`, that t1's apex) to the other end (the next
+/// triangle's circumcentre, or infinity for a hull edge): each upper Voronoi edge (dual
+/// of sw) crossed is the tet a b s w; consecutive tets share the face a b s. Links the
+/// chain, ending at the t1 across e (whose apex is walker.end_cell()) or the hull.
+void walk_lower_edge(SlabTets& g, const PlaneMesh& lower, const PlaneMesh& upper, EdgeWalker& walker,
+                     std::uint32_t e, std::uint32_t apex) {
+  const std::uint32_t nl = g.lower_vertices;
+  walker.begin(e);
+  const std::uint32_t ia = walker.a(), ib = walker.b();
+  std::uint32_t prev_tet = e / 3;
+  int prev_slot = kT1Slot[e % 3];
+  std::uint32_t s = apex;
+  std::uint32_t came = kNone;
+  std::uint32_t w = 0, h = 0;
+  for (std::size_t steps = 0; walker.exit(s, came, w, h); ++steps) {
+    if (steps > upper.vertex_count()) inconsistent("a Voronoi edge walk does not end");
+    const std::uint32_t t = static_cast<std::uint32_t>(g.v.size());
+    // orient3d(a, b, s, w) has the sign of (b - a) x (w - s) when a, b lie below s, w.
+    if (geom::cross_of_differences(lower.points[ia], lower.points[ib], upper.points[s], upper.points[w]) > 0) {
+      g.v.push_back({ia, ib, nl + s, nl + w});
+    } else {
+      g.v.push_back({ib, ia, nl + s, nl + w});
+    }
+    g.n.push_back({kUnlinked, kUnlinked, kUnlinked, kUnlinked});
+    g.kind.push_back(geom::TetKind::T12);
+    const std::int32_t th = upper.twin[h];
+    g.t12_lower_edge.push_back(e);
+    g.t12_upper_edge.push_back(th >= 0 ? std::min(h, static_cast<std::uint32_t>(th)) : h);
+    link(g, t, 3, prev_tet, prev_slot);  // face a b s, opposite w
+    prev_tet = t;
+    prev_slot = 2;  // face a b w, opposite s
+    came = s;
+    s = w;
+  }
+  walker.set_end_cell(s);
+  const std::int32_t te = lower.twin[e];
+  if (te >= 0) {
+    link(g, prev_tet, prev_slot, static_cast<std::uint32_t>(te) / 3, kT1Slot[te % 3]);
+  } else {
+    g.n[prev_tet][prev_slot] = kHullFace;
+  }
+}
+
 }  // namespace
 
 int t1_edge_slot(std::uint32_t e) { return kT1Slot[e % 3]; }
@@ -125,7 +319,9 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
   const std::uint32_t nl = g.lower_vertices;
 
   // t1 and t2: each plane triangle with the nearest site of the other plane.
-  const std::vector<std::uint32_t> apex_lower = nearest_sites(lower, upper);
+  // The apex of each t2 by a greedy walk; the apex of each t1 comes out of the t12
+  // walks below (a Voronoi edge walk ends in the cell of the next triangle's apex).
+  std::vector<std::uint32_t> apex_lower(lower.triangle_count(), kNone);
   const std::vector<std::uint32_t> apex_upper = nearest_sites(upper, lower);
   g.t1_count = static_cast<std::uint32_t>(lower.triangle_count());
   g.t2_count = static_cast<std::uint32_t>(upper.triangle_count());
@@ -135,7 +331,7 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
   g.kind.reserve(expected);
   for (std::uint32_t t = 0; t < g.t1_count; ++t) {
     const std::uint32_t* c = &lower.corner[3 * t];
-    g.v.push_back({c[0], c[2], c[1], nl + apex_lower[t]});
+    g.v.push_back({c[0], c[2], c[1], kNone});  // apex set by the walks
     g.n.push_back({kUnlinked, kUnlinked, kUnlinked, kPlaneFace});
     g.kind.push_back(geom::TetKind::T1);
   }
@@ -150,78 +346,34 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
   // the triangle on one side (in the upper cell of that t1's apex) to the other (a ray
   // for a hull edge), across the upper Voronoi cells; each upper Voronoi edge (dual of
   // sw) crossed is the tet a b s w. Consecutive tets of the walk share the face a b s.
-  std::vector<std::uint32_t>& upper_edge_of = g.t12_upper_edge;  // canonical half-edges
-  for (std::uint32_t e = 0; e < lower.corner.size(); ++e) {
-    const std::int32_t te = lower.twin[e];
-    if (te >= 0 && static_cast<std::uint32_t>(te) < e) continue;
-    const std::uint32_t ia = lower.corner[e], ib = lower.corner[next_he(e)];
-    const geom::Point2 &a = lower.points[ia], &b = lower.points[ib];
-    const geom::Rank ra = lower.rank(ia), rb = lower.rank(ib);
-    const std::uint32_t io1 = lower.corner[prev_he(e)];
-    const std::uint32_t io2 = te >= 0 ? lower.corner[prev_he(static_cast<std::uint32_t>(te))] : kNone;
-
-    std::uint32_t prev_tet = e / 3;
-    int prev_slot = kT1Slot[e % 3];
-    std::uint32_t s = apex_lower[e / 3];
-    std::uint32_t came = kNone;
-    for (std::size_t steps = 0;; ++steps) {
-      if (steps > upper.vertex_count()) inconsistent("a Voronoi edge walk does not end");
-      const geom::Point2& ps = upper.points[s];
-      const geom::Rank rs = upper.rank(s);
-      std::uint32_t exit_w = kNone, exit_h = 0;
-      for_each_neighbor(upper, s, [&](std::uint32_t w, std::uint32_t h) {
-        if (w == came) return false;
-        const geom::Point2& pw = upper.points[w];
-        const geom::Rank rw = upper.rank(w);
-        // The crossing X of the bisectors of ab and sw lies on the Voronoi edge of ab ...
-        if (geom::crossing_excludes_sos(a, ra, b, rb, ps, rs, pw, rw, lower.points[io1],
-                                        lower.rank(io1)) <= 0)
-          return false;
-        if (io2 != kNone && geom::crossing_excludes_sos(a, ra, b, rb, ps, rs, pw, rw,
-                                                        lower.points[io2],
-                                                        lower.rank(io2)) <= 0)
-          return false;
-        // ... and on the Voronoi edge of sw.
-        const std::uint32_t iq1 = upper.corner[prev_he(h)];
-        if (geom::crossing_excludes_sos(ps, rs, pw, rw, a, ra, b, rb, upper.points[iq1],
-                                        upper.rank(iq1)) <= 0)
-          return false;
-        const std::int32_t th = upper.twin[h];
-        if (th >= 0) {
-          const std::uint32_t iq2 = upper.corner[prev_he(static_cast<std::uint32_t>(th))];
-          if (geom::crossing_excludes_sos(ps, rs, pw, rw, a, ra, b, rb, upper.points[iq2],
-                                          upper.rank(iq2)) <= 0)
-            return false;
+  EdgeWalker walker(lower, upper);
+  // Lower triangles in breadth-first order: the first gets its apex by a greedy walk,
+  // every other one from the walk along the Voronoi edge it was discovered across.
+  std::vector<std::uint32_t> queue;
+  queue.reserve(g.t1_count);
+  std::vector<std::uint8_t> done(g.t1_count, 0);
+  for (std::uint32_t seed = 0; seed < g.t1_count; ++seed) {
+    if (apex_lower[seed] != kNone) continue;
+    apex_lower[seed] = nearest_site(lower, seed, upper, upper.corner[0]);
+    queue.push_back(seed);
+    for (std::size_t head = queue.size() - 1; head < queue.size(); ++head) {
+      const std::uint32_t tri = queue[head];
+      g.v[tri][3] = nl + apex_lower[tri];
+      done[tri] = 1;
+      for (std::uint32_t e = 3 * tri; e < 3 * tri + 3; ++e) {
+        const std::int32_t te = lower.twin[e];
+        const std::uint32_t other = te >= 0 ? static_cast<std::uint32_t>(te) / 3 : kNone;
+        if (other != kNone && done[other]) continue;  // walked from the other side
+        walk_lower_edge(g, lower, upper, walker, e, apex_lower[tri]);
+        if (other == kNone) continue;
+        const std::uint32_t end = walker.end_cell();
+        if (apex_lower[other] == kNone) {
+          apex_lower[other] = end;
+          queue.push_back(other);
+        } else if (apex_lower[other] != end) {
+          inconsistent("a Voronoi edge walk ends in the wrong cell");
         }
-        exit_w = w;
-        exit_h = h;
-        return true;
-      });
-      if (exit_w == kNone) break;
-      const std::uint32_t t = static_cast<std::uint32_t>(g.v.size());
-      // orient3d(a, b, s, w) has the sign of (b - a) x (w - s) when a, b lie below s, w.
-      if (geom::cross_of_differences(a, b, ps, upper.points[exit_w]) > 0) {
-        g.v.push_back({ia, ib, nl + s, nl + exit_w});
-      } else {
-        g.v.push_back({ib, ia, nl + s, nl + exit_w});
       }
-      g.n.push_back({kUnlinked, kUnlinked, kUnlinked, kUnlinked});
-      g.kind.push_back(geom::TetKind::T12);
-      const std::int32_t th = upper.twin[exit_h];
-      g.t12_lower_edge.push_back(e);
-      upper_edge_of.push_back(th >= 0 ? std::min(exit_h, static_cast<std::uint32_t>(th)) : exit_h);
-      link(g, t, 3, prev_tet, prev_slot);  // face a b s, opposite w
-      prev_tet = t;
-      prev_slot = 2;  // face a b w, opposite s
-      came = s;
-      s = exit_w;
-    }
-    if (te >= 0) {
-      const std::uint32_t other = static_cast<std::uint32_t>(te) / 3;
-      if (apex_lower[other] != s) inconsistent("a Voronoi edge walk ends in the wrong cell");
-      link(g, prev_tet, prev_slot, other, kT1Slot[te % 3]);
-    } else {
-      g.n[prev_tet][prev_slot] = kHullFace;
     }
   }
 
@@ -231,12 +383,12 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
   const std::uint32_t first_t12 = g.t1_count + g.t2_count;
   const std::size_t t12_count = g.v.size() - first_t12;
   std::vector<std::uint32_t> offset(upper.corner.size() + 1, 0);
-  for (std::uint32_t f : upper_edge_of) ++offset[f + 1];
+  for (std::uint32_t f : g.t12_upper_edge) ++offset[f + 1];
   for (std::size_t i = 1; i < offset.size(); ++i) offset[i] += offset[i - 1];
   std::vector<std::uint32_t> by_edge(t12_count);
   {
     std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
-    for (std::uint32_t k = 0; k < t12_count; ++k) by_edge[fill[upper_edge_of[k]]++] = first_t12 + k;
+    for (std::uint32_t k = 0; k < t12_count; ++k) by_edge[fill[g.t12_upper_edge[k]]++] = first_t12 + k;
   }
   std::vector<ChainEnd> ends;
   for (std::uint32_t f = 0; f < upper.corner.size(); ++f) {
