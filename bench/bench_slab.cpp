@@ -164,7 +164,51 @@ int run_slab(const std::vector<std::string>& argv) {
   return 0;
 }
 
+// ---- pipeline -------------------------------------------------------------------------
+
+int run_pipeline(const std::vector<std::string>& argv) {
+  const Args a = parse(argv);
+  if (!a.ok) {
+    std::fprintf(stderr,
+                 "usage: strata-bench pipeline [FILE.cnt] [--threads N] [--repeat K] [--max N] [--json]\n");
+    return 2;
+  }
+  if (!a.files.empty()) {
+    // The .cnt reader lives in io (branch cnt); until it is wired here, only the
+    // generated stacks run.
+    std::fprintf(stderr, "strata-bench pipeline: reading %s needs the .cnt reader (not in this build)\n",
+                 a.files[0].c_str());
+    return 2;
+  }
+  std::vector<std::pair<std::string, geom::ContourStack>> inputs;
+  for (std::uint64_t n = 1000; n <= a.max_points; n *= 10)
+    inputs.push_back({"scale-" + std::to_string(n), phantoms::scale(n).stack});
+  std::vector<Run> out;
+  for (const auto& [name, stack] : inputs) {
+    for (unsigned threads : thread_counts(a)) {
+      std::vector<Run> reps;
+      for (int rep = 0; rep < a.repeat; ++rep) {
+        slab3d::ReconstructOptions o;
+        o.threads = threads;
+        o.keep_tets = false;
+        const slab3d::Reconstruction r = slab3d::reconstruct(stack, o);
+        Run run;
+        run.input = name;
+        run.points = r.stats.points;
+        run.threads = threads;
+        run.s = r.stats.seconds;
+        run.tets = static_cast<double>(r.stats.tets_graph.total());
+        reps.push_back(run);
+      }
+      out.push_back(median_run(reps));
+    }
+  }
+  print(out, a.json);
+  return 0;
+}
+
 const Command kSlab{"slab", "us per vertex of graph G, elimination, surface (random planes)", &run_slab};
+const Command kPipeline{"pipeline", "us per input vertex per stage of reconstruct() [FILE.cnt]", &run_pipeline};
 
 }  // namespace
 }  // namespace strata::bench

@@ -141,13 +141,14 @@ SurfaceReport check_surface(const geom::SurfaceMesh& s) {
     const std::uint32_t a = static_cast<std::uint32_t>(d.first >> 32), b = static_cast<std::uint32_t>(d.first);
     if (a < b) ++rep.components[comp_of[a]].edges;  // each undirected edge once (if manifold)
   }
+  double total = 0.0;
   for (std::size_t i = 0; i < rep.components.size(); ++i) {
     SurfaceComponent& c = rep.components[i];
     c.euler = static_cast<long>(c.vertices) - static_cast<long>(c.edges) + static_cast<long>(c.triangles);
     c.genus = (2 - c.euler) / 2;
-    if (!(c.volume > 0.0))
-      problem("component " + std::to_string(i) + " has non-positive volume (inward or flat)");
+    total += c.volume;
   }
+  if (!s.triangles.empty() && !(total > 0.0)) problem("the enclosed volume is not positive (inward or flat)");
   return rep;
 }
 

@@ -18,7 +18,7 @@ struct SurfaceComponent {
   std::size_t triangles = 0;
   long euler = 0;       ///< V - E + F
   long genus = 0;       ///< (2 - euler) / 2 for a closed orientable surface
-  double volume = 0.0;  ///< enclosed signed volume (floating point; > 0 if outward)
+  double volume = 0.0;  ///< enclosed signed volume (floating point; < 0 for a cavity)
 };
 
 struct SurfaceReport {
@@ -30,7 +30,9 @@ struct SurfaceReport {
 /// Closed, edge-manifold and consistently oriented (every directed edge used by exactly
 /// one triangle, and its reverse by exactly one), vertex-manifold (the link of every
 /// vertex is one cycle), no degenerate triangle (repeated vertex), every vertex used,
-/// every component with positive volume. Components by edge connectivity. O(n log n).
+/// positive total enclosed volume (a component bounding a cavity has negative volume;
+/// that each face points out of the solid is checked exactly by check_reconstruction).
+/// Components by edge connectivity. O(n log n).
 SurfaceReport check_surface(const geom::SurfaceMesh& surface);
 
 /// Every tet positively oriented (exact geom::orient3d), a face is held by at most two
