@@ -1,0 +1,12 @@
+# `strata info` at the shell level: the text summary of a known file, and the help.
+# (Exit statuses and exact error messages are checked by tests/test_cnt_bad.cpp.)
+add_test(NAME cli_cnt_info_text
+         COMMAND strata_cli info ${CMAKE_CURRENT_SOURCE_DIR}/data/cnt/nested.cnt)
+set_tests_properties(cli_cnt_info_text PROPERTIES PASS_REGULAR_EXPRESSION
+  "sections   3\ncontours   6 \\(outer 3, holes 2, islands 1; nesting depth up to 3\\)\npoints     23\nz range    0 \\.\\. 5\nspacing    mean 2\\.5 \\(min 2\\.5, max 2\\.5\\)\nbounds     x 0 \\.\\. 210, y 0 \\.\\. 100\nwarnings   0\n")
+add_test(NAME cli_cnt_info_help COMMAND strata_cli info --help)
+set_tests_properties(cli_cnt_info_help PROPERTIES PASS_REGULAR_EXPRESSION "^usage: strata info IN\\.cnt \\[--json\\]")
+add_test(NAME cli_cnt_info_warns_on_repeats
+         COMMAND strata_cli info ${CMAKE_CURRENT_SOURCE_DIR}/data/cnt/repeated_vertices.cnt)
+set_tests_properties(cli_cnt_info_warns_on_repeats PROPERTIES PASS_REGULAR_EXPRESSION
+  "warning: .*repeated_vertices\\.cnt:5: section 0, contour 0: vertex \\(0, 0\\) repeats the vertex before it; removed")
