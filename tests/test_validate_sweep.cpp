@@ -173,6 +173,8 @@ IPolygon star(Rng& r, IPoint c, double rmin, double rmax, std::size_t n, std::in
   return p;
 }
 
+constexpr int kKinds = 7;
+
 std::vector<IPolygon> generate(Rng& r, int kind) {
   std::vector<IPolygon> polys;
   switch (kind) {
@@ -213,6 +215,28 @@ std::vector<IPolygon> generate(Rng& r, int kind) {
       }
       break;
     }
+    case 5: {  // nested convex polygons with few vertices: long edges from a leftmost
+               // vertex span the contours inside (a wedge over a hole), and shifted copies
+      double rad = static_cast<double>(r.range(2, 6));
+      const IPoint c{r.range(-20, 20), r.range(-20, 20)};
+      for (int k = 0, n = static_cast<int>(r.range(1, 4)); k < n; ++k) {
+        const std::size_t m = static_cast<std::size_t>(r.range(3, 6));
+        const double turn = r.unit() * 6.283185307179586;
+        IPolygon p;
+        for (std::size_t v = 0; v < m; ++v) {
+          const double a = turn + 6.283185307179586 * (static_cast<double>(v) + 0.4 * r.unit()) /
+                                      static_cast<double>(m);
+          p.push_back(
+              {c.x + std::llround(rad * std::cos(a)), c.y + std::llround(rad * std::sin(a))});
+        }
+        if (r.next() & 1) std::reverse(p.begin(), p.end());
+        if (r.range(0, 5) == 0)
+          for (auto& q : p) q.x += r.range(-3, 3);
+        polys.push_back(p);
+        rad *= 1.5 + 2.0 * r.unit();
+      }
+      break;
+    }
     default: {  // one big star plus small ones around and inside it
       const IPoint c{0, 0};
       polys.push_back(star(r, c, 300, 400, static_cast<std::size_t>(r.range(50, 400))));
@@ -225,9 +249,12 @@ std::vector<IPolygon> generate(Rng& r, int kind) {
   }
   std::vector<IPolygon> out;
   const bool swap_xy = r.next() & 1;
+  const bool mirror = r.next() & 1;
   for (IPolygon& p : polys) {
     if (swap_xy)
       for (auto& q : p) std::swap(q.x, q.y);
+    if (mirror)
+      for (auto& q : p) q.x = -q.x;
     IPolygon c = clean(p);
     if (c.size() >= 3) out.push_back(c);
   }
@@ -237,8 +264,7 @@ std::vector<IPolygon> generate(Rng& r, int kind) {
 // The lattice points as doubles, x -> (x + offset) * 2^scale_exp: exact (every value
 // stays below 2^53 before scaling), and a translation and a uniform scaling by a power of
 // two change no orientation, so the oracle's integer answers still hold.
-Section to_section(const std::vector<IPolygon>& polys, int scale_exp = 0,
-                   std::int64_t offset = 0) {
+Section to_section(const std::vector<IPolygon>& polys, int scale_exp = 0, std::int64_t offset = 0) {
   Section s;
   for (const IPolygon& p : polys) {
     Contour c;
@@ -254,9 +280,9 @@ Section to_section(const std::vector<IPolygon>& polys, int scale_exp = 0,
 
 STRATA_TEST(sweep_agrees_with_brute_force) {
   Rng r{12345};
-  int simple_count[6] = {0}, total[6] = {0};
-  for (int round = 0; round < 6000; ++round) {
-    const int kind = round % 6;
+  int simple_count[kKinds] = {0}, total[kKinds] = {0};
+  for (int round = 0; round < 7000; ++round) {
+    const int kind = round % kKinds;
     const std::vector<IPolygon> polys = generate(r, kind);
     // Now and then move the lattice far from the origin or scale it to tiny or huge values.
     const int scale_exp = round % 3 == 0 ? static_cast<int>(r.range(-100, 100)) : 0;
@@ -289,7 +315,7 @@ STRATA_TEST(sweep_agrees_with_brute_force) {
   }
   // Both verdicts must be common in every family that can produce them, or the test
   // proves little.
-  for (int kind = 0; kind < 6; ++kind) {
+  for (int kind = 0; kind < kKinds; ++kind) {
     CHECK(simple_count[kind] > total[kind] / 20);
     CHECK(simple_count[kind] < total[kind] - total[kind] / 20);
   }
@@ -308,6 +334,28 @@ STRATA_TEST(concentric_squares_nest_even_odd) {
     CHECK_EQ(sweep.nesting[c].depth, c);
     CHECK_EQ(sweep.nesting[c].parent, c == 0 ? ContourNesting::kNoParent : c - 1);
     CHECK_EQ(sweep.nesting[c].hole(), c % 2 == 1);
+  }
+}
+
+// A contour's leftmost vertex with both edges going right, over a hole that ends before
+// them: the two edges become status neighbours when the hole's last vertex is passed, and
+// share a vertex without meeting illegally. In all eight symmetric placements.
+STRATA_TEST(wedge_over_a_hole_is_simple) {
+  for (int variant = 0; variant < 16; ++variant) {
+    std::vector<IPolygon> polys{{{0, 0}, {10, -10}, {20, 0}, {10, 10}}, {{3, 0}, {5, 1}, {5, -1}}};
+    for (IPolygon& p : polys) {
+      for (auto& q : p) {
+        if (variant & 1) std::swap(q.x, q.y);
+        if (variant & 2) q.x = -q.x;
+        if (variant & 4) q.y = -q.y;
+      }
+      if (variant & 8) std::reverse(p.begin(), p.end());
+    }
+    const SectionSweep sweep = sweep_section(to_section(polys));
+    REQUIRE(sweep.simple);
+    CHECK_EQ(sweep.nesting[0].depth, std::size_t{0});
+    CHECK_EQ(sweep.nesting[1].depth, std::size_t{1});
+    CHECK_EQ(sweep.nesting[1].parent, std::size_t{0});
   }
 }
 

@@ -191,7 +191,7 @@ class Sweep {
     if (s == t) return false;
     if (cid_[s] == cid_[t] && (next(s) == t || next(t) == s)) {
       const Id shared = next(s) == t ? t : s;
-      const Id u = shared == t ? s : next(t);        // far end of the segment ending at shared
+      const Id u = shared == t ? s : t;              // far end of the segment ending at shared
       const Id w = shared == t ? next(t) : next(s);  // far end of the one leaving it
       if (geom::orient2d(p_[u], p_[shared], p_[w]) != 0) return false;
       return lex_less(p_[u], p_[shared]) == lex_less(p_[w], p_[shared]);
