@@ -28,3 +28,17 @@ file(GLOB strata_cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.c
 foreach(script ${strata_cli_tests})
   include(${script})
 endforeach()
+
+# The C API, from C.
+enable_language(C)
+add_executable(test_c_api ${CMAKE_CURRENT_SOURCE_DIR}/c_api/test_c_api.c)
+target_link_libraries(test_c_api PRIVATE strata::strata)
+set_target_properties(test_c_api PROPERTIES LINKER_LANGUAGE CXX C_STANDARD 99)
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(test_c_api PRIVATE -Wall -Wextra -Wpedantic $<$<BOOL:${STRATA_WERROR}>:-Werror>)
+  if(STRATA_SANITIZE)
+    target_compile_options(test_c_api PRIVATE -fsanitize=address,undefined)
+    target_link_options(test_c_api PRIVATE -fsanitize=address,undefined)
+  endif()
+endif()
+add_test(NAME test_c_api COMMAND test_c_api)
