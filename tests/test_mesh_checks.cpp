@@ -260,6 +260,18 @@ STRATA_TEST(volume_sign_is_exact_far_from_the_origin) {
   CHECK(signs[0] > 0 && signs[2] > 0);  // both signs seen
 }
 
+STRATA_TEST(volume_sign_is_exact_for_many_triangles) {
+  // 4096 triangles: about 10^5 exact terms, past the accumulator's carry propagation.
+  Rng rng{99};
+  for (int round = 0; round < 6; ++round) {
+    SurfaceMesh m = t::torus(3.0, 1.0, 64, 32);
+    for (auto& p : m.vertices) p = {double(rng.below(5)), double(rng.below(5)), double(rng.below(5))};
+    const int expected = sgn(six_volume(m));
+    for (auto& p : m.vertices) p = {p.x - 0x1p52, p.y + 0x1p51, p.z + 0x1p45};
+    CHECK_EQ(g::signed_volume_sign(m), expected);
+  }
+}
+
 STRATA_TEST(volume_sign_of_a_flat_closed_mesh_is_zero) {
   SurfaceMesh m;
   m.vertices = {{0.1, 0.2, 1e30}, {0.7, 0.2, 1e30}, {0.3, 0.9, 1e30}};

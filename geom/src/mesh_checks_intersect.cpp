@@ -1,13 +1,17 @@
 // Self-intersection of a triangulated surface: an exact triangle-triangle test built on
 // orient3d / orient2d, and a uniform grid on bounding boxes to find the candidate pairs.
 //
-// The exact test rests on one fact: if two closed triangles A and B intersect, every
-// extreme point of the convex set A n B lies on an edge of A or of B (a point interior to
-// both could be moved along A n B in both directions). So A and B meet iff an edge of one
-// meets the other, and, when they share a vertex v, they meet beyond v iff an edge of one
-// meets the other in a point other than v. Edges through v meet the other triangle
-// beyond v only if they lie in its plane and point into its angle at v (a cone test);
-// the opposite edge cannot pass through v (the triangle would be degenerate).
+// The exact test rests on two facts about closed proper triangles A and B:
+// - If they intersect, every extreme point of the convex set A n B lies on an edge of A
+//   or of B (a point interior to both could be moved along A n B in both directions).
+//   So A and B meet iff an edge of one meets the other triangle.
+// - If they share exactly the vertex v, they meet beyond v iff the edge of A opposite v
+//   meets B or the edge of B opposite v meets A. For take p != v in A n B and follow the
+//   ray from v through p to where it leaves A n B, at q != v. There it leaves A or B;
+//   say A. A ray from the corner v of A leaves A on the opposite edge (at its end, if it
+//   runs along a side), so q lies on that edge, and q is in B.
+// Sharing an edge uw, they meet outside it iff they are coplanar and on the same side of
+// the line uw.
 //
 // Coplanar cases are decided in 2D after dropping the coordinate along which the
 // triangle's normal has a non-zero component (an exact orient2d test), which maps the
@@ -85,17 +89,6 @@ bool segment_meets_triangle(const Point3& p, const Point3& q, const Point3& a, c
   return !(pos && neg);
 }
 
-// Segment from v (a corner of the proper triangle v b1 b2) to x: does it meet the
-// triangle in a point other than v? Only if x lies in its plane, in the closed angle at v.
-bool ray_enters_corner(const Point3& v, const Point3& x, const Point3& b1, const Point3& b2,
-                       int axis) {
-  if (orient3d(v, b1, b2, x) != 0) return false;
-  const Point2 v2 = project(v, axis), x2 = project(x, axis);
-  const Point2 p1 = project(b1, axis), p2 = project(b2, axis);
-  const int o = orient2d(v2, p1, p2);
-  return orient2d(v2, p1, x2) * o >= 0 && orient2d(v2, x2, p2) * o >= 0;
-}
-
 struct Tri {
   std::array<std::uint32_t, 3> v;
   std::array<const Point3*, 3> p;
@@ -164,9 +157,7 @@ bool intersect(const Tri& A, const Tri& B) {
   const int t1 = orient3d(v, a1, a2, b1), t2 = orient3d(v, a1, a2, b2);
   if (t1 != 0 && t1 == t2) return false;
   return segment_meets_triangle(a1, a2, v, b1, b2, B.axis) ||
-         segment_meets_triangle(b1, b2, v, a1, a2, A.axis) ||
-         ray_enters_corner(v, a1, b1, b2, B.axis) || ray_enters_corner(v, a2, b1, b2, B.axis) ||
-         ray_enters_corner(v, b1, a1, a2, A.axis) || ray_enters_corner(v, b2, a1, a2, A.axis);
+         segment_meets_triangle(b1, b2, v, a1, a2, A.axis);
 }
 
 struct Box {

@@ -87,9 +87,11 @@ class ExactAccumulator {
   // mantissa then starts at bit (exponent field - 1), at most 2045, and ends below bit
   // 2098; 80 digits (2560 bits) leave more than 400 bits for carries.
   static constexpr int kLimbs = 80;
-  // Each add changes a limb by less than 2^32; limbs start a round in (-2^33, 2^33), so
-  // 2^28 adds keep them below 2^61.
-  static constexpr std::uint32_t kNormalizeEvery = 1u << 28;
+  // Each add changes a limb by less than 2^32 and limbs start a round in [0, 2^32) (all
+  // but the top one, which only receives carries), so up to 2^28 adds could never
+  // overflow; normalizing every 2^16 adds costs nothing measurable and is exercised by
+  // the tests.
+  static constexpr std::uint32_t kNormalizeEvery = 1u << 16;
 
   void normalize() {
     constexpr std::int64_t kBase = std::int64_t{1} << 32;
