@@ -267,6 +267,35 @@ STRATA_TEST(figure17_row_matches_the_paper) {
   CHECK_EQ(lines[1].size(), lines[2].size());
 }
 
+STRATA_TEST(report_from_a_reconstruction) {
+  strata::geom::ContourStack stack;
+  for (int k = 0; k < 3; ++k) {
+    strata::geom::Section s;
+    s.z = k;
+    s.contours.push_back({{{0, 0}, {0, 4}, {4, 4}, {4, 0}}});  // clockwise square
+    stack.sections.push_back(s);
+  }
+  const strata::slab3d::Reconstruction rec = strata::slab3d::reconstruct(stack);
+  const strata::geom::SurfaceCheck check = strata::geom::check_surface(rec.surface);
+  const io::ReconstructionReport r = io::make_report("box", rec.stats, check);
+  CHECK_EQ(r.name, std::string("box"));
+  CHECK_EQ(r.sections, 3u);
+  CHECK_EQ(r.contours, 3u);
+  CHECK_EQ(r.points, 12u);
+  CHECK_EQ(r.tets.kept, rec.stats.tets_kept.total());
+  CHECK_EQ(r.tets.t1 + r.tets.t2 + r.tets.t12, rec.stats.tets_graph.total());
+  CHECK_EQ(r.surface_triangles, rec.surface.triangles.size());
+  CHECK(r.checks.closed && r.checks.manifold && r.checks.oriented);
+  CHECK(!r.checks.slice_consistent.has_value());
+  CHECK_EQ(r.volume, 32.0);  // 4 x 4 x 2
+  CHECK_EQ(r.area, 2 * 16.0 + 4 * 8.0);
+  REQUIRE(r.stage_seconds.size() == 4u);
+  CHECK_EQ(r.stage_seconds[0].first, std::string("planes"));
+  bool ok = false;
+  parse_json(io::report_json(r), ok);
+  CHECK(ok);
+}
+
 STRATA_TEST(json_writer_escapes_and_nests) {
   strata::io::detail::JsonWriter w;
   w.begin_object();

@@ -12,6 +12,35 @@
 
 namespace strata::io {
 
+ReconstructionReport make_report(const std::string& name, const slab3d::Statistics& stats,
+                                 const geom::SurfaceCheck& surface, std::optional<bool> slice_consistent) {
+  ReconstructionReport r;
+  r.name = name;
+  r.sections = stats.sections;
+  r.contours = stats.contours;
+  r.points = stats.points;
+  r.added_points.containment = stats.added_containment;
+  r.added_points.obtuse = stats.added_obtuse;
+  r.added_points.skeleton = stats.added_skeleton;
+  r.tets.t1 = stats.tets_graph.t1;
+  r.tets.t2 = stats.tets_graph.t2;
+  r.tets.t12 = stats.tets_graph.t12;
+  r.tets.kept = stats.tets_kept.total();
+  r.surface_triangles = stats.surface_triangles;
+  r.stage_seconds = {{"planes", stats.seconds.planes},
+                     {"graph", stats.seconds.graph},
+                     {"elimination", stats.seconds.elimination},
+                     {"surface", stats.seconds.surface}};
+  r.total_seconds = stats.seconds.total;
+  r.checks.closed = surface.closed();
+  r.checks.manifold = surface.manifold();
+  r.checks.oriented = surface.oriented();
+  r.checks.slice_consistent = slice_consistent;
+  r.volume = surface.volume;
+  r.area = surface.area;
+  return r;
+}
+
 std::string report_json(const ReconstructionReport& r) {
   std::set<std::string> names;
   for (const auto& [name, s] : r.stage_seconds) {

@@ -10,6 +10,9 @@
 #include <utility>
 #include <vector>
 
+#include "strata/geom/mesh_checks.hpp"
+#include "strata/slab3d/reconstruct.hpp"
+
 namespace strata::io {
 
 struct ReconstructionReport {
@@ -48,6 +51,15 @@ struct ReconstructionReport {
   double volume = 0.0;
   double area = 0.0;
 };
+
+/// A report filled from a reconstruction's statistics and the checks of its surface:
+/// counts from `stats` (tets t1/t2/t12 from graph G, kept = stats.tets_kept.total()),
+/// stage seconds {planes, graph, elimination, surface} and total, checks closed /
+/// manifold / oriented and volume, area from `surface`. slice_consistent is left unset
+/// unless `slice_consistent` is given. Does not throw beyond std::bad_alloc.
+ReconstructionReport make_report(const std::string& name, const slab3d::Statistics& stats,
+                                 const geom::SurfaceCheck& surface,
+                                 std::optional<bool> slice_consistent = std::nullopt);
 
 /// The report as a JSON object (pretty-printed, keys in a fixed order, ending with a
 /// newline): sections, contours, points, added_points{containment, obtuse, skeleton,
