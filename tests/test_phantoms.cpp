@@ -291,9 +291,14 @@ STRATA_TEST(pixel_traced_areas_approach_the_analytic_volume) {
       // The outline is off by up to half a pixel, on average much less: the error must
       // shrink at least as fast as the pixel does relative to the object.
       const double tol = 2.0 / np;
-      if (std::getenv("PHANTOM_VERBOSE") || err > tol)
-        std::fprintf(stderr, "%s at %d points: error %g, tolerance %g\n", name, np, err, tol);
+      const double err_between = std::fabs(trapezoid_sum(p.stack) - p.truth.volume_between_planes) /
+                                 p.truth.volume_between_planes;
+      if (std::getenv("PHANTOM_VERBOSE") || err > tol || err_between > 2.0 * tol) {
+        std::fprintf(stderr, "%s at %d points: error %g, between planes %g, tolerance %g\n", name,
+                     np, err, err_between, tol);
+      }
       CHECK(err <= tol);
+      CHECK(err_between <= 2.0 * tol);  // plus the trapezoid rule's error
     }
   }
 }
@@ -324,6 +329,8 @@ STRATA_TEST(invalid_options_throw) {
   CHECK_THROWS(make("islands", 64, 9));
   CHECK_THROWS(make("pixel_torus", 15, 16));
   CHECK_THROWS(make("torus", 2000000, 16));
+  CHECK_THROWS(make("torus", 100000, 1001));
+  CHECK_THROWS(make("pixel_organ", 20000, 100));
   CHECK_THROWS(phantoms::trace_mask(std::vector<std::uint8_t>(5), 2, 2));
 }
 

@@ -129,4 +129,31 @@ STRATA_TEST(saddles_checkerboards_and_rings) {
   check_trace(Mask{4, 3, std::vector<std::uint8_t>(12, 1)}, "full");
 }
 
+STRATA_TEST(the_rule_checker_catches_each_violation) {
+  using geom::Contour;
+  auto stack = [](std::vector<Contour> cs, double z2 = 1.0) {
+    geom::ContourStack st;
+    st.sections.push_back({0.0, std::move(cs)});
+    st.sections.push_back({z2, {}});
+    return st;
+  };
+  const Contour outer{{{0, 0}, {0, 4}, {4, 4}, {4, 0}}};  // clockwise
+  const Contour hole{{{1, 1}, {3, 1}, {3, 3}, {1, 3}}};   // counter-clockwise
+  CHECK_EQ(test::check_stack_rules(stack({outer, hole})), std::string());
+  CHECK(!test::check_stack_rules(stack({outer, hole}, 0.0)).empty());  // z not increasing
+  CHECK(!test::check_stack_rules(stack({outer, Contour{{{1, 1}, {1, 3}, {3, 3}, {3, 1}}}})).empty());
+  CHECK(!test::check_stack_rules(stack({Contour{{{0, 0}, {2, 2}, {2, 0}, {0, 2}}}})).empty());
+  CHECK(!test::check_stack_rules(stack({Contour{{{0, 0}, {1, 1}, {2, 2}}}})).empty());
+  CHECK(!test::check_stack_rules(stack({Contour{{{0, 0}, {0, 1}, {0, 1}, {1, 0}}}})).empty());
+  CHECK(!test::check_stack_rules(stack({Contour{{{0, 0}, {1, 1}, {0, 1}}}})).empty());  // ccw outer
+  // Folding back along a line, a vertex on another contour's edge, a shared vertex.
+  CHECK(!test::check_stack_rules(stack({Contour{{{0, 0}, {1, 1}, {2, 0}, {3, 0}, {1, 0}}}})).empty());
+  CHECK_EQ(test::check_stack_rules(stack({Contour{{{0, 0}, {1, 1}, {2, 0}, {1, 0}}}})), std::string());
+  CHECK(!test::check_stack_rules(stack({outer, Contour{{{4, 2}, {6, 3}, {6, 1}}}})).empty());
+  CHECK(!test::check_stack_rules(stack({outer, Contour{{{4, 4}, {5, 6}, {6, 5}}}})).empty());
+  CHECK(!test::check_stack_rules(stack({Contour{{{0, 0}, {0, 4}, {2, 2}, {4, 4}, {4, 0}, {2, 2}}}}))
+             .empty());
+  CHECK(!test::check_stack_rules(stack({Contour{{{0, 0}, {0, 1e300}, {1, 0}}}})).empty());
+}
+
 STRATA_TEST_MAIN()

@@ -28,6 +28,8 @@ void check_options(const Options& o, int min_sections) {
   require(o.points >= 6 && o.points <= 1000000, "points must be in [6, 1000000]");
   require(o.sections >= min_sections && o.sections <= 100000,
           "sections must be in [" + std::to_string(min_sections) + ", 100000]");
+  require(static_cast<long long>(o.points) * o.sections <= 100000000LL,
+          "points * sections must be at most 10^8");
 }
 
 // Vertices for a contour whose smallest radius is r: at most `points`, fewer when the

@@ -66,9 +66,10 @@ struct Options {
 //
 // Each samples its solid on `sections` planes placed at the centres of equal slices of
 // its z extent (so no plane touches a pole or a flat end) and puts `points` vertices on
-// every contour. The seed rotates the starting vertex of each contour. All throw
-// std::invalid_argument if points < 6 or > 1'000'000, or sections < 2 (islands: < 10)
-// or > 100'000.
+// every contour (fewer on contours so small that vertices would come closer than 0.01;
+// a hole smaller than that is left out). The seed rotates the starting vertex of each
+// contour. All throw std::invalid_argument if points < 6 or > 1'000'000, sections < 2
+// (islands: < 10) or > 100'000, or points * sections > 10^8.
 
 /// Ball of radius 50 centred at the origin. 1 component, 1 shell, genus 0.
 Phantom sphere(const Options& options);
@@ -124,7 +125,7 @@ Phantom head(const Options& options);    ///< 17 sections, 25 contours, 856 poin
 // between an inside and an outside pixel centre, so coordinates are multiples of 0.5,
 // with long collinear runs and many cocircular quadruples. The largest contour has about
 // Options::points vertices (the grid scales with it). Throw std::invalid_argument if
-// points < 16 or > 100'000, or sections < 2 or > 10'000.
+// points < 16 or > 20'000, sections < 2 or > 10'000, or points^2 * sections > 10^10.
 
 /// The torus, rasterized: annuli with a staircase outline. Truth in pixel units.
 Phantom pixel_torus(const Options& options);

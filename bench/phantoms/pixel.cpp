@@ -101,8 +101,10 @@ using detail::require;
 using detail::Rng;
 
 void check_pixel_options(const Options& o) {
-  require(o.points >= 16 && o.points <= 100000, "points must be in [16, 100000]");
+  require(o.points >= 16 && o.points <= 20000, "points must be in [16, 20000]");
   require(o.sections >= 2 && o.sections <= 10000, "sections must be in [2, 10000]");
+  require(static_cast<double>(o.points) * o.points * o.sections <= 1e10,
+          "points^2 * sections must be at most 10^10 (the pixels rasterized)");
 }
 
 // Rasterizes inside(x, y, z) on a size x size grid for each of `sections` planes at the
