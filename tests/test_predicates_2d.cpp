@@ -20,11 +20,13 @@ constexpr std::size_t kPerFamily = 120000;  // x 9 families, + the grids below
 
 // The classic example of a naive orient2d failing (Kettner et al.): p on a 256 x 256
 // grid of steps 2^-53 around (0.5, 0.5), q = (12, 12), r = (24, 24). `step` selects the
-// grid spacing (2^-53 is one ulp of 0.5). Calls f(p) for each grid point.
+// grid spacing (2^-53 is one ulp of 0.5). Calls f(p) for each grid point (a 64 x 64
+// corner of the grid in reduced-count builds).
 template <class F>
 void classic_grid(double step, F&& f) {
-  for (int i = 0; i < 256; ++i)
-    for (int j = 0; j < 256; ++j) f(Point2{0.5 + i * step, 0.5 + j * step});
+  const int n = cs::scale() >= 1.0 ? 256 : 64;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) f(Point2{0.5 + i * step, 0.5 + j * step});
 }
 
 }  // namespace

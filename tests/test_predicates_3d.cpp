@@ -33,8 +33,9 @@ STRATA_TEST(orient3d_matches_exact_evaluator) {
   // The 3D analogue of the classic grid: a near (0.5, 0.5, 0.5) on the line x = y = z,
   // which lies in the plane of b, c, d.
   const Point3 b{12, 12, 12}, c{24, 24, 24}, d{0, 0, 1};
-  for (int i = 0; i < 256; ++i)
-    for (int j = 0; j < 256; ++j) {
+  const int grid = cs::scale() >= 1.0 ? 256 : 64;
+  for (int i = 0; i < grid; ++i)
+    for (int j = 0; j < grid; ++j) {
       const Point3 a{0.5 + i * 0x1p-53, 0.5 + j * 0x1p-53, 0.5};
       const Point3 t[2][4] = {{a, b, c, d}, {b, d, a, c}};
       for (const auto& s : t)

@@ -33,8 +33,9 @@ STRATA_TEST(insphere_matches_exact_evaluator) {
   // e on a grid of ulps around (0.5, 0.5, 0.5), a vertex of the cube [0.5, 23.5]^3 whose
   // other four vertices below are cospherical with it.
   const Point3 a{23.5, 0.5, 0.5}, b{0.5, 23.5, 0.5}, c{0.5, 0.5, 23.5}, d{23.5, 23.5, 23.5};
-  for (int i = 0; i < 128; ++i)
-    for (int j = 0; j < 128; ++j) {
+  const int grid = cs::scale() >= 1.0 ? 128 : 32;
+  for (int i = 0; i < grid; ++i)
+    for (int j = 0; j < grid; ++j) {
       const Point3 e{0.5 + i * 0x1p-53, 0.5 + j * 0x1p-53, 0.5 + (i ^ j) * 0x1p-53};
       const Point3 t[2][5] = {{a, b, c, d, e}, {e, c, a, d, b}};
       for (const auto& s : t)

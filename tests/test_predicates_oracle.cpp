@@ -2,7 +2,7 @@
 // compared with it: BigInt against 64-bit arithmetic, the evaluator against brute-force
 // formulas on small integers, its symbolic perturbation against the same determinants
 // with a real, tiny eps = 2^-s, and its sign conventions against the header's geometric
-// meaning (inside/outside, below/above).
+// meaning (inside/outside, below/above). Counts scale as in predicate_cases.hpp.
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -11,6 +11,7 @@
 #include "bigint.hpp"
 #include "check.hpp"
 #include "exact_eval.hpp"
+#include "predicate_cases.hpp"
 
 using strata::geom::Point2;
 using strata::geom::Point3;
@@ -54,7 +55,7 @@ BigInt pow2(int k) { return BigInt::from_shifted(1, k, false); }
 }  // namespace
 
 STRATA_TEST(bigint_matches_int64) {
-  for (int i = 0; i < 200000; ++i) {
+  for (std::size_t i = 0, n = strata::test::cases::count(200000); i < n; ++i) {
     const std::int64_t a = small(1 << 30), b = small(1 << 30), c = small(1 << 30);
     CHECK(BigInt(a) * BigInt(b) + BigInt(c) == BigInt(a * b + c));
     CHECK(BigInt(a) - BigInt(b) == BigInt(a - b));
@@ -76,7 +77,7 @@ STRATA_TEST(bigint_ring_identities_on_large_values) {
       r = r * pow2(60) + BigInt(static_cast<std::int64_t>(rng()() >> 4) - (1LL << 59));
     return r;
   };
-  for (int i = 0; i < 20000; ++i) {
+  for (std::size_t i = 0, n = strata::test::cases::count(20000); i < n; ++i) {
     const BigInt a = random_big(), b = random_big(), c = random_big();
     CHECK((a + b) * c == a * c + b * c);
     CHECK((a - b) * (a + b) == a * a - b * b);
@@ -123,7 +124,7 @@ STRATA_TEST(sign_conventions_match_the_header) {
 
 STRATA_TEST(unperturbed_evaluator_matches_int64_brute_force) {
   // Coordinates in [-512, 512]: every formula below is exact in int64.
-  for (int it = 0; it < 20000; ++it) {
+  for (std::size_t it = 0, n = strata::test::cases::count(20000); it < n; ++it) {
     const int bound = (it % 3 == 0) ? 3 : 512;  // tiny grids give many exact zeros
     std::int64_t q[15];
     for (auto& v : q) v = small(bound);
@@ -172,7 +173,7 @@ STRATA_TEST(unperturbed_evaluator_matches_int64_brute_force) {
 STRATA_TEST(evaluator_is_invariant_under_power_of_two_scaling_and_dyadic_shift) {
   // Scaling all coordinates by 2^k and translating by a common dyadic offset that keeps
   // them exact never changes a sign; this exercises the common-exponent conversion.
-  for (int it = 0; it < 20000; ++it) {
+  for (std::size_t it = 0, n = strata::test::cases::count(20000); it < n; ++it) {
     std::int64_t q[15];
     for (auto& v : q) v = small(it % 2 ? 4 : 1000);
     const int k = static_cast<int>(rng()() % 280) - 140;
@@ -235,7 +236,7 @@ int numeric_insphere_sos(const std::int64_t (&q)[15], const Rank* r) {
 }  // namespace
 
 STRATA_TEST(symbolic_perturbation_matches_a_real_tiny_eps) {
-  for (int it = 0; it < 6000; ++it) {
+  for (std::size_t it = 0, n = strata::test::cases::count(6000); it < n; ++it) {
     Rank r[5] = {0, 1, 2, 3, 4};
     std::shuffle(r, r + 5, rng());
     std::int64_t q2[10];
