@@ -16,7 +16,7 @@ using geom::Point2;
 
 namespace {
 
-constexpr std::size_t kPerFamily = 120000;  // x 9 families, + the grids below
+constexpr std::size_t kPerFamily = 101000;  // x 10 families, + the grids below
 
 // The classic example of a naive orient2d failing (Kettner et al.): p on a 256 x 256
 // grid of steps 2^-53 around (0.5, 0.5), q = (12, 12), r = (24, 24). `step` selects the

@@ -15,7 +15,7 @@ namespace cs = strata::test::cases;
 using geom::Point3;
 
 namespace {
-constexpr std::size_t kPerFamily = 115000;  // x 9 families, + the grids below
+constexpr std::size_t kPerFamily = 101000;  // x 10 families, + the grids below
 }
 
 STRATA_TEST(orient3d_matches_exact_evaluator) {

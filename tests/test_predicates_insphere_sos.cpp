@@ -22,7 +22,7 @@ using geom::Rank;
 
 namespace {
 
-constexpr std::size_t kPerFamily = 112000;
+constexpr std::size_t kPerFamily = 101000;  // x 10 families
 
 int parity(const int* perm, int n) {
   int inv = 0;

@@ -27,7 +27,7 @@ using geom::Point3;
 
 namespace {
 
-constexpr std::size_t kPerFamily = 112000;
+constexpr std::size_t kPerFamily = 101000;  // x 10 families
 
 int nearer(const cs::CrossCase& c, int a, int b, int cc, int v, int w) {
   return geom::nearer_to_circumcenter_sos(c.p[a], c.r[a], c.p[b], c.r[b], c.p[cc], c.r[cc],

@@ -35,6 +35,7 @@ const char* name(Family2 f) {
     case Family2::near_line: return "near_line";
     case Family2::near_line_mixed: return "near_line_mixed";
     case Family2::near_circle: return "near_circle";
+    case Family2::near_circle_far: return "near_circle_far";
     case Family2::grid: return "grid";
     case Family2::lattice_circle: return "lattice_circle";
     case Family2::duplicates: return "duplicates";
@@ -50,6 +51,7 @@ const char* name(Family3 f) {
     case Family3::wide_points: return "wide_points";
     case Family3::near_plane: return "near_plane";
     case Family3::near_sphere: return "near_sphere";
+    case Family3::near_sphere_far: return "near_sphere_far";
     case Family3::grid: return "grid";
     case Family3::lattice_sphere: return "lattice_sphere";
     case Family3::two_planes: return "two_planes";
@@ -185,9 +187,12 @@ void Gen::make_raw(Family2 f, Point2* p, int n) {
       std::shuffle(p, p + n, rng_);
       return;
     }
-    case Family2::near_circle: {
-      const double cx = uniform(), cy = uniform();
-      const double r = std::ldexp(1.0 + 0.5 * (uniform() + 1.0), range(-20, 20));
+    case Family2::near_circle:
+    case Family2::near_circle_far: {
+      const bool far = f == Family2::near_circle_far;
+      const int k = far ? range(10, 60) : 0;
+      const double cx = std::ldexp(uniform(), k), cy = std::ldexp(uniform(), k);
+      const double r = std::ldexp(1.0 + 0.5 * (uniform() + 1.0), far ? k - range(8, 40) : range(-20, 20));
       for (int i = 0; i < n; ++i) {
         const double t = 3.14159265358979 * uniform();
         p[i] = {nudge(cx + r * std::cos(t), 2), nudge(cy + r * std::sin(t), 2)};
@@ -245,9 +250,13 @@ void Gen::make_raw(Family3 f, Point3* p, int n) {
       std::shuffle(p, p + n, rng_);
       return;
     }
-    case Family3::near_sphere: {
-      const double cx = uniform(), cy = uniform(), cz = uniform();
-      const double r = std::ldexp(1.0 + 0.5 * (uniform() + 1.0), range(-20, 20));
+    case Family3::near_sphere:
+    case Family3::near_sphere_far: {
+      const bool far = f == Family3::near_sphere_far;
+      const int k = far ? range(10, 60) : 0;
+      const double cx = std::ldexp(uniform(), k), cy = std::ldexp(uniform(), k),
+                   cz = std::ldexp(uniform(), k);
+      const double r = std::ldexp(1.0 + 0.5 * (uniform() + 1.0), far ? k - range(8, 40) : range(-20, 20));
       for (int i = 0; i < n; ++i) {
         double u[3];
         double len = 0.0;

@@ -31,6 +31,7 @@ enum class Family2 {
   near_line,       // p[2..] are points of line p0 p1, rounded, nudged by a few ulps
   near_line_mixed, // the same with p0 tiny and p1 huge
   near_circle,     // all points on one circle, rounded, nudged by a few ulps
+  near_circle_far, // the same, on a small circle far from the origin (centre ~2^10..2^60)
   grid,            // small integer grid [-2, 2]^2 (collinear / cocircular everywhere)
   lattice_circle,  // integer points of x^2 + y^2 = R (exactly cocircular, R up to 5525)
   duplicates,      // grid or uniform with one point repeated
@@ -43,6 +44,7 @@ enum class Family3 {
   wide_points,
   near_plane,      // p[3..] on plane p0 p1 p2, rounded, nudged
   near_sphere,     // all on one sphere, rounded, nudged
+  near_sphere_far, // the same, on a small sphere far from the origin
   grid,            // integer grid [-2, 2]^3
   lattice_sphere,  // integer points of x^2 + y^2 + z^2 = R
   two_planes,      // (x, y) from the 2D grid / lattice circles, z in {z1, z2}
