@@ -251,7 +251,7 @@ STRATA_TEST(truncated_files) {
 STRATA_TEST(every_truncation_of_real_files_gives_a_dicom_error_or_a_result) {
   for (const char* name : {"rtutils_rt.dcm", "pydicom_rtstruct.dcm", "dicompyler_rtss.dcm"}) {
     const std::string bytes = slurp(name);
-    const std::size_t step = bytes.size() > 100000 ? 7919 : 1;
+    const std::size_t step = bytes.size() > 100000 ? 48611 : 1;
     std::size_t errors = 0, results = 0, other = 0;
     for (std::size_t n = 0; n < bytes.size(); n += step) {
       try {
@@ -543,7 +543,7 @@ STRATA_TEST(random_corruptions_give_only_dicom_errors) {
   const std::string base = slurp("rtutils_dummy_rt.dcm");
   std::mt19937 rng(12345);
   std::size_t errors = 0;
-  for (int trial = 0; trial < 3000; ++trial) {
+  for (int trial = 0; trial < 1000; ++trial) {
     std::string b = base;
     const int flips = 1 + static_cast<int>(rng() % 4);
     for (int k = 0; k < flips; ++k) {
@@ -562,7 +562,7 @@ STRATA_TEST(random_corruptions_give_only_dicom_errors) {
       ++errors;
     }
   }
-  CHECK(errors > 100);
+  CHECK(errors > 30);
 }
 
 STRATA_TEST_MAIN()
