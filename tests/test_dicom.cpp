@@ -524,6 +524,16 @@ STRATA_TEST(not_an_rt_structure_set) {
   }
 }
 
+STRATA_TEST(a_directory_is_not_a_file) {
+  const std::string dir = std::string(STRATA_TEST_DATA_DIR) + "/rtstruct";
+  try {
+    read_rtstruct(dir);
+    CHECK(false);
+  } catch (const DicomError& e) {
+    CHECK_EQ(std::string(e.what()), dir + ": byte 0: is a directory, not a file");
+  }
+}
+
 STRATA_TEST(error_fields) {
   std::string ds;
   tb::put_tag(ds, 0x00080060u);

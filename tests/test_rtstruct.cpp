@@ -408,6 +408,26 @@ STRATA_TEST(sagittal_and_coronal_planes_are_exact_permutations) {
       }
     }
   }
+  // A mesh in the local frame maps back, its orientation kept (signed volume unchanged).
+  strata::geom::SurfaceMesh tet;
+  tet.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  tet.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+  auto volume = [](const strata::geom::SurfaceMesh& m) {
+    double v = 0;
+    for (const auto& t : m.triangles) {
+      const Point3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+      v += a.x * (b.y * c.z - b.z * c.y) - a.y * (b.x * c.z - b.z * c.x) + a.z * (b.x * c.y - b.y * c.x);
+    }
+    return v / 6;
+  };
+  const double v0 = volume(tet);
+  CHECK(v0 > 0);
+  for (const PreparedRoi* p : {&ps, &pc}) {
+    strata::geom::SurfaceMesh m = tet;
+    to_patient(p->frame, m);
+    CHECK_EQ(volume(m), v0);
+    CHECK(m.vertices[1] == p->frame.to_patient({1, 0, 0}));
+  }
   // Sagittal local (x, y) = patient (y, z).
   std::set<std::pair<double, double>> want, got;
   for (const auto& v : sag[0].points) want.insert({v.y, v.z});

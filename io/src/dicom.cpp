@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <system_error>
 #include <utility>
 
 namespace strata::io {
@@ -44,6 +46,9 @@ constexpr std::size_t kWindow = 1 << 16;
 }
 
 FileSource::FileSource(const std::string& path) : path_(path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw DicomError(path, 0, DicomError::kNoTag, "is a directory, not a file");
   in_.open(path, std::ios::binary);
   if (!in_) throw DicomError(path, 0, DicomError::kNoTag, "cannot open file");
   in_.seekg(0, std::ios::end);

@@ -47,6 +47,10 @@ geom::Point3 PlaneFrame::to_patient(const geom::Point3& l) const {
           l.x * u.z + l.y * v.z + l.z * n.z};
 }
 
+void to_patient(const PlaneFrame& frame, geom::SurfaceMesh& mesh) {
+  for (Point3& v : mesh.vertices) v = frame.to_patient(v);
+}
+
 namespace {
 
 using Ring = std::vector<Point2>;

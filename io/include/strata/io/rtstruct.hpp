@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "strata/geom/contours.hpp"
+#include "strata/geom/mesh.hpp"
 #include "strata/geom/point.hpp"
 
 namespace strata::io {
@@ -109,7 +110,8 @@ enum class PlaneOrientation { Axial, Sagittal, Coronal, Oblique };
 /// The change of frame between patient coordinates and the local frame in which the
 /// sections are the planes z = const: local = (p.u, p.v, p.n), with u, v, n orthonormal
 /// and u x v = n. Axial: identity; sagittal: (y, z, x); coronal: (z, x, y); these three
-/// are exact permutations of coordinates (both directions).
+/// are exact permutations of coordinates (both directions). Every case is a rotation
+/// (determinant +1): orientations, and so outward normals, are kept.
 struct PlaneFrame {
   PlaneOrientation orientation = PlaneOrientation::Axial;
   geom::Point3 u{1, 0, 0};
@@ -119,6 +121,10 @@ struct PlaneFrame {
   geom::Point3 to_local(const geom::Point3& patient) const;
   geom::Point3 to_patient(const geom::Point3& local) const;
 };
+
+/// Maps the vertices of a mesh reconstructed in frame's local coordinates to patient
+/// coordinates (triangles unchanged; they keep their orientation).
+void to_patient(const PlaneFrame& frame, geom::SurfaceMesh& mesh);
 
 struct PrepareOptions {
   /// Contours enclosing less than this area (mm^2) are dropped with a warning.
