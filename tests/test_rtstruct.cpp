@@ -542,17 +542,69 @@ STRATA_TEST(contours_touching_at_a_corner_are_separated) {
   CHECK_EQ(violations(p.stack), 0);
 }
 
-STRATA_TEST(crossing_and_touching_contours_are_reported) {
+namespace {
+// Even-odd membership of p in the region of the rings.
+bool in_region(const std::vector<std::vector<Point2>>& rings, const Point2& p) {
+  bool in = false;
+  for (const auto& r : rings) in ^= inside(p, r);
+  return in;
+}
+// Compares the even-odd region of the input contours with the prepared section on a grid
+// of points off every line of the test shapes (step 0.25, offset 0.125). Returns mismatches.
+int region_mismatches(const RtRoi& r, const strata::geom::Section& sec, double lo, double hi) {
+  std::vector<std::vector<Point2>> in, out;
+  for (const auto& c : r.contours) {
+    std::vector<Point2> q;
+    for (const auto& v : c.points) q.push_back({v.x, v.y});
+    in.push_back(q);
+  }
+  for (const auto& c : sec.contours) out.push_back(c.points);
+  int bad = 0, inside_points = 0;
+  for (double x = lo + 0.125; x < hi; x += 0.25)
+    for (double y = lo + 0.125; y < hi; y += 0.25) {
+      const bool a = in_region(in, {x, y});
+      bad += a != in_region(out, {x, y});
+      inside_points += a;
+    }
+  return inside_points > 0 ? bad : -1;
+}
+}  // namespace
+
+STRATA_TEST(crossing_and_overlapping_contours_are_combined_by_xor) {
   const RtRoi crossing = roi_of({axial({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, 2),
                                  axial({{2, 2}, {6, 2}, {6, 6}, {2, 6}}, 2)});
-  std::string e = geometry_error(crossing);
-  CHECK(e.find("ROI 5 'S': plane at 2 mm: contours 0 and 1 cross, touch or overlap near") == 0);
-  CHECK(e.find("(combining overlapping contours by XOR is not implemented)") != std::string::npos);
+  PreparedRoi p = prepare_roi(crossing);
+  CHECK_EQ(p.stats.xor_sections, std::size_t{1});
+  REQUIRE(p.stack.sections.size() == 1);
+  CHECK_EQ(violations(p.stack), 0);
+  CHECK_EQ(region_mismatches(crossing, p.stack.sections[0], -1, 7), 0);
+  CHECK(std::fabs(region_area(p.stack.sections[0]) - 24) < 1e-3);  // 16 + 16 - 2 * 4
+  REQUIRE(!p.warnings.empty());
+  CHECK(p.warnings[0].find("ROI 5 'S': plane at 2 mm: contours 0 and 1 cross, touch or overlap "
+                           "near") == 0);
+  CHECK(p.warnings[0].find("; the plane's contours are combined by XOR (even-odd)") != std::string::npos);
+
+  // A vertex on another contour's edge; a self-crossing bow-tie; a contour inside another
+  // that crosses it; squares sharing an edge (which cancels: one rectangle).
   const RtRoi t_touch = roi_of({axial({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, 0),
                                 axial({{4, 2}, {6, 1}, {6, 3}}, 0)});
-  CHECK(geometry_error(t_touch).find("contours 0 and 1 cross, touch or overlap") != std::string::npos);
   const RtRoi bowtie = roi_of({axial({{0, 0}, {4, 4}, {4, 0}, {0, 2}}, 0)});
-  CHECK(geometry_error(bowtie).find("ROI 5 'S': plane at 0 mm: contour 0 crosses or touches itself near") == 0);
+  const RtRoi poke = roi_of({axial({{0, 0}, {6, 0}, {6, 6}, {0, 6}}, 0),
+                             axial({{1, 1}, {3, 1}, {3, 7}, {1, 5}}, 0),
+                             axial({{4, 4}, {5, 4}, {5, 5}}, 0)});
+  const RtRoi shared = roi_of({axial({{0, 0}, {2, 0}, {2, 2}, {0, 2}}, 0),
+                               axial({{2, 0}, {4, 0}, {4, 2}, {2, 2}}, 0)});
+  for (const RtRoi* r : {&t_touch, &bowtie, &poke, &shared}) {
+    p = prepare_roi(*r);
+    CHECK_EQ(p.stats.xor_sections, std::size_t{1});
+    REQUIRE(p.stack.sections.size() == 1);
+    CHECK_EQ(violations(p.stack), 0);
+    CHECK_EQ(region_mismatches(*r, p.stack.sections[0], -1, 8), 0);
+  }
+  p = prepare_roi(shared);
+  REQUIRE(p.stack.sections[0].contours.size() == 1);
+  CHECK_EQ(region_area(p.stack.sections[0]), 8.0);
+  CHECK_EQ(p.stack.sections[0].contours[0].points.size(), std::size_t{6});
 }
 
 STRATA_TEST(tiny_contours_are_dropped_and_leave_an_empty_section) {

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstring>
 #include <deque>
+#include <map>
 #include <numeric>
 #include <sstream>
 #include <string>
@@ -410,8 +411,7 @@ std::string check_section(const std::vector<Piece>& pieces) {
         if (e.piece == f.piece)
           return "contour " + std::to_string(pieces[e.piece].contour) + " crosses or touches itself " + where;
         return "contours " + std::to_string(pieces[e.piece].contour) + " and " +
-               std::to_string(pieces[f.piece].contour) + " cross, touch or overlap " + where +
-               " (combining overlapping contours by XOR is not implemented)";
+               std::to_string(pieces[f.piece].contour) + " cross, touch or overlap " + where;
       }
     }
   }
@@ -429,6 +429,243 @@ void cut_vertex(const Ring& r, std::size_t i, double cut, Ring& out) {
   const double t = std::min(cut, 0.25 * std::min(la, lb));
   out.push_back({p.x + t * (a.x - p.x) / la, p.y + t * (a.y - p.y) / la});
   out.push_back({p.x + t * (b.x - p.x) / lb, p.y + t * (b.y - p.y) / lb});
+}
+
+// Turns one contour's ring into pieces: repeated points and spikes removed, split at
+// repeated points (keyhole channels dropped, pinches reported), pieces below the area
+// threshold dropped with a warning.
+void add_pieces(Ring ring, std::size_t ci, std::uint64_t offset, const std::string& where,
+                const PrepareOptions& opt, PrepareStats& st, std::vector<std::string>& warnings,
+                std::vector<Piece>& pieces) {
+  st.duplicate_points += clean_ring(ring);
+  if (ring.size() < 3) {
+    ++st.dropped_tiny;
+    warnings.push_back(where + ": contour " + std::to_string(ci) + " (item at byte " +
+                           std::to_string(offset) + ") has no area; dropped");
+    return;
+  }
+  std::vector<Ring> loops;
+  std::size_t channels = 0;
+  std::vector<Point2> repeated;
+  split_at_repeats(ring, loops, channels, repeated);
+  st.keyholes_split += channels;
+  for (Ring& r : loops) st.duplicate_points += clean_ring(r);
+  // A repeated point still on two loops is a pinch (a keyhole's channel ends are not).
+  {
+    std::unordered_map<Point2, std::size_t, PointHash> on;
+    for (const Ring& r : loops)
+      if (r.size() >= 3)
+        for (const Point2& q : r) on[q] += 1;
+    std::sort(repeated.begin(), repeated.end(), [](const Point2& a, const Point2& b) {
+      return a.x < b.x || (a.x == b.x && a.y < b.y);
+    });
+    repeated.erase(std::unique(repeated.begin(), repeated.end()), repeated.end());
+    for (const Point2& q : repeated) {
+      const auto it = on.find(q);
+      if (it == on.end() || it->second < 2) continue;
+      ++st.pinches_split;
+      warnings.push_back(where + ": contour " + std::to_string(ci) + " visits (" +
+                             fmt(q.x) + ", " + fmt(q.y) + ") twice; split there");
+    }
+  }
+  const bool split = loops.size() > 1 || channels > 0;
+  for (Ring& r : loops) {
+    if (r.size() < 3) continue;
+    const double ar = std::fabs(area(r));
+    if (ar < opt.min_area_mm2) {
+      ++st.dropped_tiny;
+      warnings.push_back(where + ": contour " + std::to_string(ci) + " (item at byte " +
+                             std::to_string(offset) + ")" + (split ? " piece" : "") +
+                             " of area " + fmt(ar) + " mm^2 is below " +
+                             fmt(opt.min_area_mm2) + " mm^2; dropped");
+      continue;
+    }
+    pieces.push_back({std::move(r), ci, ar});
+  }
+}
+
+// Where pieces share a vertex, keeps it in the largest and cuts it off the others.
+void cut_touching(std::vector<Piece>& pieces, const std::string& where, const PrepareOptions& opt,
+                  PrepareStats& st, std::vector<std::string>& warnings) {
+  std::unordered_map<Point2, std::vector<std::pair<std::size_t, std::size_t>>, PointHash> at;
+  for (std::size_t p = 0; p < pieces.size(); ++p)
+    for (std::size_t i = 0; i < pieces[p].ring.size(); ++i) at[pieces[p].ring[i]].push_back({p, i});
+  std::vector<std::vector<std::size_t>> cuts(pieces.size());
+  for (auto& kv : at) {
+    auto& occ = kv.second;
+    if (occ.size() < 2) continue;
+    std::size_t keep = 0;
+    for (std::size_t m = 1; m < occ.size(); ++m) {
+      const Piece& a = pieces[occ[m].first];
+      const Piece& b = pieces[occ[keep].first];
+      if (a.area > b.area || (a.area == b.area && occ[m].first < occ[keep].first)) keep = m;
+    }
+    for (std::size_t m = 0; m < occ.size(); ++m)
+      if (m != keep) cuts[occ[m].first].push_back(occ[m].second);
+  }
+  for (std::size_t p = 0; p < pieces.size(); ++p) {
+    if (cuts[p].empty()) continue;
+    std::sort(cuts[p].begin(), cuts[p].end());
+    const Ring& r = pieces[p].ring;
+    Ring nr;
+    std::size_t c = 0;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (c < cuts[p].size() && cuts[p][c] == i) {
+        cut_vertex(r, i, opt.pinch_cut_mm, nr);
+        ++c;
+        ++st.pinch_cuts;
+        warnings.push_back(where + ": contour " + std::to_string(pieces[p].contour) +
+                               " touches another piece at (" + fmt(r[i].x) + ", " +
+                               fmt(r[i].y) + "); the vertex is cut off by up to " +
+                               fmt(opt.pinch_cut_mm) + " mm");
+      } else {
+        nr.push_back(r[i]);
+      }
+    }
+    pieces[p].ring = std::move(nr);
+  }
+}
+
+// The boundary of the even-odd region of `pieces` (the XOR of their interiors), as loops
+// tagged with a contributing contour: every edge is split where another edge crosses it
+// (at the rounded crossing point, shared by both) or ends on it; pieces of edges covered an
+// even number of times cancel; at each vertex the remaining edges, in angular order, are
+// paired with their neighbours, so loops may touch there but never cross. The caller
+// checks the result exactly. Returns false when the edges left do not form closed loops.
+bool xor_boundary(const std::vector<Piece>& pieces, std::vector<std::pair<Ring, std::size_t>>& loops) {
+  struct Seg {
+    Point2 a, b;
+    std::size_t contour;
+    double lo, hi;
+  };
+  std::vector<Seg> segs;
+  for (const Piece& p : pieces)
+    for (std::size_t i = 0; i < p.ring.size(); ++i) {
+      const Point2 a = p.ring[i], b = p.ring[(i + 1) % p.ring.size()];
+      segs.push_back({a, b, p.contour, std::min(a.x, b.x), std::max(a.x, b.x)});
+    }
+  std::vector<std::size_t> order(segs.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
+    return segs[i].lo < segs[j].lo || (segs[i].lo == segs[j].lo && i < j);
+  });
+  std::vector<std::vector<std::pair<double, Point2>>> splits(segs.size());
+  auto param = [](const Seg& s, const Point2& p) {
+    const double dx = s.b.x - s.a.x, dy = s.b.y - s.a.y;
+    return ((p.x - s.a.x) * dx + (p.y - s.a.y) * dy) / (dx * dx + dy * dy);
+  };
+  auto interior = [](const Point2& a, const Point2& b, const Point2& p) {
+    return p != a && p != b && on_segment(a, b, p);
+  };
+  for (std::size_t oi = 0; oi < order.size(); ++oi) {
+    const std::size_t i = order[oi];
+    const Seg& e = segs[i];
+    for (std::size_t oj = oi + 1; oj < order.size() && segs[order[oj]].lo <= e.hi; ++oj) {
+      const std::size_t j = order[oj];
+      const Seg& f = segs[j];
+      const int o1 = geom::orient2d(e.a, e.b, f.a), o2 = geom::orient2d(e.a, e.b, f.b);
+      const int o3 = geom::orient2d(f.a, f.b, e.a), o4 = geom::orient2d(f.a, f.b, e.b);
+      if (o1 * o2 < 0 && o3 * o4 < 0) {
+        const double ex = e.b.x - e.a.x, ey = e.b.y - e.a.y, fx = f.b.x - f.a.x, fy = f.b.y - f.a.y;
+        double t = ((f.a.x - e.a.x) * fy - (f.a.y - e.a.y) * fx) / (ex * fy - ey * fx);
+        t = std::min(1.0, std::max(0.0, t));
+        const Point2 x{e.a.x + t * ex + 0.0, e.a.y + t * ey + 0.0};
+        splits[i].push_back({param(e, x), x});
+        splits[j].push_back({param(f, x), x});
+        continue;
+      }
+      if (o1 == 0 && interior(e.a, e.b, f.a)) splits[i].push_back({param(e, f.a), f.a});
+      if (o2 == 0 && interior(e.a, e.b, f.b)) splits[i].push_back({param(e, f.b), f.b});
+      if (o3 == 0 && interior(f.a, f.b, e.a)) splits[j].push_back({param(f, e.a), e.a});
+      if (o4 == 0 && interior(f.a, f.b, e.b)) splits[j].push_back({param(f, e.b), e.b});
+    }
+  }
+  // Sub-segments, counted without direction; those covered an odd number of times remain.
+  auto less = [](const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); };
+  struct Count {
+    std::size_t n = 0, contour = 0, first = 0;
+  };
+  std::map<std::pair<std::pair<double, double>, std::pair<double, double>>, Count> count;
+  std::size_t serial = 0;
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    auto& sp = splits[i];
+    std::sort(sp.begin(), sp.end(), [&](const auto& a, const auto& b) {
+      return a.first < b.first || (a.first == b.first && less(a.second, b.second));
+    });
+    Point2 prev = segs[i].a;
+    auto emit = [&](const Point2& q) {
+      if (q == prev) return;
+      const Point2 lo = less(prev, q) ? prev : q, hi = less(prev, q) ? q : prev;
+      Count& c = count[{{lo.x, lo.y}, {hi.x, hi.y}}];
+      if (c.n++ == 0) {
+        c.contour = segs[i].contour;
+        c.first = serial++;
+      }
+      prev = q;
+    };
+    for (const auto& s : sp) emit(s.second);
+    emit(segs[i].b);
+  }
+  struct UEdge {
+    std::size_t u, v, contour;
+  };
+  std::vector<UEdge> edges;
+  std::vector<Point2> verts;
+  std::unordered_map<Point2, std::size_t, PointHash> id;
+  auto vid = [&](double x, double y) {
+    const Point2 p{x, y};
+    const auto it = id.find(p);
+    if (it != id.end()) return it->second;
+    id.emplace(p, verts.size());
+    verts.push_back(p);
+    return verts.size() - 1;
+  };
+  for (const auto& kv : count) {
+    if (kv.second.n % 2 == 0) continue;
+    edges.push_back({vid(kv.first.first.first, kv.first.first.second),
+                     vid(kv.first.second.first, kv.first.second.second), kv.second.contour});
+  }
+  std::vector<std::vector<std::size_t>> inc(verts.size());
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    inc[edges[k].u].push_back(k);
+    inc[edges[k].v].push_back(k);
+  }
+  // partner[k][end]: the edge that follows edge k at its end `end` (0: u, 1: v).
+  std::vector<std::array<std::size_t, 2>> partner(edges.size());
+  for (std::size_t v = 0; v < verts.size(); ++v) {
+    auto& l = inc[v];
+    if (l.size() % 2 != 0) return false;
+    auto angle = [&](std::size_t k) {
+      const Point2& w = verts[edges[k].u == v ? edges[k].v : edges[k].u];
+      return std::atan2(w.y - verts[v].y, w.x - verts[v].x);
+    };
+    std::sort(l.begin(), l.end(), [&](std::size_t a, std::size_t b) {
+      const double x = angle(a), y = angle(b);
+      return x < y || (x == y && a < b);
+    });
+    for (std::size_t m = 0; m < l.size(); m += 2) {
+      partner[l[m]][edges[l[m]].u == v ? 0 : 1] = l[m + 1];
+      partner[l[m + 1]][edges[l[m + 1]].u == v ? 0 : 1] = l[m];
+    }
+  }
+  std::vector<char> used(edges.size(), 0);
+  for (std::size_t k0 = 0; k0 < edges.size(); ++k0) {
+    if (used[k0]) continue;
+    Ring ring;
+    std::size_t k = k0, from = edges[k0].u;
+    for (;;) {
+      used[k] = 1;
+      ring.push_back(verts[from]);
+      const std::size_t to = edges[k].u == from ? edges[k].v : edges[k].u;
+      const std::size_t next = partner[k][edges[k].u == to ? 0 : 1];
+      from = to;
+      k = next;
+      if (k == k0) break;
+      if (used[k]) return false;
+    }
+    loops.push_back({std::move(ring), edges[k0].contour});
+  }
+  return true;
 }
 
 }  // namespace
@@ -486,98 +723,32 @@ PreparedRoi prepare_roi(const RtRoi& roi, const PrepareOptions& opt) {
         const Point3 l = P.frame.to_local(p);
         ring.push_back({local_coordinate(l.x, where), local_coordinate(l.y, where)});
       }
-      st.duplicate_points += clean_ring(ring);
-      if (ring.size() < 3) {
-        ++st.dropped_tiny;
-        out.warnings.push_back(where + ": contour " + std::to_string(ci) + " (item at byte " +
-                               std::to_string(c.offset) + ") has no area; dropped");
-        continue;
-      }
-      std::vector<Ring> loops;
-      std::size_t channels = 0;
-      std::vector<Point2> repeated;
-      split_at_repeats(ring, loops, channels, repeated);
-      st.keyholes_split += channels;
-      for (Ring& r : loops) st.duplicate_points += clean_ring(r);
-      // A repeated point still on two loops is a pinch (a keyhole's channel ends are not).
-      {
-        std::unordered_map<Point2, std::size_t, PointHash> on;
-        for (const Ring& r : loops)
-          if (r.size() >= 3)
-            for (const Point2& q : r) on[q] += 1;
-        std::sort(repeated.begin(), repeated.end(), [](const Point2& a, const Point2& b) {
-          return a.x < b.x || (a.x == b.x && a.y < b.y);
-        });
-        repeated.erase(std::unique(repeated.begin(), repeated.end()), repeated.end());
-        for (const Point2& q : repeated) {
-          const auto it = on.find(q);
-          if (it == on.end() || it->second < 2) continue;
-          ++st.pinches_split;
-          out.warnings.push_back(where + ": contour " + std::to_string(ci) + " visits (" +
-                                 fmt(q.x) + ", " + fmt(q.y) + ") twice; split there");
-        }
-      }
-      const bool split = loops.size() > 1 || channels > 0;
-      for (Ring& r : loops) {
-        if (r.size() < 3) continue;
-        const double ar = std::fabs(area(r));
-        if (ar < opt.min_area_mm2) {
-          ++st.dropped_tiny;
-          out.warnings.push_back(where + ": contour " + std::to_string(ci) + " (item at byte " +
-                                 std::to_string(c.offset) + ")" + (split ? " piece" : "") +
-                                 " of area " + fmt(ar) + " mm^2 is below " +
-                                 fmt(opt.min_area_mm2) + " mm^2; dropped");
-          continue;
-        }
-        pieces.push_back({std::move(r), ci, ar});
-      }
+      add_pieces(std::move(ring), ci, c.offset, where, opt, st, out.warnings, pieces);
     }
 
     // 2. Pieces that share a vertex (the two sides of a pinch, or two contours written
     //    touching) would touch: keep the vertex in the largest piece, cut it off the others.
-    {
-      std::unordered_map<Point2, std::vector<std::pair<std::size_t, std::size_t>>, PointHash> at;
-      for (std::size_t p = 0; p < pieces.size(); ++p)
-        for (std::size_t i = 0; i < pieces[p].ring.size(); ++i) at[pieces[p].ring[i]].push_back({p, i});
-      std::vector<std::vector<std::size_t>> cuts(pieces.size());
-      for (auto& kv : at) {
-        auto& occ = kv.second;
-        if (occ.size() < 2) continue;
-        std::size_t keep = 0;
-        for (std::size_t m = 1; m < occ.size(); ++m) {
-          const Piece& a = pieces[occ[m].first];
-          const Piece& b = pieces[occ[keep].first];
-          if (a.area > b.area || (a.area == b.area && occ[m].first < occ[keep].first)) keep = m;
-        }
-        for (std::size_t m = 0; m < occ.size(); ++m)
-          if (m != keep) cuts[occ[m].first].push_back(occ[m].second);
-      }
-      for (std::size_t p = 0; p < pieces.size(); ++p) {
-        if (cuts[p].empty()) continue;
-        std::sort(cuts[p].begin(), cuts[p].end());
-        const Ring& r = pieces[p].ring;
-        Ring nr;
-        std::size_t c = 0;
-        for (std::size_t i = 0; i < r.size(); ++i) {
-          if (c < cuts[p].size() && cuts[p][c] == i) {
-            cut_vertex(r, i, opt.pinch_cut_mm, nr);
-            ++c;
-            ++st.pinch_cuts;
-            out.warnings.push_back(where + ": contour " + std::to_string(pieces[p].contour) +
-                                   " touches another piece at (" + fmt(r[i].x) + ", " +
-                                   fmt(r[i].y) + "); the vertex is cut off by up to " +
-                                   fmt(opt.pinch_cut_mm) + " mm");
-          } else {
-            nr.push_back(r[i]);
-          }
-        }
-        pieces[p].ring = std::move(nr);
-      }
-    }
+    const std::vector<Piece> uncut = pieces;
+    cut_touching(pieces, where, opt, st, out.warnings);
 
-    // 3. The input rules, checked exactly.
-    const std::string problem = check_section(pieces);
-    if (!problem.empty()) throw RtGeometryError(where + ": " + problem);
+    // 3. The input rules, checked exactly. Contours that cross or overlap are combined by
+    //    XOR (the even-odd region of all of them), then checked again.
+    std::string problem = check_section(pieces);
+    if (!problem.empty()) {
+      std::vector<std::pair<Ring, std::size_t>> loops;
+      if (!xor_boundary(uncut, loops))
+        throw RtGeometryError(where + ": " + problem + "; combining them by XOR failed");
+      out.warnings.push_back(where + ": " + problem + "; the plane's contours are combined by XOR "
+                             "(even-odd)");
+      ++st.xor_sections;
+      pieces.clear();
+      for (auto& [ring, ci] : loops)
+        add_pieces(std::move(ring), ci, roi.contours[ci].offset, where, opt, st, out.warnings, pieces);
+      cut_touching(pieces, where, opt, st, out.warnings);
+      problem = check_section(pieces);
+      if (!problem.empty())
+        throw RtGeometryError(where + ": after combining the contours by XOR: " + problem);
+    }
 
     // 4. Nesting (even-odd) and orientation: outer boundaries clockwise, holes
     //    counter-clockwise seen from +z.

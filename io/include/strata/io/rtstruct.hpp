@@ -147,6 +147,7 @@ struct PrepareStats {
   std::size_t pinches_split = 0;     ///< contours split where they visit a point twice
   std::size_t pinch_cuts = 0;        ///< vertices cut off where pieces touched
   std::size_t duplicate_points = 0;  ///< repeated consecutive points removed
+  std::size_t xor_sections = 0;      ///< planes whose crossing contours were combined by XOR
   std::size_t outer_contours = 0;    ///< prepared contours at even nesting depth
   std::size_t holes = 0;             ///< prepared contours at odd nesting depth
   std::size_t max_contours_per_section = 0;
