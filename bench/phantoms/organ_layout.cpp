@@ -4,12 +4,13 @@
 // 0.25. Star-shaped from the centre by construction, so sampling at equal angles gives
 // a simple polygon; containment of holes and separation of branches are enforced on
 // the sampled radii with the bound below.
+#include "phantoms/organ_layout.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
 
-#include "phantoms/organ_layout.hpp"
 #include "phantoms/support.hpp"
 
 namespace strata::phantoms::detail {
@@ -32,7 +33,7 @@ Outline random_outline(Rng& rng) {
   Outline o{};
   double sum = 0.0;
   for (int k = 0; k < kHarmonics; ++k) {
-    o.amp[k] = rng.uniform(0.2, 1.0) / std::pow(k + 2.0, 1.3);
+    o.amp[k] = rng.uniform(0.2, 1.0) / ((k + 2.0) * std::sqrt(k + 2.0));  // ~ k^-1.5
     sum += o.amp[k];
     o.phase0[k] = rng.unit();
     o.phase_drift[k] = rng.uniform(-0.3, 0.3);
@@ -47,6 +48,11 @@ Outline random_outline(Rng& rng) {
   o.size_freq = rng.uniform(0.5, 1.5);
   o.size_phase = rng.unit();
   return o;
+}
+
+// Not std::hypot: only the correctly rounded operations, for identical output everywhere.
+double distance(double ax, double ay, double bx, double by) {
+  return std::sqrt((ax - bx) * (ax - bx) + (ay - by) * (ay - by));
 }
 
 double sin_turns(double t) {
@@ -74,12 +80,12 @@ struct Item {  // one contour: a track in one section
   double start;   // angle of the first vertex, in 1/n turns
   int n = 0;      // vertices
   std::vector<double> radius;
+  std::vector<double> dir_c, dir_s;  // direction of each vertex from the centre
   double max_r = 0.0, min_r = 0.0;
 };
 
 double track_t(const Track& tr, int i) {
-  return tr.last == tr.first ? 0.5
-                             : static_cast<double>(i - tr.first) / (tr.last - tr.first);
+  return tr.last == tr.first ? 0.5 : static_cast<double>(i - tr.first) / (tr.last - tr.first);
 }
 
 }  // namespace
@@ -94,8 +100,8 @@ geom::ContourStack build_organs(const Layout& layout, std::uint64_t seed) {
   std::vector<LaneMotion> motion;
   for (std::size_t l = 0; l < layout.lanes.size(); ++l) {
     Rng rng(seed, 500 + l);
-    motion.push_back({rng.uniform(0.3, 1.2), rng.unit(), rng.uniform(0.3, 1.2), rng.unit(),
-                      rng.unit()});
+    motion.push_back(
+        {rng.uniform(0.3, 1.2), rng.unit(), rng.uniform(0.3, 1.2), rng.unit(), rng.unit()});
   }
   const double span = std::max(1, layout.sections - 1);
 
@@ -153,7 +159,8 @@ geom::ContourStack build_organs(const Layout& layout, std::uint64_t seed) {
       it.t = track_t(tr, i);
       it.n = counts[next_count++];
       const Outline& o = outlines[static_cast<std::size_t>(k)];
-      Rng rng(seed ^ 0x5EEDull, (static_cast<std::uint64_t>(i) << 20) + static_cast<std::uint64_t>(k));
+      Rng rng(seed ^ 0x5EEDull,
+              (static_cast<std::uint64_t>(i) << 20) + static_cast<std::uint64_t>(k));
       it.start = rng.unit();
       double amp[kHarmonics], phi[kHarmonics];
       for (int h = 0; h < kHarmonics; ++h) {
@@ -162,18 +169,28 @@ geom::ContourStack build_organs(const Layout& layout, std::uint64_t seed) {
         amp[h] = o.amp[h] * (0.75 + 0.25 * c);
         phi[h] = o.phase0[h] + o.phase_drift[h] * it.t;
       }
-      const double axis = o.axis0 + o.axis_drift * it.t;
+      double axis_s = 0.0, axis_c = 0.0, phi_s[kHarmonics], phi_c[kHarmonics];
+      sincos_turns(o.axis0 + o.axis_drift * it.t, axis_s, axis_c);
+      for (int h = 0; h < kHarmonics; ++h) sincos_turns(phi[h], phi_s[h], phi_c[h]);
       it.radius.resize(static_cast<std::size_t>(it.n));
+      it.dir_c.resize(static_cast<std::size_t>(it.n));
+      it.dir_s.resize(static_cast<std::size_t>(it.n));
       for (int j = 0; j < it.n; ++j) {
-        const double theta = (j + it.start) / it.n;  // turns
-        double s = 0.0, c = 0.0;
-        sincos_turns(theta - axis, s, c);
+        double s1 = 0.0, c1 = 0.0;
+        sincos_turns((j + it.start) / it.n, s1, c1);
+        it.dir_c[static_cast<std::size_t>(j)] = c1;
+        it.dir_s[static_cast<std::size_t>(j)] = s1;
+        // Ellipse factor from the angle to the axis; harmonics cos(k theta + phi_k) from
+        // the powers of (cos theta, sin theta) by complex multiplication.
+        const double c = c1 * axis_c + s1 * axis_s, s = s1 * axis_c - c1 * axis_s;
         const double e = o.aspect / std::sqrt(o.aspect * o.aspect * c * c + s * s);
+        double ck = c1 * c1 - s1 * s1, sk = 2.0 * s1 * c1;  // k = 2
         double wave = 1.0;
         for (int h = 0; h < kHarmonics; ++h) {
-          double hs = 0.0, hc = 0.0;
-          sincos_turns((h + 2) * theta + phi[h], hs, hc);
-          wave += amp[h] * hc;
+          wave += amp[h] * (ck * phi_c[h] - sk * phi_s[h]);
+          const double cn = ck * c1 - sk * s1;
+          sk = sk * c1 + ck * s1;
+          ck = cn;
         }
         it.radius[static_cast<std::size_t>(j)] = it.base * e * wave;
       }
@@ -202,13 +219,13 @@ geom::ContourStack build_organs(const Layout& layout, std::uint64_t seed) {
       const Track& tr = layout.tracks[static_cast<std::size_t>(it.track)];
       if (tr.role == Role::Hole) continue;
       const Lane& lane = layout.lanes[static_cast<std::size_t>(tr.lane)];
-      const double off = std::hypot(it.cx - lane.x, it.cy - lane.y);
+      const double off = distance(it.cx, it.cy, lane.x, lane.y);
       const double room = 0.97 * lane.radius - off;
       if (room <= 0.0) throw std::logic_error("strata::phantoms: contour centre outside its lane");
       if (it.max_r > room) shrink(it, room / it.max_r);
     }
     auto separate = [&](Item& a, Item& b) {
-      const double d = std::hypot(a.cx - b.cx, a.cy - b.cy);
+      const double d = distance(a.cx, a.cy, b.cx, b.cy);
       const double need = a.max_r + b.max_r;
       if (need > 0.95 * d) {
         shrink(a, 0.95 * d / need);
@@ -229,7 +246,7 @@ geom::ContourStack build_organs(const Layout& layout, std::uint64_t seed) {
       const int pi = item_of[static_cast<std::size_t>(th.parent)];
       if (pi < 0) throw std::logic_error("strata::phantoms: hole outside its parent's run");
       const Item& p = items[static_cast<std::size_t>(pi)];
-      const double off = std::hypot(h.cx - p.cx, h.cy - p.cy);
+      const double off = distance(h.cx, h.cy, p.cx, p.cy);
       const double room = 0.95 * inradius(p);
       if (off + h.max_r > room) {
         const double f = room / (off + h.max_r);
@@ -253,9 +270,9 @@ geom::ContourStack build_organs(const Layout& layout, std::uint64_t seed) {
       geom::Contour c;
       c.points.reserve(static_cast<std::size_t>(it.n));
       for (int j = 0; j < it.n; ++j) {
-        double s = 0.0, co = 0.0;
-        sincos_turns((j + it.start) / it.n, s, co);
-        const double r = it.radius[static_cast<std::size_t>(j)];
+        const std::size_t jj = static_cast<std::size_t>(j);
+        const double co = it.dir_c[jj], s = it.dir_s[jj];
+        const double r = it.radius[jj];
         c.points.push_back({quantize(it.cx + r * co), quantize(it.cy + r * s)});
       }
       if (layout.tracks[static_cast<std::size_t>(it.track)].role != Role::Hole) {

@@ -80,12 +80,9 @@ Phantom heart(const Options& o) {
   l.spacing = 5.0;
   l.points = 1222;
   l.lanes = {{0.0, 0.0, 60.0}, {0.0, 95.0, 30.0}};
-  l.tracks = {whole(0, 0, 20),
-              hole(0, 0, 2, 17, -0.15, 0.0, 0.17),
-              hole(0, 0, 5, 14, 0.16, 0.03, 0.15),
-              whole(1, 21, 25),
-              branch(Role::Left, 1, 26, 28),
-              branch(Role::Right, 1, 26, 28)};
+  l.tracks = {
+      whole(0, 0, 20),  hole(0, 0, 2, 17, -0.15, 0.0, 0.17), hole(0, 0, 5, 14, 0.16, 0.03, 0.15),
+      whole(1, 21, 25), branch(Role::Left, 1, 26, 28),       branch(Role::Right, 1, 26, 28)};
   return realize(l, o.seed);
 }
 
@@ -104,7 +101,11 @@ Phantom scale(std::uint64_t vertices, std::uint64_t seed) {
   detail::require(vertices >= 100 && vertices <= 1000000000ull,
                   "scale needs between 100 and 10^9 vertices");
   const double n = static_cast<double>(vertices);
-  const int contours = std::clamp(static_cast<int>(std::lround(2.0 * std::log10(n) - 3.0)), 3, 11);
+  // Contours per section: round(2 log10(vertices) - 3) clamped to [3, 11], from integer
+  // thresholds (ceil(10^((c + 2.5) / 2))) rather than libm's log10.
+  const std::uint64_t thresholds[] = {1779, 5624, 17783, 56235, 177828, 562342, 1778280, 5623414};
+  int contours = 3;
+  for (std::uint64_t t : thresholds) contours += vertices >= t ? 1 : 0;
   const int sections = std::max(2, static_cast<int>(std::lround(std::sqrt(n / (4.0 * contours)))));
   const double per_contour = n / (static_cast<double>(sections) * contours);
   const int holes = contours / 3;
@@ -117,8 +118,8 @@ Phantom scale(std::uint64_t vertices, std::uint64_t seed) {
   l.spacing = 2.0;
   l.points = static_cast<long long>(vertices);
   for (int k = 0; k < lanes; ++k) {
-    l.lanes.push_back({(k % columns) * (2.0 * radius + 10.0), (k / columns) * (2.0 * radius + 10.0),
-                       radius});
+    l.lanes.push_back(
+        {(k % columns) * (2.0 * radius + 10.0), (k / columns) * (2.0 * radius + 10.0), radius});
     const int parent = static_cast<int>(l.tracks.size());
     l.tracks.push_back(whole(k, 0, sections - 1));
     if (k < holes) l.tracks.push_back(hole(parent, k, 0, sections - 1, 0.0, 0.0, 0.45));

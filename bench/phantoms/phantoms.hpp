@@ -57,9 +57,9 @@ struct Phantom {
 /// Parameters shared by the generators. Each generator documents how it reads them;
 /// the paper-sized stand-ins ignore points and sections (their counts are fixed).
 struct Options {
-  int points = 64;          ///< vertices per contour (pixel-traced: of the largest contour, about)
-  int sections = 16;        ///< number of sections
-  std::uint64_t seed = 1;   ///< selects the random outlines; same seed, same stack
+  int points = 64;         ///< vertices per contour (pixel-traced: of the largest contour, about)
+  int sections = 16;       ///< number of sections
+  std::uint64_t seed = 1;  ///< selects the random outlines; same seed, same stack
 };
 
 // ---- Analytic solids (star-shaped contours sampled at equal angles) -------------------
@@ -82,6 +82,11 @@ Phantom sheared_cylinder(const Options& options);
 /// Torus lying flat (axis along z), major radius 50, minor radius 20: every section is
 /// an annulus (two nested contours), thinning towards the top and bottom. Genus 1.
 Phantom torus(const Options& options);
+/// Spindle torus (major radius 15 < minor radius 25, axis along z), filled: an apple
+/// with a dimple at top and bottom. The sections near the top and bottom are rings
+/// (annuli around the dimple), the middle ones discs: the hole closes and reopens
+/// between sections. Genus 0 (a ball topologically).
+Phantom spindle_torus(const Options& options);
 /// Two balls of radius 40 centred at (-25, 0, 0) and (25, 0, 0): the sections near the
 /// poles are two discs, the middle ones their union (branching 2 -> 1 -> 2).
 Phantom merging_spheres(const Options& options);
@@ -138,17 +143,18 @@ Phantom pixel_organ(const Options& options);
 /// NUAGES-style (outer boundaries clockwise, holes counter-clockwise). Contours come in
 /// the order of their lowest-then-leftmost edge. Throws std::invalid_argument if the
 /// sizes disagree or width or height is not positive.
-std::vector<geom::Contour> trace_mask(const std::vector<std::uint8_t>& mask, int width,
-                                      int height);
+std::vector<geom::Contour> trace_mask(const std::vector<std::uint8_t>& mask, int width, int height);
 
 // ---- Scaling -----------------------------------------------------------------------------
 
 /// A stack with exactly `vertices` vertices in total, for scaling benchmarks: a grid of
-/// organ-like tubes crossing every section, a third of them with a lumen (hole). The
-/// numbers of sections, contours per section and points per contour grow with the
-/// total (about sqrt(vertices / (4 c)) sections of c contours, 4 c between 3 and 11
-/// growing with log10(vertices); e.g. 10^7 vertices: 477 sections, 11 contours,
-/// about 1900 points each). Throws std::invalid_argument if vertices < 100 or > 10^9.
+/// organ-like tubes crossing every section, a third of them with a lumen (hole). Each
+/// section holds c = round(2 log10(vertices) - 3) contours, clamped to [3, 11], and there
+/// are round(sqrt(vertices / (4 c))) sections (at least 2), so points per contour are
+/// about 4 times the sections: 10^3 vertices give 9 sections of 3 contours, 10^7 give
+/// 477 sections of 11 contours with about 1900 points each. Vertices are allotted by
+/// contour size (at least 6 each). Throws std::invalid_argument if vertices < 100 or
+/// > 10^9.
 Phantom scale(std::uint64_t vertices, std::uint64_t seed = 1);
 
 // ---- Helpers -----------------------------------------------------------------------------
