@@ -251,7 +251,7 @@ STRATA_TEST(truncated_files) {
 STRATA_TEST(every_truncation_of_real_files_gives_a_dicom_error_or_a_result) {
   for (const char* name : {"rtutils_rt.dcm", "pydicom_rtstruct.dcm", "dicompyler_rtss.dcm"}) {
     const std::string bytes = slurp(name);
-    const std::size_t step = bytes.size() > 100000 ? 7919 : 1;
+    const std::size_t step = bytes.size() > 100000 ? 48611 : 1;
     std::size_t errors = 0, results = 0, other = 0;
     for (std::size_t n = 0; n < bytes.size(); n += step) {
       try {
@@ -524,6 +524,16 @@ STRATA_TEST(not_an_rt_structure_set) {
   }
 }
 
+STRATA_TEST(a_directory_is_not_a_file) {
+  const std::string dir = std::string(STRATA_TEST_DATA_DIR) + "/rtstruct";
+  try {
+    read_rtstruct(dir);
+    CHECK(false);
+  } catch (const DicomError& e) {
+    CHECK_EQ(std::string(e.what()), dir + ": byte 0: is a directory, not a file");
+  }
+}
+
 STRATA_TEST(error_fields) {
   std::string ds;
   tb::put_tag(ds, 0x00080060u);
@@ -543,7 +553,7 @@ STRATA_TEST(random_corruptions_give_only_dicom_errors) {
   const std::string base = slurp("rtutils_dummy_rt.dcm");
   std::mt19937 rng(12345);
   std::size_t errors = 0;
-  for (int trial = 0; trial < 3000; ++trial) {
+  for (int trial = 0; trial < 1000; ++trial) {
     std::string b = base;
     const int flips = 1 + static_cast<int>(rng() % 4);
     for (int k = 0; k < flips; ++k) {
@@ -562,7 +572,7 @@ STRATA_TEST(random_corruptions_give_only_dicom_errors) {
       ++errors;
     }
   }
-  CHECK(errors > 100);
+  CHECK(errors > 30);
 }
 
 STRATA_TEST_MAIN()

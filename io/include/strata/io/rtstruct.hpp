@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "strata/geom/contours.hpp"
+#include "strata/geom/mesh.hpp"
 #include "strata/geom/point.hpp"
 
 namespace strata::io {
@@ -109,7 +110,8 @@ enum class PlaneOrientation { Axial, Sagittal, Coronal, Oblique };
 /// The change of frame between patient coordinates and the local frame in which the
 /// sections are the planes z = const: local = (p.u, p.v, p.n), with u, v, n orthonormal
 /// and u x v = n. Axial: identity; sagittal: (y, z, x); coronal: (z, x, y); these three
-/// are exact permutations of coordinates (both directions).
+/// are exact permutations of coordinates (both directions). Every case is a rotation
+/// (determinant +1): orientations, and so outward normals, are kept.
 struct PlaneFrame {
   PlaneOrientation orientation = PlaneOrientation::Axial;
   geom::Point3 u{1, 0, 0};
@@ -119,6 +121,10 @@ struct PlaneFrame {
   geom::Point3 to_local(const geom::Point3& patient) const;
   geom::Point3 to_patient(const geom::Point3& local) const;
 };
+
+/// Maps the vertices of a mesh reconstructed in frame's local coordinates to patient
+/// coordinates (triangles unchanged; they keep their orientation).
+void to_patient(const PlaneFrame& frame, geom::SurfaceMesh& mesh);
 
 struct PrepareOptions {
   /// Contours enclosing less than this area (mm^2) are dropped with a warning.
@@ -141,6 +147,7 @@ struct PrepareStats {
   std::size_t pinches_split = 0;     ///< contours split where they visit a point twice
   std::size_t pinch_cuts = 0;        ///< vertices cut off where pieces touched
   std::size_t duplicate_points = 0;  ///< repeated consecutive points removed
+  std::size_t xor_sections = 0;      ///< planes whose crossing contours were combined by XOR
   std::size_t outer_contours = 0;    ///< prepared contours at even nesting depth
   std::size_t holes = 0;             ///< prepared contours at odd nesting depth
   std::size_t max_contours_per_section = 0;
