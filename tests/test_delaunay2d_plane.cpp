@@ -305,6 +305,52 @@ STRATA_TEST(skeleton_points_follow_the_neighbours_evs) {
   require_valid(c, "untouched");
 }
 
+STRATA_TEST(skeleton_points_on_random_planes) {
+  // Random shapes crossed by random segments and by another shape's EVS: (d) keeps every
+  // invariant, its points lie inside the region, away from the contour, and spaced.
+  Rng rng(21);
+  for (int round = 0; round < 60; ++round) {
+    std::vector<Contour> cs;
+    switch (round % 4) {
+      case 0: cs = {star(0, 0, 3, 10, 5 + int(rng.below(4)), 1 + 8 * rng.unit(), int(rng.below(3)))}; break;
+      case 1: cs = {comb(3 + int(rng.below(6)), 1, 0.5 + rng.unit(), 6, 1)}; break;
+      case 2: cs = traced_annulus(9 + int(rng.below(4)), 3 + int(rng.below(3))); break;
+      default: cs = {circle(0, 0, 8, 20 + int(rng.below(80))), reversed(circle(1, 0, 3, 12))}; break;
+    }
+    PlaneTriangulation p(cs, 0.0);
+    require_valid(p, "before (d)");
+    const Box box = p.bounding_box();
+    std::vector<Segment2> segments;
+    const auto random_point = [&] {
+      return Point2{box.lo.x + (box.hi.x - box.lo.x) * (1.4 * rng.unit() - 0.2),
+                    box.lo.y + (box.hi.y - box.lo.y) * (1.4 * rng.unit() - 0.2)};
+    };
+    for (int k = 0; k < 6; ++k) segments.push_back({random_point(), random_point()});
+    const double r = (box.hi.x - box.lo.x) / 5;
+    const double cy = (box.lo.y + box.hi.y) / 2;
+    const PlaneTriangulation other(
+        {circle(box.lo.x + 1.2 * r, cy, r, 30), circle(box.hi.x - 1.2 * r, cy, r, 30)}, 1.0);
+    const auto evs = other.external_skeleton_segments(box);
+    segments.insert(segments.end(), evs.begin(), evs.end());
+    const std::size_t added = p.add_skeleton_points(segments);
+    require_valid(p, "after (d)");
+    check_classification(p);
+    check_ivs_inside(p, 10);
+    CHECK_EQ(p.stats().unresolved_obtuse, 0u);
+    std::vector<Point2> skeleton;
+    for (VertexId v = 0; v < p.vertex_count(); ++v) {
+      if (p.kind(v) != VertexKind::Skeleton) continue;
+      skeleton.push_back(p.point(v));
+      CHECK(inside_by_crossings(p, p.point(v)));
+      CHECK(contour_distance(p, p.point(v)) > 0);
+    }
+    CHECK_EQ(skeleton.size(), added);
+    for (std::size_t i = 0; i < skeleton.size(); ++i) {
+      for (std::size_t j = i + 1; j < skeleton.size(); ++j) CHECK(!(skeleton[i] == skeleton[j]));
+    }
+  }
+}
+
 STRATA_TEST(random_polygons_validate) {
   // Star-shaped random polygons (radius varies per vertex), with random holes.
   Rng rng(11);

@@ -699,11 +699,14 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
         VertexId start = tr.v[0] != kInfiniteVertex ? tr.v[0] : tr.v[1];
         const VertexId near = nearest_vertex(base, x, start);
         hint = near;
+        // Distance to the contour, estimated from the pieces at the nearest vertex and at
+        // the corners of the triangle holding x.
         double contour_distance = std::sqrt(dist2(x, base.point(near)));
-        if (next_[near] != kInfiniteVertex) {
+        for (const VertexId w : {near, tr.v[0], tr.v[1], tr.v[2]}) {
+          if (w == kInfiniteVertex || next_[w] == kInfiniteVertex) continue;
           contour_distance = std::min(
-              {contour_distance, segment_distance(x, base.point(near), base.point(next_[near])),
-               segment_distance(x, base.point(prev_[near]), base.point(near))});
+              {contour_distance, segment_distance(x, base.point(w), base.point(next_[w])),
+               segment_distance(x, base.point(prev_[w]), base.point(w))});
         }
         step = std::max(step, contour_distance * 0.5);
         if (in_face || in_edge) {
