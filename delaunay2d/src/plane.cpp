@@ -93,12 +93,10 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
   stats_.contours = count;
   contour_vertices_.resize(count);
   std::vector<geom::Point2> all;
-  std::vector<std::pair<std::uint32_t, std::size_t>> origin;  // contour, input index
   std::vector<std::size_t> first(count + 1, 0);
   std::size_t total = 0;
   for (const geom::Contour& c : contours) total += c.points.size();
   all.reserve(total);
-  origin.reserve(total);
   for (std::uint32_t c = 0; c < count; ++c) {
     const std::vector<geom::Point2>& pts = contours[c].points;
     for (std::size_t k = 0; k < pts.size(); ++k) {
@@ -118,7 +116,6 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
         ++stats_.merged_duplicates;
       } else {
         all.push_back(pts[k]);
-        origin.push_back({c, k});
       }
       map[k] = static_cast<VertexId>(all.size() - 1);
     }
@@ -128,7 +125,6 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
         if (m == gone) m = static_cast<VertexId>(base);
       }
       all.pop_back();
-      origin.pop_back();
       ++stats_.merged_duplicates;
     }
     const std::size_t m = all.size() - base;
@@ -162,6 +158,21 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
       prev_[base + j] = static_cast<VertexId>(base + (j + m - 1) % m);
     }
   }
+  // Two contour vertices at the same point: name both by contour and input index.
+  const auto throw_touching = [this](VertexId v, VertexId w) {
+    const auto where = [this](VertexId u) {
+      const std::vector<VertexId>& map = contour_vertices_[contour_[u]];
+      const std::size_t k = std::find(map.begin(), map.end(), u) - map.begin();
+      return std::make_pair(contour_[u], k);
+    };
+    const auto here = where(v);
+    const auto there = where(w);
+    throw DegenerateContourError("contour " + std::to_string(here.first) + " vertex " +
+                                     std::to_string(here.second) + " equals contour " +
+                                     std::to_string(there.first) + " vertex " +
+                                     std::to_string(there.second) + " (contours touch)",
+                                 here.first, here.second);
+  };
   tri_.reserve(n + n / 2 + 16);
   tri_.points_ = std::move(all);
   tri_.vertex_triangle_.assign(n, kNoTriangle);
@@ -170,12 +181,7 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
     for (const std::uint32_t v : hilbert_order(tri_.points_)) {
       const InsertResult r = tri_.insert_reserved(v, kNoTriangle);
       if (!r.inserted) {
-        throw DegenerateContourError(
-            "contour " + std::to_string(origin[v].first) + " vertex " +
-                std::to_string(origin[v].second) + " equals contour " +
-                std::to_string(origin[r.vertex].first) + " vertex " +
-                std::to_string(origin[r.vertex].second) + " (contours touch)",
-            origin[v].first, origin[v].second);
+        throw_touching(v, r.vertex);
       }
     }
     stats_.insertions = tri_.stats().insertions;
@@ -214,13 +220,7 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
                  : kNoTriangle;
       const InsertResult r = tri_.insert_reserved(v, start);
       if (!r.inserted) {
-        const auto& here = origin[v];
-        const auto& there = origin[r.vertex];
-        throw DegenerateContourError(
-            "contour " + std::to_string(here.first) + " vertex " + std::to_string(here.second) +
-                " equals contour " + std::to_string(there.first) + " vertex " +
-                std::to_string(there.second) + " (contours touch)",
-            here.first, here.second);
+        throw_touching(v, r.vertex);
       }
     };
     if (!options_.coarse_to_fine) {
@@ -690,7 +690,6 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
       const geom::Point2 x = lerp(a, b, u / len);
       double step = min_step;
       const Location loc = base.locate(x, base.incident_triangle(hint));
-      stats_.walk_steps += loc.steps;
       const bool in_face = loc.kind == Location::Kind::Face && base_inside[loc.triangle];
       const bool in_edge = loc.kind == Location::Kind::Edge && base_inside[loc.triangle] &&
                            !((base_bits[loc.triangle] >> loc.index) & 1u);

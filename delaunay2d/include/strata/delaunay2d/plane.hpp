@@ -14,11 +14,16 @@
 // contour, inside or outside edge. The internal / external Voronoi skeletons (IVS / EVS)
 // are the Voronoi edges dual to inside / outside edges.
 //
-// Perturbation: the rank of a vertex is its id in triangulation() (see triangulation.hpp).
+// Vertex ids: the contour vertices first, contour by contour in input order (after merging
+// consecutive duplicates), whatever order (a) inserts them in; then the inserted points in
+// the order they were added. Perturbation: the rank of a vertex is its id (see
+// triangulation.hpp), so the triangulation after (a) depends only on the input.
 // Inserted points are constructed (rounded) points: they are placed by floating-point
 // arithmetic, but every decision about them is again an exact predicate on the stored
 // coordinates. A point inserted on a contour segment lies on it up to rounding; the
 // contour then runs through it (it becomes a contour vertex of kind Containment/Obtuse).
+//
+// Threads: distinct objects are independent; const member functions may run concurrently.
 #pragma once
 
 #include <array>
@@ -159,6 +164,7 @@ class PlaneTriangulation {
   /// Contour the vertex lies on (Contour, Containment, Obtuse), kNoContour for Skeleton.
   std::uint32_t contour(VertexId v) const { return contour_[v]; }
   /// The vertex of input vertex `index` of contour `contour` (merged duplicates share one).
+  /// Throws std::out_of_range for a bad contour or index.
   VertexId contour_vertex(std::uint32_t contour, std::size_t index) const;
   /// Next vertex along the contour through v, in input order (kInfiniteVertex for
   /// Skeleton points). Follows refined pieces: containment/obtuse points included.
@@ -188,12 +194,16 @@ class PlaneTriangulation {
   /// Bounding box of the vertices (all zero when empty).
   Box bounding_box() const;
 
-  /// Step (d): along each segment, where it passes through inside triangles, inserts
-  /// points spaced by the local feature size (the distance to the nearest non-skeleton
-  /// vertex) and no closer to the contour than that spacing; then restores (b) and (c)
-  /// and classifies again. Returns the number of skeleton points inserted. Triangle ids
-  /// change. Segment endpoints outside geom::in_exact_range are clamped out (the part
-  /// of a segment far outside the plane's box is ignored). Throws RefinementError.
+  /// Step (d): along each segment (clipped to bounding_box(); non-finite ones skipped),
+  /// where it passes through inside triangles, inserts points of kind Skeleton. The rule,
+  /// on the triangulation as it was before the call: at a sample x in an inside triangle T,
+  /// let s be half the circumradius of T (the local thickness of the region) and d the
+  /// distance from x to the contour (estimated from the pieces at the nearest vertex and
+  /// at T's corners); x is inserted if d >= s and no vertex is nearer than s. Samples are
+  /// max(s, d) / 2 apart. Then (b) and (c) are restored and the plane classified again.
+  /// Returns the number of points inserted. Triangle ids change. Call it once with the
+  /// segments of both neighbours (computed from their planes after (c)). Throws
+  /// RefinementError.
   std::size_t add_skeleton_points(const std::vector<Segment2>& segments);
 
   const PlaneStats& stats() const { return stats_; }
