@@ -176,7 +176,7 @@ STRATA_TEST(circles_and_nested_rings) {
 
 STRATA_TEST(stars_with_sharp_spikes_terminate) {
   check_plane({star(0, 0, 3, 10, 6, 20.0)}, "star tip 20", 10);
-  for (const double tip : {5.0, 1.0, 0.5, 0.1}) {
+  for (const double tip : {5.0, 1.0, 0.5, 0.1, 0.01}) {
     const std::string what = "star tip " + std::to_string(tip);
     check_plane({star(0, 0, 3, 10, 12, tip)}, what.c_str(), 10);
     const PlaneTriangulation crowded({star(0, 0, 3, 10, 12, tip, 6)}, 0.0);
