@@ -83,9 +83,7 @@ PlaneTriangulation::PlaneTriangulation(const std::vector<geom::Contour>& contour
                                        const PlaneOptions& options)
     : z_(z), options_(options) {
   build(contours);
-  std::vector<VertexId> work(tri_.vertex_count());
-  for (std::size_t v = 0; v < work.size(); ++v) work[v] = static_cast<VertexId>(v);
-  refine(std::move(work));
+  refine();
 }
 
 void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
@@ -308,7 +306,7 @@ geom::Point2 split_point(const geom::Point2& p, bool p_input, const geom::Point2
 
 }  // namespace
 
-void PlaneTriangulation::refine(std::vector<VertexId> work) {
+void PlaneTriangulation::refine() {
   if (!options_.containment) {  // (a) only: nothing is classified
     inside_.assign(tri_.triangle_count(), 0);
     contour_edge_bits_.assign(tri_.triangle_count(), 0);
@@ -323,14 +321,17 @@ void PlaneTriangulation::refine(std::vector<VertexId> work) {
   tri_.touched_ = &touched;
   try {
     ++stats_.refinement_passes;
+    std::vector<VertexId> work = pieces_to_check(nullptr);
     restore_containment(work, touched);
     classify();
     if (options_.obtuse) {
       ++stats_.refinement_passes;
-      for (std::size_t v = 0; v < next_.size(); ++v) {
-        if (next_[v] != kInfiniteVertex) work.push_back(static_cast<VertexId>(v));
+      std::vector<std::uint8_t> inside_left(stats_.contours, 1);
+      for (const ContourEdge& e : contour_edges_) {
+        inside_left[e.contour] = next_[e.a] == e.b ? 1 : 0;
       }
-      if (fix_obtuse_angles(work, touched)) classify();
+      work = pieces_to_check(&inside_left);
+      if (fix_obtuse_angles(work, touched, inside_left)) classify();
     }
   } catch (...) {
     tri_.touched_ = nullptr;
@@ -410,9 +411,8 @@ void PlaneTriangulation::restore_containment(std::vector<VertexId>& work,
 // Steps (b) and (c) together on one worklist; needs the inside side of each contour
 // (classify() after a first containment pass). Returns whether anything was inserted.
 bool PlaneTriangulation::fix_obtuse_angles(std::vector<VertexId>& work,
-                                           std::vector<VertexId>& touched) {
-  std::vector<std::uint8_t> inside_left(stats_.contours, 1);
-  for (const ContourEdge& e : contour_edges_) inside_left[e.contour] = next_[e.a] == e.b ? 1 : 0;
+                                           std::vector<VertexId>& touched,
+                                           const std::vector<std::uint8_t>& inside_left) {
   const std::size_t budget = 64 * stats_.contour_vertices + 100000;
   bool inserted = false;
   touched.clear();
@@ -462,23 +462,65 @@ bool PlaneTriangulation::fix_obtuse_angles(std::vector<VertexId>& work,
 
 // ---- classification -------------------------------------------------------------------------
 
+// One pass over the triangles: the pieces that are not edges, and (given the inside side
+// of each contour) the pieces that see an obtuse angle in their inside triangle.
+std::vector<VertexId> PlaneTriangulation::pieces_to_check(
+    const std::vector<std::uint8_t>* inside_left) const {
+  const std::size_t n = next_.size();
+  std::vector<std::uint8_t> present(n, 0);
+  std::vector<VertexId> work;
+  for (TriangleId t = 0; t < tri_.triangle_count(); ++t) {
+    const Triangle& tr = tri_.triangle(t);
+    for (int i = 0; i < 3; ++i) {
+      const VertexId x = tr.v[kNext[i]];
+      const VertexId y = tr.v[kPrev[i]];
+      if (x == kInfiniteVertex || y == kInfiniteVertex) continue;
+      // t has the directed edge x->y: the piece x->y with t on its left, or the piece
+      // y->x with t on its right.
+      VertexId piece = kInfiniteVertex;
+      bool on_left = false;
+      if (next_[x] == y) {
+        piece = x;
+        on_left = true;
+      } else if (next_[y] == x) {
+        piece = y;
+      }
+      if (piece == kInfiniteVertex) continue;
+      present[piece] = 1;
+      if (inside_left != nullptr && tr.v[i] != kInfiniteVertex &&
+          ((*inside_left)[contour_[piece]] != 0) == on_left && obtuse_opposite(x, y, tr.v[i])) {
+        work.push_back(piece);
+      }
+    }
+  }
+  for (std::size_t v = 0; v < n; ++v) {
+    if (next_[v] != kInfiniteVertex && !present[v]) work.push_back(static_cast<VertexId>(v));
+  }
+  return work;
+}
+
 void PlaneTriangulation::classify() {
   const std::size_t f = tri_.triangle_count();
   inside_.assign(f, 0);
   contour_edge_bits_.assign(f, 0);
   contour_edges_.clear();
   if (tri_.dimension() < 2) return;
-  for (std::size_t v = 0; v < next_.size(); ++v) {
-    const VertexId w = next_[v];
-    if (w == kInfiniteVertex) continue;
-    int e = 0;
-    const TriangleId t = tri_.find_edge(static_cast<VertexId>(v), w, &e);
-    if (t == kNoTriangle) continue;  // containment disabled: not an edge
-    const TriangleId u = tri_.triangle(t).n[e];
-    const Triangle& ut = tri_.triangle(u);
-    const int j = ut.n[0] == t ? 0 : ut.n[1] == t ? 1 : 2;
-    contour_edge_bits_[t] |= static_cast<std::uint8_t>(1u << e);
-    contour_edge_bits_[u] |= static_cast<std::uint8_t>(1u << j);
+  // Contour marks, in one pass over the triangles (an edge xy is a piece if one follows
+  // the other on a contour); remember where each piece x->next(x) is, for the list below.
+  std::vector<std::uint32_t> piece_at(next_.size(), 0xFFFFFFFFu);  // t * 3 + edge, t has x->y
+  for (TriangleId t = 0; t < f; ++t) {
+    const Triangle& tr = tri_.triangle(t);
+    for (int i = 0; i < 3; ++i) {
+      const VertexId x = tr.v[kNext[i]];
+      const VertexId y = tr.v[kPrev[i]];
+      if (x == kInfiniteVertex || y == kInfiniteVertex) continue;
+      if (next_[x] == y) {
+        piece_at[x] = t * 3 + static_cast<std::uint32_t>(i);
+      } else if (next_[y] != x) {
+        continue;
+      }
+      contour_edge_bits_[t] |= static_cast<std::uint8_t>(1u << i);
+    }
   }
   // Flood fill from the unbounded region (outside), toggling across contour edges.
   std::vector<std::uint8_t> seen(f, 0);
@@ -511,10 +553,9 @@ void PlaneTriangulation::classify() {
     VertexId a = start;
     do {
       const VertexId b = next_[a];
-      int e = 0;
-      const TriangleId t = tri_.find_edge(a, b, &e);
-      if (t != kNoTriangle) {
-        const TriangleId u = tri_.triangle(t).n[e];
+      if (piece_at[a] != 0xFFFFFFFFu) {
+        const TriangleId t = piece_at[a] / 3;
+        const TriangleId u = tri_.triangle(t).n[piece_at[a] % 3];
         if (inside_[t]) {
           contour_edges_.push_back({a, b, c, t, u});
         } else {
@@ -727,11 +768,7 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
     }
   }
   if (added == 0) return 0;
-  std::vector<VertexId> work;
-  for (std::size_t v = 0; v < next_.size(); ++v) {
-    if (next_[v] != kInfiniteVertex) work.push_back(static_cast<VertexId>(v));
-  }
-  refine(std::move(work));
+  refine();
   return added;
 }
 

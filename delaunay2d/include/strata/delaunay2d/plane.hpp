@@ -216,9 +216,11 @@ class PlaneTriangulation {
 
  private:
   void build(const std::vector<geom::Contour>& contours);
-  void refine(std::vector<VertexId> work);
+  void refine();
+  std::vector<VertexId> pieces_to_check(const std::vector<std::uint8_t>* inside_left) const;
   void restore_containment(std::vector<VertexId>& work, std::vector<VertexId>& touched);
-  bool fix_obtuse_angles(std::vector<VertexId>& work, std::vector<VertexId>& touched);
+  bool fix_obtuse_angles(std::vector<VertexId>& work, std::vector<VertexId>& touched,
+                         const std::vector<std::uint8_t>& inside_left);
   void classify();
   VertexId split_missing_piece(VertexId a);
   VertexId insert_on_piece(VertexId a, const geom::Point2& p, VertexKind kind);
