@@ -28,6 +28,7 @@ struct Args {
   unsigned threads = 0;  // 0: run 1 thread and all threads
   int repeat = 3;
   bool json = false;
+  bool skeleton = true;
   std::uint64_t max_points = 1000000;
   bool ok = true;
 };
@@ -46,6 +47,7 @@ Args parse(const std::vector<std::string>& a) {
     else if (a[i] == "--repeat") r.repeat = std::max(1, std::atoi(value().c_str()));
     else if (a[i] == "--max") r.max_points = std::strtoull(value().c_str(), nullptr, 10);
     else if (a[i] == "--json") r.json = true;
+    else if (a[i] == "--no-skeleton") r.skeleton = false;
     else if (!a[i].empty() && a[i][0] == '-') r.ok = false;
     else r.files.push_back(a[i]);
   }
@@ -170,7 +172,7 @@ int run_pipeline(const std::vector<std::string>& argv) {
   const Args a = parse(argv);
   if (!a.ok) {
     std::fprintf(stderr,
-                 "usage: strata-bench pipeline [FILE.cnt] [--threads N] [--repeat K] [--max N] [--json]\n");
+                 "usage: strata-bench pipeline [FILE.cnt] [--threads N] [--repeat K] [--max N] [--no-skeleton] [--json]\n");
     return 2;
   }
   if (!a.files.empty()) {
@@ -191,6 +193,7 @@ int run_pipeline(const std::vector<std::string>& argv) {
         slab3d::ReconstructOptions o;
         o.threads = threads;
         o.keep_tets = false;
+        o.skeleton_points = a.skeleton;
         const slab3d::Reconstruction r = slab3d::reconstruct(stack, o);
         Run run;
         run.input = name;

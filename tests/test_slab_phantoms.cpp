@@ -138,7 +138,6 @@ STRATA_TEST(branches_connect_to_their_own_part_of_the_trunk) {
     const phantoms::Phantom p = make(o);
     const auto& sec = p.stack.sections;
     const slab3d::Reconstruction with = run(p.stack, 2, true);
-    const slab3d::Reconstruction without = run(p.stack, 2, false);
     int branchings = 0;
     for (std::uint32_t i = 0; i + 1 < sec.size(); ++i) {
       for (int dir = 0; dir < 2; ++dir) {  // upward (i -> i+1) and downward branchings
@@ -154,9 +153,7 @@ STRATA_TEST(branches_connect_to_their_own_part_of_the_trunk) {
             slack = std::max(slack, std::hypot(a.x - b.x, a.y - b.y));
           }
         const std::size_t bad = crossed_branch_connections(with, trunk, branches, i, slack);
-        const std::size_t bad_without = crossed_branch_connections(without, trunk, branches, i, slack);
-        std::fprintf(stderr, "  branching below/above section %u: %zu crossed connections (%zu without skeleton points)\n",
-                     i, bad, bad_without);
+        std::fprintf(stderr, "  branching at section %u: %zu crossed connections\n", i, bad);
         CHECK_EQ(bad, std::size_t{0});
       }
     }
