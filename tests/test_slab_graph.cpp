@@ -9,6 +9,8 @@
 #include "slab_check.hpp"
 #include "slab_graph.hpp"
 #include "slab_testing.hpp"
+#include "planes.hpp"
+#include "strata/delaunay2d/triangulation.hpp"
 
 using namespace strata;
 using strata::test::Rng;
@@ -118,6 +120,39 @@ STRATA_TEST(larger_slabs_tile_the_hull) {
     const slab3d::SlabCheck c = slab3d::check_slab_tiling(lo, up, g);
     if (!c.ok) std::fprintf(stderr, "round %d: %s\n", round, c.message.c_str());
     CHECK(c.ok);
+  }
+}
+
+STRATA_TEST(large_delaunay2d_planes_tile_the_hull) {
+  // Planes triangulated by delaunay2d (ranks = vertex ids): random points, a pixel-like
+  // half-integer grid on both planes (every vertex above another, cocircular everywhere),
+  // and a grid against a shifted grid.
+  Rng rng{7};
+  std::vector<std::pair<std::vector<geom::Point2>, std::vector<geom::Point2>>> cases;
+  {
+    std::vector<geom::Point2> a, b;
+    for (int i = 0; i < 1500; ++i) a.push_back({rng.unit() * 10, rng.unit() * 10});
+    for (int i = 0; i < 1200; ++i) b.push_back({rng.unit() * 12 - 1, rng.unit() * 9});
+    cases.push_back({a, b});
+  }
+  {
+    std::vector<geom::Point2> a;
+    for (int x = 0; x < 30; ++x)
+      for (int y = 0; y < 30; ++y) a.push_back({0.5 * x, 0.5 * y});
+    cases.push_back({a, a});
+    std::vector<geom::Point2> b;
+    for (int x = 0; x < 25; ++x)
+      for (int y = 0; y < 31; ++y) b.push_back({0.5 * x + 0.25, 0.5 * y});
+    cases.push_back({a, b});
+  }
+  for (const auto& c : cases) {
+    const slab3d::PlaneMesh lo = slab3d::plane_mesh_from(delaunay2d::Triangulation::from_points(c.first), 0.0, 3);
+    const slab3d::PlaneMesh up = slab3d::plane_mesh_from(delaunay2d::Triangulation::from_points(c.second), 2.0, 4);
+    const slab3d::SlabTets g = slab3d::build_graph(lo, up);
+    const slab3d::SlabCheck check = slab3d::check_slab_tiling(lo, up, g, true);
+    if (!check.ok) std::fprintf(stderr, "  %s\n", check.message.c_str());
+    CHECK(check.ok);
+    CHECK(g.size() > g.first_t12());
   }
 }
 
