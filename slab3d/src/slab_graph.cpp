@@ -43,36 +43,6 @@ std::uint32_t nearest_site(const PlaneMesh& from, std::uint32_t t, const PlaneMe
   }
 }
 
-/// For each triangle of `from`, its nearest site of `to`. Triangles are visited in
-/// breadth-first adjacency order and each walk starts from the answer of the triangle
-/// that discovered it, so walks are short.
-std::vector<std::uint32_t> nearest_sites(const PlaneMesh& from, const PlaneMesh& to) {
-  const std::size_t count = from.triangle_count();
-  std::vector<std::uint32_t> apex(count, kNone);
-  std::vector<std::uint32_t> start(count, kNone);
-  std::vector<std::uint32_t> queue;
-  queue.reserve(count);
-  for (std::uint32_t seed = 0; seed < count; ++seed) {
-    if (start[seed] != kNone) continue;
-    start[seed] = to.corner[0];
-    queue.push_back(seed);
-    for (std::size_t head = queue.size() - 1; head < queue.size(); ++head) {
-      const std::uint32_t t = queue[head];
-      apex[t] = nearest_site(from, t, to, start[t]);
-      for (int k = 0; k < 3; ++k) {
-        const std::int32_t tw = from.twin[3 * t + k];
-        if (tw < 0) continue;
-        const std::uint32_t u = static_cast<std::uint32_t>(tw) / 3;
-        if (start[u] == kNone) {
-          start[u] = apex[t];
-          queue.push_back(u);
-        }
-      }
-    }
-  }
-  return apex;
-}
-
 void link(SlabTets& g, std::uint32_t t, int slot, std::uint32_t u, int uslot) {
   g.n[t][slot] = static_cast<std::int32_t>(u);
   g.n[u][uslot] = static_cast<std::int32_t>(t);
@@ -191,6 +161,8 @@ class EdgeWalker {
 
   std::uint32_t a() const { return ia_; }
   std::uint32_t b() const { return ib_; }
+  /// +1 if a is nearer than b to the circumcentre of upper triangle t (cached).
+  int side_of(std::uint32_t t) { return tri_side(t); }
   /// The upper cell where the last walk ended.
   std::uint32_t end_cell() const { return end_; }
   void set_end_cell(std::uint32_t s) { end_ = s; }
@@ -269,7 +241,7 @@ class EdgeWalker {
 /// of sw) crossed is the tet a b s w; consecutive tets share the face a b s. Links the
 /// chain, ending at the t1 across e (whose apex is walker.end_cell()) or the hull.
 void walk_lower_edge(SlabTets& g, const PlaneMesh& lower, const PlaneMesh& upper, EdgeWalker& walker,
-                     std::uint32_t e, std::uint32_t apex) {
+                     std::uint32_t e, std::uint32_t apex, std::vector<std::uint32_t>& near_left) {
   const std::uint32_t nl = g.lower_vertices;
   walker.begin(e);
   const std::uint32_t ia = walker.a(), ib = walker.b();
@@ -290,8 +262,12 @@ void walk_lower_edge(SlabTets& g, const PlaneMesh& lower, const PlaneMesh& upper
     g.n.push_back({kUnlinked, kUnlinked, kUnlinked, kUnlinked});
     g.kind.push_back(geom::TetKind::T12);
     const std::int32_t th = upper.twin[h];
+    const std::uint32_t f = th >= 0 ? std::min(h, static_cast<std::uint32_t>(th)) : h;
     g.t12_lower_edge.push_back(e);
-    g.t12_upper_edge.push_back(th >= 0 ? std::min(h, static_cast<std::uint32_t>(th)) : h);
+    g.t12_upper_edge.push_back(f);
+    // Which of a, b is nearer the circumcentre of the triangle of f: the end of the chain
+    // around the upper edge that lies towards that triangle (gives the t2 apexes).
+    near_left.push_back(walker.side_of(f / 3) > 0 ? ia : ib);
     link(g, t, 3, prev_tet, prev_slot);  // face a b s, opposite w
     prev_tet = t;
     prev_slot = 2;  // face a b w, opposite s
@@ -322,7 +298,7 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
   // The apex of each t2 by a greedy walk; the apex of each t1 comes out of the t12
   // walks below (a Voronoi edge walk ends in the cell of the next triangle's apex).
   std::vector<std::uint32_t> apex_lower(lower.triangle_count(), kNone);
-  const std::vector<std::uint32_t> apex_upper = nearest_sites(upper, lower);
+  std::vector<std::uint32_t> apex_upper(upper.triangle_count(), kNone);  // from the chains below
   g.t1_count = static_cast<std::uint32_t>(lower.triangle_count());
   g.t2_count = static_cast<std::uint32_t>(upper.triangle_count());
   const std::size_t expected = 3 * (std::size_t{g.t1_count} + g.t2_count);
@@ -337,7 +313,7 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
   }
   for (std::uint32_t t = 0; t < g.t2_count; ++t) {
     const std::uint32_t* c = &upper.corner[3 * t];
-    g.v.push_back({nl + c[0], nl + c[1], nl + c[2], apex_upper[t]});
+    g.v.push_back({nl + c[0], nl + c[1], nl + c[2], kNone});
     g.n.push_back({kUnlinked, kUnlinked, kUnlinked, kPlaneFace});
     g.kind.push_back(geom::TetKind::T2);
   }
@@ -347,6 +323,7 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
   // for a hull edge), across the upper Voronoi cells; each upper Voronoi edge (dual of
   // sw) crossed is the tet a b s w. Consecutive tets of the walk share the face a b s.
   EdgeWalker walker(lower, upper);
+  std::vector<std::uint32_t> near_left;  // per t12, see walk_lower_edge
   // Lower triangles in breadth-first order: the first gets its apex by a greedy walk,
   // every other one from the walk along the Voronoi edge it was discovered across.
   std::vector<std::uint32_t> queue;
@@ -364,7 +341,7 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
         const std::int32_t te = lower.twin[e];
         const std::uint32_t other = te >= 0 ? static_cast<std::uint32_t>(te) / 3 : kNone;
         if (other != kNone && done[other]) continue;  // walked from the other side
-        walk_lower_edge(g, lower, upper, walker, e, apex_lower[tri]);
+        walk_lower_edge(g, lower, upper, walker, e, apex_lower[tri], near_left);
         if (other == kNone) continue;
         const std::uint32_t end = walker.end_cell();
         if (apex_lower[other] == kNone) {
@@ -390,7 +367,67 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
     std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
     for (std::uint32_t k = 0; k < t12_count; ++k) by_edge[fill[g.t12_upper_edge[k]]++] = first_t12 + k;
   }
+  // The t2 apexes. The chain of t12 around upper edge cd runs along cd's Voronoi edge
+  // across the lower cells u0 ... uk: u0 is the apex of the triangle on one side, uk of
+  // the other; a vertex held by one t12 only is such an end, and near_left tells which.
+  // An edge without t12 lies in one lower cell: both triangles share their apex.
   std::vector<ChainEnd> ends;
+  auto set_apex = [&](std::uint32_t t, std::uint32_t x) {
+    if (apex_upper[t] == kNone) apex_upper[t] = x;
+    else if (apex_upper[t] != x) inconsistent("two apexes for one upper triangle");
+  };
+  for (std::uint32_t f = 0; f < upper.corner.size(); ++f) {
+    const std::int32_t tf = upper.twin[f];
+    if ((tf >= 0 && static_cast<std::uint32_t>(tf) < f) || offset[f] == offset[f + 1]) continue;
+    ends.clear();
+    for (std::uint32_t k = offset[f]; k < offset[f + 1]; ++k) {
+      const std::uint32_t t = by_edge[k];
+      ends.push_back({g.v[t][0], t, 0});
+      ends.push_back({g.v[t][1], t, 0});
+    }
+    std::sort(ends.begin(), ends.end());
+    for (std::size_t i = 0; i < ends.size(); ++i) {
+      const bool single = (i == 0 || ends[i - 1].vertex != ends[i].vertex) &&
+                          (i + 1 == ends.size() || ends[i + 1].vertex != ends[i].vertex);
+      if (!single) continue;
+      if (near_left[ends[i].tet - first_t12] == ends[i].vertex) {
+        set_apex(f / 3, ends[i].vertex);
+      } else if (tf >= 0) {
+        set_apex(static_cast<std::uint32_t>(tf) / 3, ends[i].vertex);
+      }
+    }
+  }
+  {  // Spread across edges without t12; a region of such edges with no apex yet (the
+     // upper plane within one lower cell) gets one by a greedy walk.
+    std::vector<std::uint32_t> queue;
+    for (std::uint32_t t = 0; t < g.t2_count; ++t)
+      if (apex_upper[t] != kNone) queue.push_back(t);
+    for (std::uint32_t seed = 0;; ++seed) {
+      for (std::size_t head = 0; head < queue.size(); ++head) {
+        const std::uint32_t t = queue[head];
+        for (std::uint32_t e = 3 * t; e < 3 * t + 3; ++e) {
+          const std::int32_t te = upper.twin[e];
+          if (te < 0) continue;
+          const std::uint32_t f = std::min(e, static_cast<std::uint32_t>(te));
+          if (offset[f] != offset[f + 1]) continue;
+          const std::uint32_t u = static_cast<std::uint32_t>(te) / 3;
+          if (apex_upper[u] == kNone) {
+            apex_upper[u] = apex_upper[t];
+            queue.push_back(u);
+          } else if (apex_upper[u] != apex_upper[t]) {
+            inconsistent("a Voronoi edge without crossings joins two cells");
+          }
+        }
+      }
+      queue.clear();
+      while (seed < g.t2_count && apex_upper[seed] != kNone) ++seed;
+      if (seed >= g.t2_count) break;
+      apex_upper[seed] = nearest_site(upper, seed, lower, lower.corner[0]);
+      queue.push_back(seed);
+    }
+    for (std::uint32_t t = 0; t < g.t2_count; ++t) g.v[g.t1_count + t][3] = apex_upper[t];
+  }
+
   for (std::uint32_t f = 0; f < upper.corner.size(); ++f) {
     const std::int32_t tf = upper.twin[f];
     if (tf >= 0 && static_cast<std::uint32_t>(tf) < f) continue;
