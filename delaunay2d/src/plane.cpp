@@ -95,6 +95,10 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
   std::vector<geom::Point2> all;
   std::vector<std::pair<std::uint32_t, std::size_t>> origin;  // contour, input index
   std::vector<std::size_t> first(count + 1, 0);
+  std::size_t total = 0;
+  for (const geom::Contour& c : contours) total += c.points.size();
+  all.reserve(total);
+  origin.reserve(total);
   for (std::uint32_t c = 0; c < count; ++c) {
     const std::vector<geom::Point2>& pts = contours[c].points;
     for (std::size_t k = 0; k < pts.size(); ++k) {
@@ -162,6 +166,22 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
   tri_.points_ = std::move(all);
   tri_.vertex_triangle_.assign(n, kNoTriangle);
 
+  if (options_.spatial_order) {
+    for (const std::uint32_t v : hilbert_order(tri_.points_)) {
+      const InsertResult r = tri_.insert_reserved(v, kNoTriangle);
+      if (!r.inserted) {
+        throw DegenerateContourError(
+            "contour " + std::to_string(origin[v].first) + " vertex " +
+                std::to_string(origin[v].second) + " equals contour " +
+                std::to_string(origin[r.vertex].first) + " vertex " +
+                std::to_string(origin[r.vertex].second) + " (contours touch)",
+            origin[v].first, origin[v].second);
+      }
+    }
+    stats_.insertions = tri_.stats().insertions;
+    stats_.walk_steps = tri_.stats().walk_steps;
+    return;
+  }
   // Contours in a spatial order of their first vertices, so that the walk from the end of
   // one contour to the start of the next stays short.
   std::vector<geom::Point2> starts(count);
@@ -170,10 +190,28 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
   for (const std::uint32_t c : order) {
     const std::size_t base = first[c];
     const std::size_t m = first[c + 1] - base;
-    const auto insert_one = [&](std::size_t j, std::size_t hint_j, bool hinted) {
+    // Start the walk at a triangle of the edge between the two contour neighbours already
+    // inserted (if it is an edge; else at one around the first): the new vertex lies
+    // next to it, so the walk takes one or two steps.
+    const auto start_near = [&](VertexId h1, VertexId h2) {
+      const TriangleId first = tri_.vertex_triangle_[h1];
+      if (first == kNoTriangle) return first;
+      TriangleId t = first;
+      do {
+        const Triangle& tr = tri_.triangles_[t];
+        const int i = tr.v[0] == h1 ? 0 : tr.v[1] == h1 ? 1 : 2;
+        if (tr.v[kNext[i]] == h2 || tr.v[kPrev[i]] == h2) return t;
+        t = tr.n[kNext[i]];
+      } while (t != first);
+      return first;
+    };
+    const auto insert_one = [&](std::size_t j, std::size_t hint_j, std::size_t other_j,
+                                bool hinted) {
       const VertexId v = static_cast<VertexId>(base + j);
       const TriangleId start =
-          hinted ? tri_.vertex_triangle_[static_cast<VertexId>(base + hint_j)] : kNoTriangle;
+          hinted ? start_near(static_cast<VertexId>(base + hint_j),
+                              static_cast<VertexId>(base + other_j))
+                 : kNoTriangle;
       const InsertResult r = tri_.insert_reserved(v, start);
       if (!r.inserted) {
         const auto& here = origin[v];
@@ -186,14 +224,14 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
       }
     };
     if (!options_.coarse_to_fine) {
-      for (std::size_t j = 0; j < m; ++j) insert_one(j, 0, false);
+      for (std::size_t j = 0; j < m; ++j) insert_one(j, 0, 0, false);
       continue;
     }
     std::size_t stride = 1;
     while (stride < m) stride <<= 1;
-    insert_one(0, 0, false);
+    insert_one(0, 0, 0, false);
     for (std::size_t s = stride / 2; s >= 1; s >>= 1) {
-      for (std::size_t j = s; j < m; j += 2 * s) insert_one(j, j - s, true);
+      for (std::size_t j = s; j < m; j += 2 * s) insert_one(j, j - s, j + s < m ? j + s : 0, true);
       if (s == 1) break;
     }
   }
@@ -271,7 +309,13 @@ geom::Point2 split_point(const geom::Point2& p, bool p_input, const geom::Point2
 }  // namespace
 
 void PlaneTriangulation::refine(std::vector<VertexId> work) {
-  if (!options_.containment || tri_.dimension() < 2) {
+  if (!options_.containment) {  // (a) only: nothing is classified
+    inside_.assign(tri_.triangle_count(), 0);
+    contour_edge_bits_.assign(tri_.triangle_count(), 0);
+    contour_edges_.clear();
+    return;
+  }
+  if (tri_.dimension() < 2) {
     classify();
     return;
   }
@@ -732,10 +776,10 @@ Validation PlaneTriangulation::validate() const {
   for (std::size_t v = 0; v < n; ++v) {
     if (next_[v] == kInfiniteVertex) continue;
     ++pieces;
+    if (!options_.containment) continue;
     int e = 0;
     TriangleId t = tri_.find_edge(static_cast<VertexId>(v), next_[v], &e);
     if (t == kNoTriangle) {
-      if (!options_.containment) continue;
       return fail("contour piece " + std::to_string(v) + "-" + std::to_string(next_[v]) +
                   " is not a Delaunay edge");
     }
