@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -40,6 +41,8 @@ constexpr const char* kUsage =
     "  --roi NAME          with a .dcm input: reconstruct this structure (repeatable)\n"
     "  --threads N         worker threads (default: all cores); the output is the same\n"
     "  --no-skeleton       skip the points on the neighbours' external skeletons (step d)\n"
+    "  --verify            also run the exact internal checks (tiling of every slab, slice\n"
+    "                      consistency of every plane; slower) and report slice_consistent\n"
     "  --quiet             no warnings or progress on stderr\n"
     "\n"
     "Exit status: 0 success, 2 invalid input or usage, 1 internal failure.\n";
@@ -54,6 +57,7 @@ struct Arguments {
   unsigned threads = 0;
   bool skeleton = true;
   bool quiet = false;
+  bool verify = false;
 };
 
 bool ends_with(const std::string& s, const std::string& suffix) {
@@ -103,6 +107,8 @@ int parse(const std::vector<std::string>& args, Arguments& out) {
       out.threads = static_cast<unsigned>(n);
     } else if (a == "--no-skeleton") {
       out.skeleton = false;
+    } else if (a == "--verify") {
+      out.verify = true;
     } else if (a == "--quiet" || a == "-q") {
       out.quiet = true;
     } else if (!a.empty() && a[0] == '-') {
@@ -138,36 +144,6 @@ std::string file_safe(const std::string& name) {
   return s;
 }
 
-io::ReconstructionReport make_report(const std::string& name, const slab3d::Reconstruction& r,
-                                     const geom::SurfaceCheck& check, double read_seconds) {
-  const slab3d::Statistics& s = r.stats;
-  io::ReconstructionReport report;
-  report.name = name;
-  report.sections = s.sections;
-  report.contours = s.contours;
-  report.points = s.points;
-  report.added_points.containment = s.added_containment;
-  report.added_points.obtuse = s.added_obtuse;
-  report.added_points.skeleton = s.added_skeleton;
-  report.tets.t1 = s.tets_graph.t1;
-  report.tets.t2 = s.tets_graph.t2;
-  report.tets.t12 = s.tets_graph.t12;
-  report.tets.kept = s.tets_kept.total();
-  report.surface_triangles = s.surface_triangles;
-  report.stage_seconds = {{"read", read_seconds},
-                          {"planes", s.seconds.planes},
-                          {"graph", s.seconds.graph},
-                          {"elimination", s.seconds.elimination},
-                          {"surface", s.seconds.surface}};
-  report.total_seconds = read_seconds + s.seconds.total;
-  report.checks.closed = check.closed();
-  report.checks.manifold = check.manifold();
-  report.checks.oriented = check.oriented() && check.outward();
-  report.volume = check.volume;
-  report.area = check.area;
-  return report;
-}
-
 // Reconstructs one stack and writes its outputs; fills `report`.
 void reconstruct_one(const std::string& name, const geom::ContourStack& stack,
                      const Arguments& args, const std::string& surface_path,
@@ -177,6 +153,7 @@ void reconstruct_one(const std::string& name, const geom::ContourStack& stack,
   options.threads = args.threads;
   options.skeleton_points = args.skeleton;
   options.keep_tets = !tets_path.empty();
+  options.verify = args.verify;
   slab3d::Reconstruction r = slab3d::reconstruct(stack, options);
   if (frame != nullptr && frame->orientation != io::PlaneOrientation::Axial) {
     for (auto& p : r.surface.vertices) p = frame->to_patient(p);
@@ -189,7 +166,14 @@ void reconstruct_one(const std::string& name, const geom::ContourStack& stack,
   }
   io::write_surface(surface_path, r.surface);
   if (!tets_path.empty()) io::write_tets(tets_path, r.tets);
-  report = make_report(name, r, check, read_seconds);
+  std::optional<bool> slice_consistent;
+  if (args.verify) slice_consistent = r.stats.verification.empty();
+  report = io::make_report(name, r.stats, check, slice_consistent);
+  report.stage_seconds.insert(report.stage_seconds.begin(), {"read", read_seconds});
+  report.total_seconds += read_seconds;
+  if (args.verify && !args.quiet)
+    for (const std::string& problem : r.stats.verification)
+      std::fprintf(stderr, "strata reconstruct: verification: %s: %s\n", name.c_str(), problem.c_str());
   if (!check.passes() && !args.quiet) {
     std::fprintf(stderr,
                  "strata reconstruct: warning: %s: the surface fails a check (closed %d, "
