@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "strata/io/rtstruct.hpp"
 #include "cnt_text.hpp"
 #include "strata/io/validate.hpp"
 
@@ -14,6 +15,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: strata info IN.cnt [--json]\n"
+    "       strata info PLAN.dcm [--json]   (RT Structure Set: one line per structure)\n"
     "\n"
     "Reads and validates a NUAGES contour file and prints what it holds: sections,\n"
     "contours (outer boundaries, holes and islands from even-odd nesting), points\n"
@@ -167,6 +169,83 @@ void print_json(const std::string& path, const Summary& s, const io::Validation&
   std::fputs(o.c_str(), stdout);
 }
 
+bool is_dcm(const std::string& path) {
+  return path.size() >= 4 && (path.compare(path.size() - 4, 4, ".dcm") == 0 ||
+                              path.compare(path.size() - 4, 4, ".DCM") == 0);
+}
+
+const char* orientation_name(io::PlaneOrientation o) {
+  switch (o) {
+    case io::PlaneOrientation::Axial: return "axial";
+    case io::PlaneOrientation::Sagittal: return "sagittal";
+    case io::PlaneOrientation::Coronal: return "coronal";
+    case io::PlaneOrientation::Oblique: return "oblique";
+  }
+  return "?";
+}
+
+// strata info PLAN.dcm: one line (or JSON object) per ROI: contours by type, points,
+// planes, orientation and slice spacing.
+int info_rtstruct(const std::string& path, bool json) {
+  io::RtStructSet set;
+  try {
+    set = io::read_rtstruct(path);
+  } catch (const io::DicomError& e) {
+    std::fprintf(stderr, "strata info: %s\n", e.what());
+    return kExitInvalid;
+  }
+  std::string out = json ? "{\"file\": " + json_string(path) + ", \"rois\": [" : "";
+  if (!json) {
+    char head[160];
+    std::snprintf(head, sizeof head, "%-6s %-24s %8s %8s %8s %7s %-9s %s\n", "number", "name",
+                  "closed", "other", "points", "planes", "orient", "spacing (mm)");
+    out += head;
+  }
+  for (std::size_t i = 0; i < set.rois.size(); ++i) {
+    const io::RtRoi& roi = set.rois[i];
+    std::size_t closed = 0, other = 0, points = 0;
+    for (const auto& c : roi.contours) {
+      (c.type == io::ContourType::ClosedPlanar ? closed : other) += 1;
+      points += c.points.size();
+    }
+    std::string orientation = "-";
+    std::size_t planes = 0;
+    double min_spacing = 0, max_spacing = 0;
+    if (closed > 0) {
+      try {
+        const io::RoiPlanes rp = io::roi_planes(roi);
+        orientation = orientation_name(rp.frame.orientation);
+        planes = rp.positions.size();
+        for (std::size_t k = 1; k < rp.positions.size(); ++k) {
+          const double d = rp.positions[k] - rp.positions[k - 1];
+          min_spacing = k == 1 ? d : std::min(min_spacing, d);
+          max_spacing = std::max(max_spacing, d);
+        }
+      } catch (const io::RtGeometryError& e) {
+        orientation = std::string("invalid: ") + e.what();
+      }
+    }
+    char line[512];
+    if (json) {
+      std::snprintf(line, sizeof line,
+                    "%s{\"number\": %ld, \"name\": %s, \"closed_planar_contours\": %zu, "
+                    "\"other_contours\": %zu, \"points\": %zu, \"planes\": %zu, "
+                    "\"orientation\": %s, \"min_spacing\": %.6g, \"max_spacing\": %.6g}",
+                    i ? ", " : "", roi.number, json_string(roi.name).c_str(), closed, other, points,
+                    planes, json_string(orientation).c_str(), min_spacing, max_spacing);
+    } else {
+      std::snprintf(line, sizeof line, "%-6ld %-24s %8zu %8zu %8zu %7zu %-9s %.4g .. %.4g\n",
+                    roi.number, roi.name.c_str(), closed, other, points, planes,
+                    orientation.c_str(), min_spacing, max_spacing);
+    }
+    out += line;
+  }
+  if (json) out += "]}\n";
+  std::fputs(out.c_str(), stdout);
+  for (const std::string& w : set.warnings) std::fprintf(stderr, "strata info: warning: %s\n", w.c_str());
+  return kExitOk;
+}
+
 int run_info(const std::vector<std::string>& args) {
   bool json = false;
   std::vector<std::string> inputs;
@@ -188,6 +267,7 @@ int run_info(const std::vector<std::string>& args) {
     std::fprintf(stderr, "strata info: expected one input file\n%s", kUsage);
     return kExitInvalid;
   }
+  if (is_dcm(inputs[0])) return info_rtstruct(inputs[0], json);
   io::LoadedContours in;
   try {
     in = io::load_cnt(inputs[0]);
@@ -206,7 +286,7 @@ int run_info(const std::vector<std::string>& args) {
   return std::ferror(stdout) ? kExitFailure : kExitOk;
 }
 
-const Command kInfo{"info", "what a .cnt contour file holds: sections, contours, nesting, bounds",
+const Command kInfo{"info", "what a .cnt or RTSTRUCT file holds: sections, contours, nesting, bounds",
                     &run_info};
 
 }  // namespace
