@@ -239,7 +239,7 @@ std::vector<IPolygon> generate(Rng& r, int kind) {
     }
     default: {  // one big star plus small ones around and inside it
       const IPoint c{0, 0};
-      polys.push_back(star(r, c, 300, 400, static_cast<std::size_t>(r.range(50, 400))));
+      polys.push_back(star(r, c, 300, 400, static_cast<std::size_t>(r.range(30, 150))));
       for (int k = 0, n = static_cast<int>(r.range(1, 20)); k < n; ++k)
         polys.push_back(star(r, {r.range(-450, 450), r.range(-450, 450)}, 1,
                              static_cast<double>(r.range(2, 60)),

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "strata/geom/contours.hpp"
@@ -63,6 +64,9 @@ struct Validation {
 /// are located with `source` (file, line) when given, else by indices only.
 /// Throws InputError at the first violation, in input order (sections in order; in a
 /// section its z, then each contour's coordinates, repeats, size and area; then the sweep).
+/// A sweep error names both segments by contour and vertex index (vertices counted after
+/// the repeats were removed) and coordinates, and whether they cross, touch or overlap;
+/// it is located at the line of the first segment's first vertex.
 Validation validate(geom::ContourStack& stack, CntSource* source = nullptr);
 
 /// parse/read + validate in one call: what a command needs from an input file.
