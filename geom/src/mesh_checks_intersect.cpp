@@ -1,13 +1,17 @@
 // Self-intersection of a triangulated surface: an exact triangle-triangle test built on
 // orient3d / orient2d, and a uniform grid on bounding boxes to find the candidate pairs.
 //
-// The exact test rests on one fact: if two closed triangles A and B intersect, every
-// extreme point of the convex set A n B lies on an edge of A or of B (a point interior to
-// both could be moved along A n B in both directions). So A and B meet iff an edge of one
-// meets the other, and, when they share a vertex v, they meet beyond v iff an edge of one
-// meets the other in a point other than v. Edges through v meet the other triangle
-// beyond v only if they lie in its plane and point into its angle at v (a cone test);
-// the opposite edge cannot pass through v (the triangle would be degenerate).
+// The exact test rests on two facts about closed proper triangles A and B:
+// - If they intersect, every extreme point of the convex set A n B lies on an edge of A
+//   or of B (a point interior to both could be moved along A n B in both directions).
+//   So A and B meet iff an edge of one meets the other triangle.
+// - If they share exactly the vertex v, they meet beyond v iff the edge of A opposite v
+//   meets B or the edge of B opposite v meets A. For take p != v in A n B and follow the
+//   ray from v through p to where it leaves A n B, at q != v. There it leaves A or B;
+//   say A. A ray from the corner v of A leaves A on the opposite edge (at its end, if it
+//   runs along a side), so q lies on that edge, and q is in B.
+// Sharing an edge uw, they meet outside it iff they are coplanar and on the same side of
+// the line uw.
 //
 // Coplanar cases are decided in 2D after dropping the coordinate along which the
 // triangle's normal has a non-zero component (an exact orient2d test), which maps the
@@ -85,17 +89,6 @@ bool segment_meets_triangle(const Point3& p, const Point3& q, const Point3& a, c
   return !(pos && neg);
 }
 
-// Segment from v (a corner of the proper triangle v b1 b2) to x: does it meet the
-// triangle in a point other than v? Only if x lies in its plane, in the closed angle at v.
-bool ray_enters_corner(const Point3& v, const Point3& x, const Point3& b1, const Point3& b2,
-                       int axis) {
-  if (orient3d(v, b1, b2, x) != 0) return false;
-  const Point2 v2 = project(v, axis), x2 = project(x, axis);
-  const Point2 p1 = project(b1, axis), p2 = project(b2, axis);
-  const int o = orient2d(v2, p1, p2);
-  return orient2d(v2, p1, x2) * o >= 0 && orient2d(v2, x2, p2) * o >= 0;
-}
-
 struct Tri {
   std::array<std::uint32_t, 3> v;
   std::array<const Point3*, 3> p;
@@ -164,9 +157,7 @@ bool intersect(const Tri& A, const Tri& B) {
   const int t1 = orient3d(v, a1, a2, b1), t2 = orient3d(v, a1, a2, b2);
   if (t1 != 0 && t1 == t2) return false;
   return segment_meets_triangle(a1, a2, v, b1, b2, B.axis) ||
-         segment_meets_triangle(b1, b2, v, a1, a2, A.axis) ||
-         ray_enters_corner(v, a1, b1, b2, B.axis) || ray_enters_corner(v, a2, b1, b2, B.axis) ||
-         ray_enters_corner(v, b1, a1, a2, A.axis) || ray_enters_corner(v, b2, a1, a2, A.axis);
+         segment_meets_triangle(b1, b2, v, a1, a2, A.axis);
 }
 
 struct Box {
@@ -266,6 +257,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersections(const Su
     const auto ci = static_cast<std::uint64_t>(std::min(c, 4.0e18));
     return std::min(ci, dims[k] - 1);
   };
+  std::uint64_t total = 0;
   for (;;) {
     bool fits = true;
     for (int k = 0; k < 3; ++k) {
@@ -274,7 +266,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersections(const Su
       dims[k] = fits ? static_cast<std::uint64_t>(d) : 1;
     }
     if (fits) {
-      std::uint64_t total = 0;
+      total = 0;
       for (const Box& b : boxes) {
         std::uint64_t cells = 1;
         for (int k = 0; k < 3; ++k) cells *= cell(b.hi[k], k) - cell(b.lo[k], k) + 1;
@@ -285,27 +277,37 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersections(const Su
     }
     if (h > max_extent) {  // one cell holds everything: cannot get coarser
       for (int k = 0; k < 3; ++k) dims[k] = 1;
+      total = n;
       break;
     }
     h *= 2;
   }
+
+  // Cell ranges of every box (dims[k] <= 2^20, so a cell index fits 32 bits).
+  struct CellRange {
+    std::uint32_t lo[3], hi[3];
+  };
+  std::vector<CellRange> ranges(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) {
+      ranges[i].lo[k] = static_cast<std::uint32_t>(cell(boxes[i].lo[k], k));
+      ranges[i].hi[k] = static_cast<std::uint32_t>(cell(boxes[i].hi[k], k));
+    }
 
   struct Entry {
     std::uint64_t cell;
     std::uint32_t tri;  // index into tris
   };
   std::vector<Entry> entries;
+  entries.reserve(total);
   const auto key = [&](std::uint64_t x, std::uint64_t y, std::uint64_t z) {
     return x + dims[0] * (y + dims[1] * z);
   };
   for (std::uint32_t i = 0; i < n; ++i) {
-    const Box& b = boxes[i];
-    const std::uint64_t x0 = cell(b.lo[0], 0), x1 = cell(b.hi[0], 0);
-    const std::uint64_t y0 = cell(b.lo[1], 1), y1 = cell(b.hi[1], 1);
-    const std::uint64_t z0 = cell(b.lo[2], 2), z1 = cell(b.hi[2], 2);
-    for (std::uint64_t z = z0; z <= z1; ++z)
-      for (std::uint64_t y = y0; y <= y1; ++y)
-        for (std::uint64_t x = x0; x <= x1; ++x) entries.push_back({key(x, y, z), i});
+    const CellRange& r = ranges[i];
+    for (std::uint64_t z = r.lo[2]; z <= r.hi[2]; ++z)
+      for (std::uint64_t y = r.lo[1]; y <= r.hi[1]; ++y)
+        for (std::uint64_t x = r.lo[0]; x <= r.hi[0]; ++x) entries.push_back({key(x, y, z), i});
   }
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
     return a.cell != b.cell ? a.cell < b.cell : a.tri < b.tri;
@@ -319,10 +321,12 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersections(const Su
       for (std::size_t j = i + 1; j < e && found.size() < max_pairs; ++j) {
         const std::uint32_t b = entries[j].tri;
         if (!boxes_overlap(boxes[a], boxes[b])) continue;
-        // Examine the pair only in the lowest cell the two boxes share.
-        const std::uint64_t first = key(cell(std::max(boxes[a].lo[0], boxes[b].lo[0]), 0),
-                                        cell(std::max(boxes[a].lo[1], boxes[b].lo[1]), 1),
-                                        cell(std::max(boxes[a].lo[2], boxes[b].lo[2]), 2));
+        // Examine the pair only in the lowest cell the two boxes share; cell() is
+        // monotone, so that is the cell of the larger lower corner.
+        const CellRange& ra = ranges[a];
+        const CellRange& rb = ranges[b];
+        const std::uint64_t first = key(std::max(ra.lo[0], rb.lo[0]), std::max(ra.lo[1], rb.lo[1]),
+                                        std::max(ra.lo[2], rb.lo[2]));
         if (first != entries[s].cell) continue;
         if (intersect(tris[a], tris[b])) found.emplace_back(std::min(ids[a], ids[b]), std::max(ids[a], ids[b]));
       }

@@ -14,13 +14,19 @@
 // contour, inside or outside edge. The internal / external Voronoi skeletons (IVS / EVS)
 // are the Voronoi edges dual to inside / outside edges.
 //
-// Perturbation: the rank of a vertex is its id in triangulation() (see triangulation.hpp).
+// Vertex ids: the contour vertices first, contour by contour in input order (after merging
+// consecutive duplicates), whatever order (a) inserts them in; then the inserted points in
+// the order they were added. Perturbation: the rank of a vertex is its id (see
+// triangulation.hpp), so the triangulation after (a) depends only on the input.
 // Inserted points are constructed (rounded) points: they are placed by floating-point
 // arithmetic, but every decision about them is again an exact predicate on the stored
 // coordinates. A point inserted on a contour segment lies on it up to rounding; the
 // contour then runs through it (it becomes a contour vertex of kind Containment/Obtuse).
+//
+// Threads: distinct objects are independent; const member functions may run concurrently.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -110,8 +116,19 @@ class RefinementError : public std::runtime_error {
 };
 
 struct PlaneOptions {
-  bool containment = true;  ///< run step (b) (classification needs it; off only for benchmarks)
-  bool obtuse = true;       ///< run step (c)
+  /// Run step (b). Off (only for benchmarks of (a)) nothing is classified: every
+  /// triangle reads outside and contour_edges() is empty.
+  bool containment = true;
+  bool obtuse = true;       ///< run step (c) (needs containment)
+  /// Step (a) inserts each contour coarse to fine (every 2^k-th vertex, then the
+  /// midpoints, ...), each vertex located from its already inserted contour neighbour:
+  /// O(1) location like plain contour order, but without its quadratic flip cascades on
+  /// long smooth contours. false: plain contour order (for the benchmark).
+  bool coarse_to_fine = true;
+  /// Step (a) inserts all contour vertices in one spatial (Hilbert) order instead, for
+  /// contours given in no useful order. Same triangulation (ranks are the ids, which
+  /// stay in contour order); only the cost differs.
+  bool spatial_order = false;
 };
 
 /// Counters for the report (Figure 17 of the paper) and the benchmark.
@@ -122,6 +139,8 @@ struct PlaneStats {
   std::size_t added_containment = 0;   ///< step (b)
   std::size_t added_obtuse = 0;        ///< step (c)
   std::size_t added_skeleton = 0;      ///< step (d)
+  std::size_t unresolved_obtuse = 0;   ///< obtuse angles (c) left: projection hit a vertex
+  std::size_t refinement_passes = 0;   ///< rounds of (b) + (c) until nothing changed
   std::uint64_t walk_steps = 0;        ///< location walk, summed over all insertions
   std::uint64_t insertions = 0;        ///< located points (walk_steps / insertions = mean)
 };
@@ -145,6 +164,7 @@ class PlaneTriangulation {
   /// Contour the vertex lies on (Contour, Containment, Obtuse), kNoContour for Skeleton.
   std::uint32_t contour(VertexId v) const { return contour_[v]; }
   /// The vertex of input vertex `index` of contour `contour` (merged duplicates share one).
+  /// Throws std::out_of_range for a bad contour or index.
   VertexId contour_vertex(std::uint32_t contour, std::size_t index) const;
   /// Next vertex along the contour through v, in input order (kInfiniteVertex for
   /// Skeleton points). Follows refined pieces: containment/obtuse points included.
@@ -167,19 +187,23 @@ class PlaneTriangulation {
   /// Circumcentre of finite triangle t (a constructed point: for placing points and
   /// drawing, never for deciding).
   geom::Point2 circumcenter(TriangleId t) const;
-  /// The EVS as segments between circumcentres, rays cut where they leave `clip` (a ray
-  /// whose origin lies outside clip is cut at length zero and dropped; segments are not
-  /// clipped). This is the input of step (d) for the neighbour planes.
+  /// The EVS as segments between circumcentres and rays from them, all clipped to `clip`
+  /// (pieces outside it are dropped). This is the input of step (d) for the neighbour
+  /// planes: pass a box that covers their regions (e.g. the union of bounding boxes).
   std::vector<Segment2> external_skeleton_segments(const Box& clip) const;
   /// Bounding box of the vertices (all zero when empty).
   Box bounding_box() const;
 
-  /// Step (d): along each segment, where it passes through inside triangles, inserts
-  /// points spaced by the local feature size (the distance to the nearest non-skeleton
-  /// vertex) and no closer to the contour than that spacing; then restores (b) and (c)
-  /// and classifies again. Returns the number of skeleton points inserted. Triangle ids
-  /// change. Segment endpoints outside geom::in_exact_range are clamped out (the part
-  /// of a segment far outside the plane's box is ignored). Throws RefinementError.
+  /// Step (d): along each segment (clipped to bounding_box(); non-finite ones skipped),
+  /// where it passes through inside triangles, inserts points of kind Skeleton. The rule,
+  /// on the triangulation as it was before the call: at a sample x in an inside triangle T,
+  /// let s be half the circumradius of T (the local thickness of the region) and d the
+  /// distance from x to the contour (estimated from the pieces at the nearest vertex and
+  /// at T's corners); x is inserted if d >= s and no vertex is nearer than s. Samples are
+  /// max(s, d) / 2 apart. Then (b) and (c) are restored and the plane classified again.
+  /// Returns the number of points inserted. Triangle ids change. Call it once with the
+  /// segments of both neighbours (computed from their planes after (c)). Throws
+  /// RefinementError.
   std::size_t add_skeleton_points(const std::vector<Segment2>& segments);
 
   const PlaneStats& stats() const { return stats_; }
@@ -193,7 +217,16 @@ class PlaneTriangulation {
  private:
   void build(const std::vector<geom::Contour>& contours);
   void refine();
+  std::vector<VertexId> pieces_to_check(const std::vector<std::uint8_t>* inside_left) const;
+  void restore_containment(std::vector<VertexId>& work, std::vector<VertexId>& touched);
+  bool fix_obtuse_angles(std::vector<VertexId>& work, std::vector<VertexId>& touched,
+                         const std::vector<std::uint8_t>& inside_left);
   void classify();
+  VertexId split_missing_piece(VertexId a);
+  VertexId insert_on_piece(VertexId a, const geom::Point2& p, VertexKind kind);
+  VertexId add_vertex_record(VertexKind kind, std::uint32_t contour);
+  bool has_edge(VertexId a, VertexId b) const;
+  bool obtuse_opposite(VertexId a, VertexId b, VertexId c) const;
 
   double z_ = 0.0;
   PlaneOptions options_;
@@ -201,6 +234,7 @@ class PlaneTriangulation {
   std::vector<VertexKind> kind_;
   std::vector<std::uint32_t> contour_;
   std::vector<VertexId> next_;
+  std::vector<VertexId> prev_;
   std::vector<std::vector<VertexId>> contour_vertices_;
   std::vector<std::uint8_t> inside_;
   std::vector<std::uint8_t> contour_edge_bits_;  // per triangle: bit i = edge i is contour
