@@ -129,12 +129,19 @@ inline Expansion<4> square_sum(double x, double y) {
 // sign(h1 * m1 - h2 * m2 + h3 * m3) for the translated 3x3 lifted determinant with rows
 // (x_i, y_i, h_i), h as expansions.
 template <int H1, int H2, int H3>
-int lifted3_sign(double x1, double y1, const Expansion<H1>& h1, double x2, double y2,
-                 const Expansion<H2>& h2, double x3, double y3, const Expansion<H3>& h3) {
+Expansion<8 * (H1 + H2 + H3)> lifted3(double x1, double y1, const Expansion<H1>& h1, double x2,
+                                      double y2, const Expansion<H2>& h2, double x3, double y3,
+                                      const Expansion<H3>& h3) {
   const auto t1 = h1 * cross_of(x2, y2, x3, y3);
   const auto t2 = h2 * cross_of(x1, y1, x3, y3);
   const auto t3 = h3 * cross_of(x1, y1, x2, y2);
-  return ((t1 - t2) + t3).sign();
+  return (t1 - t2) + t3;
+}
+
+template <int H1, int H2, int H3>
+int lifted3_sign(double x1, double y1, const Expansion<H1>& h1, double x2, double y2,
+                 const Expansion<H2>& h2, double x3, double y3, const Expansion<H3>& h3) {
+  return lifted3(x1, y1, h1, x2, y2, h2, x3, y3, h3).sign();
 }
 
 // ---- symbolic perturbation ----------------------------------------------------------
@@ -223,15 +230,52 @@ int incircle_filter(const Point2& a, const Point2& b, const Point2& c, const Poi
   return decide(det, kIncircleBound * permanent);
 }
 
+// Three stages after the filter (after Shewchuk's adaptive incircle, with our own bounds):
+//  1. the rounded differences r = fl(p - d) and their exact tails t (two-sum);
+//  2. B = P(r), the determinant of the rounded differences, exactly (expansions on single
+//     doubles); if every tail is zero, B is the answer;
+//  3. E = B + C1, C1 the first-order correction sum dP/dr_i * t_i in floating point. The
+//     exact value is P(r + t). P is a sum of degree-4 monomials m, and |t_i| <= u'|r_i|
+//     (u' = u / (1 - u)), so the terms of order >= 2 in t sum to at most 6.01 u'^2 perm
+//     (perm = sum |m(r)|, the filter's permanent), and C1's rounding errors to at most
+//     about 10 u * 4 u' perm; with the rounding of B's estimate and of E, |P - E| <=
+//     4u|B| + 2u|E| + 64 u^2 perm decides the sign when |E| exceeds it;
+//  4. otherwise the exact expansion of the raw determinant.
 int incircle_exact(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
-  ExactDifferences diff;
-  const double adx = diff(a.x, d.x), ady = diff(a.y, d.y);
-  const double bdx = diff(b.x, d.x), bdy = diff(b.y, d.y);
-  const double cdx = diff(c.x, d.x), cdy = diff(c.y, d.y);
-  if (diff.exact) {
-    return lifted3_sign(adx, ady, square_sum(adx, ady), bdx, bdy, square_sum(bdx, bdy), cdx,
-                        cdy, square_sum(cdx, cdy));
-  }
+  double adx, ady, bdx, bdy, cdx, cdy;
+  double adxt, adyt, bdxt, bdyt, cdxt, cdyt;
+  exact::two_sum(a.x, -d.x, adx, adxt);
+  exact::two_sum(a.y, -d.y, ady, adyt);
+  exact::two_sum(b.x, -d.x, bdx, bdxt);
+  exact::two_sum(b.y, -d.y, bdy, bdyt);
+  exact::two_sum(c.x, -d.x, cdx, cdxt);
+  exact::two_sum(c.y, -d.y, cdy, cdyt);
+  const auto b_exact = lifted3(adx, ady, square_sum(adx, ady), bdx, bdy, square_sum(bdx, bdy),
+                               cdx, cdy, square_sum(cdx, cdy));
+  if (adxt == 0.0 && adyt == 0.0 && bdxt == 0.0 && bdyt == 0.0 && cdxt == 0.0 && cdyt == 0.0)
+    return b_exact.sign();
+
+  const double bc = bdx * cdy - cdx * bdy, ca = cdx * ady - adx * cdy, ab = adx * bdy - bdx * ady;
+  const double alift = adx * adx + ady * ady;
+  const double blift = bdx * bdx + bdy * bdy;
+  const double clift = cdx * cdx + cdy * cdy;
+  const double d_bc = (bdx * cdyt + bdxt * cdy) - (cdx * bdyt + cdxt * bdy);
+  const double d_ca = (cdx * adyt + cdxt * ady) - (adx * cdyt + adxt * cdy);
+  const double d_ab = (adx * bdyt + adxt * bdy) - (bdx * adyt + bdxt * ady);
+  const double d_alift = 2.0 * (adx * adxt + ady * adyt);
+  const double d_blift = 2.0 * (bdx * bdxt + bdy * bdyt);
+  const double d_clift = 2.0 * (cdx * cdxt + cdy * cdyt);
+  const double first_order = (alift * d_bc + d_alift * bc) + (blift * d_ca + d_blift * ca) +
+                             (clift * d_ab + d_clift * ab);
+  const double permanent = (std::fabs(bdx * cdy) + std::fabs(cdx * bdy)) * alift +
+                           (std::fabs(cdx * ady) + std::fabs(adx * cdy)) * blift +
+                           (std::fabs(adx * bdy) + std::fabs(bdx * ady)) * clift;
+  const double b_estimate = b_exact.estimate();
+  const double e = b_estimate + first_order;
+  const double bound =
+      4.0 * kU * std::fabs(b_estimate) + 2.0 * kU * std::fabs(e) + 64.0 * kU * kU * permanent;
+  if (e > bound) return 1;
+  if (-e > bound) return -1;
   return lifted4(a, b, c, d).sign();
 }
 
