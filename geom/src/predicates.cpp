@@ -230,17 +230,48 @@ int incircle_filter(const Point2& a, const Point2& b, const Point2& c, const Poi
   return decide(det, kIncircleBound * permanent);
 }
 
-// Three stages after the filter (after Shewchuk's adaptive incircle, with our own bounds):
-//  1. the rounded differences r = fl(p - d) and their exact tails t (two-sum);
-//  2. B = P(r), the determinant of the rounded differences, exactly (expansions on single
-//     doubles); if every tail is zero, B is the answer;
-//  3. E = B + C1, C1 the first-order correction sum dP/dr_i * t_i in floating point. The
-//     exact value is P(r + t). P is a sum of degree-4 monomials m, and |t_i| <= u'|r_i|
-//     (u' = u / (1 - u)), so the terms of order >= 2 in t sum to at most 6.01 u'^2 perm
-//     (perm = sum |m(r)|, the filter's permanent), and C1's rounding errors to at most
-//     about 10 u * 4 u' perm; with the rounding of B's estimate and of E, |P - E| <=
-//     4u|B| + 2u|E| + 64 u^2 perm decides the sign when |E| exceeds it;
-//  4. otherwise the exact expansion of the raw determinant.
+// Double-double numbers (hi + lo, |lo| <= ulp(hi)/2) for the first-order stage below.
+struct DoubleDouble {
+  double hi, lo;
+};
+inline DoubleDouble dd_product(double a, double b) {
+  DoubleDouble r;
+  exact::two_product(a, b, r.hi, r.lo);
+  return r;
+}
+// |result - (a + b)| <= 4 u^2 (|a| + |b|).
+inline DoubleDouble dd_add(DoubleDouble a, DoubleDouble b) {
+  double s, e;
+  exact::two_sum(a.hi, b.hi, s, e);
+  e += a.lo + b.lo;
+  DoubleDouble r;
+  exact::two_sum(s, e, r.hi, r.lo);
+  return r;
+}
+inline DoubleDouble dd_neg(DoubleDouble a) { return {-a.hi, -a.lo}; }
+// |result - a b| <= 6 u^2 |a| |b|.
+inline DoubleDouble dd_mul(DoubleDouble a, DoubleDouble b) {
+  double p, e;
+  exact::two_product(a.hi, b.hi, p, e);
+  e += a.hi * b.lo + a.lo * b.hi;
+  DoubleDouble r;
+  exact::two_sum(p, e, r.hi, r.lo);
+  return r;
+}
+
+// The exact path of incircle, in stages (after Shewchuk's adaptive incircle, with our own
+// bounds). With r = fl(p - d) the rounded differences and t their exact tails, the exact
+// value is P(r + t), P the degree-4 polynomial of the filter, perm = sum |m(r)| over its
+// monomials m (the filter's permanent).
+//  1. E = B + C1: B = P(r) in double-double arithmetic (error <= 40 u^2 perm: every dd
+//     operation errs by <= 6 u^2 times the permanent of its operands, at most 5 levels
+//     deep), C1 = sum dP/dr_i * t_i, the first-order tail correction, in doubles
+//     (|t_i| <= u'|r_i|, u' = u/(1-u): the order >= 2 terms sum to <= 6.01 u'^2 perm and
+//     C1's roundings to <= 10 u * 4 u' perm). So |P - E| <= 2u|E| + 128 u^2 perm, and the
+//     sign of E is the answer when |E| exceeds that.
+//  2. If every tail is zero, P(r) exactly with expansions on the single-double
+//     differences (the common case of grid coordinates, where E may be exactly zero).
+//  3. Otherwise the exact expansion of the raw determinant.
 int incircle_exact(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
   double adx, ady, bdx, bdy, cdx, cdy;
   double adxt, adyt, bdxt, bdyt, cdxt, cdyt;
@@ -250,10 +281,15 @@ int incircle_exact(const Point2& a, const Point2& b, const Point2& c, const Poin
   exact::two_sum(b.y, -d.y, bdy, bdyt);
   exact::two_sum(c.x, -d.x, cdx, cdxt);
   exact::two_sum(c.y, -d.y, cdy, cdyt);
-  const auto b_exact = lifted3(adx, ady, square_sum(adx, ady), bdx, bdy, square_sum(bdx, bdy),
-                               cdx, cdy, square_sum(cdx, cdy));
-  if (adxt == 0.0 && adyt == 0.0 && bdxt == 0.0 && bdyt == 0.0 && cdxt == 0.0 && cdyt == 0.0)
-    return b_exact.sign();
+
+  auto lift = [](double x, double y) { return dd_add(dd_product(x, x), dd_product(y, y)); };
+  auto minor = [](double x1, double y1, double x2, double y2) {
+    return dd_add(dd_product(x1, y2), dd_neg(dd_product(x2, y1)));
+  };
+  const DoubleDouble b_dd =
+      dd_add(dd_add(dd_mul(lift(adx, ady), minor(bdx, bdy, cdx, cdy)),
+                    dd_mul(lift(bdx, bdy), minor(cdx, cdy, adx, ady))),
+             dd_mul(lift(cdx, cdy), minor(adx, ady, bdx, bdy)));
 
   const double bc = bdx * cdy - cdx * bdy, ca = cdx * ady - adx * cdy, ab = adx * bdy - bdx * ady;
   const double alift = adx * adx + ady * ady;
@@ -270,12 +306,15 @@ int incircle_exact(const Point2& a, const Point2& b, const Point2& c, const Poin
   const double permanent = (std::fabs(bdx * cdy) + std::fabs(cdx * bdy)) * alift +
                            (std::fabs(cdx * ady) + std::fabs(adx * cdy)) * blift +
                            (std::fabs(adx * bdy) + std::fabs(bdx * ady)) * clift;
-  const double b_estimate = b_exact.estimate();
-  const double e = b_estimate + first_order;
-  const double bound =
-      4.0 * kU * std::fabs(b_estimate) + 2.0 * kU * std::fabs(e) + 64.0 * kU * kU * permanent;
+  const double e = b_dd.hi + (b_dd.lo + first_order);
+  const double bound = 2.0 * kU * std::fabs(e) + 128.0 * kU * kU * permanent;
   if (e > bound) return 1;
   if (-e > bound) return -1;
+
+  if (adxt == 0.0 && adyt == 0.0 && bdxt == 0.0 && bdyt == 0.0 && cdxt == 0.0 && cdyt == 0.0) {
+    return lifted3_sign(adx, ady, square_sum(adx, ady), bdx, bdy, square_sum(bdx, bdy), cdx, cdy,
+                        square_sum(cdx, cdy));
+  }
   return lifted4(a, b, c, d).sign();
 }
 
