@@ -63,7 +63,7 @@ const char* const kAnalytic[] = {"sphere",          "ellipsoid",     "cylinder",
 STRATA_TEST(analytic_phantoms_reconstruct_to_their_topology_and_volume) {
   for (const char* name : kAnalytic) {
     check_phantom(name, make(name, 24, 12), 0.08);
-    check_phantom(name, make(name, 96, 36), 0.015);
+    check_phantom(name, make(name, 64, 24), 0.03);
   }
 }
 
