@@ -11,6 +11,7 @@
 
 #include "bench.hpp"
 #include "phantoms/phantoms.hpp"
+#include "strata/io/cnt.hpp"
 
 namespace {
 
@@ -100,7 +101,7 @@ int run(const std::vector<std::string>& args) {
       std::fprintf(stderr, "strata-bench phantom: cannot write '%s'\n", args[1].c_str());
       return 2;
     }
-    strata::phantoms::write_cnt_text(p.stack, out);
+    strata::io::write_cnt(out, p.stack);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "strata-bench phantom: %s\n", e.what());
     return 1;

@@ -56,10 +56,8 @@ STRATA_TEST(every_phantom_validates_with_its_nuages_orientation) {
     const strata::io::Validation v = strata::io::validate(stack);
     CHECK(v.warnings.empty());
     check_nuages_orientation(stack, v);
-    // Their text reads back exactly; ours keeps their (already NUAGES) vertex order.
-    std::ostringstream theirs, ours;
-    strata::phantoms::write_cnt_text(original, theirs);
-    CHECK(same_stack(strata::io::parse_cnt(theirs.str(), g.name).stack, original));
+    // The writer keeps their (already NUAGES) vertex order, and the text reads back exactly.
+    std::ostringstream ours;
     strata::io::write_cnt(ours, original);
     CHECK(same_stack(strata::io::parse_cnt(ours.str(), g.name).stack, original));
   }

@@ -74,68 +74,6 @@ double prism_volume(const geom::ContourStack& stack) {
 
 namespace {
 
-// The shortest fixed-point text ("%.{p}f") that reads back to exactly v; for very
-// large or small magnitudes the shortest "%.{p}g".
-void append_number(std::string& out, double v) {
-  char buf[64];
-  const double m = std::fabs(v);
-  if (v == 0.0 || (m >= 1e-5 && m < 1e15)) {
-    // Fast path for the generators' multiples of 0.001: three decimals, trailing zeros
-    // trimmed (the same decimal value, so it reads back the same).
-    std::snprintf(buf, sizeof buf, "%.3f", v);
-    if (std::strtod(buf, nullptr) == v) {
-      std::size_t len = std::strlen(buf);
-      while (buf[len - 1] == '0') --len;
-      if (buf[len - 1] == '.') --len;
-      out.append(buf, len);
-      return;
-    }
-    for (int p = 0; p <= 25; ++p) {
-      std::snprintf(buf, sizeof buf, "%.*f", p, v);
-      if (std::strtod(buf, nullptr) == v) break;
-    }
-  } else {
-    for (int p = 1; p <= 17; ++p) {
-      std::snprintf(buf, sizeof buf, "%.*g", p, v);
-      if (std::strtod(buf, nullptr) == v) break;
-    }
-  }
-  out += buf;
-}
-
-}  // namespace
-
-void write_cnt_text(const geom::ContourStack& stack, std::ostream& out) {
-  std::string text;
-  text += "s " + std::to_string(stack.sections.size()) + "\n";
-  for (const auto& section : stack.sections) {
-    std::size_t count = 0;
-    for (const auto& c : section.contours) count += c.points.size();
-    text += "v " + std::to_string(count) + " z ";
-    append_number(text, section.z);
-    text += "\n";
-    for (const auto& c : section.contours) {
-      text += "{\n";
-      for (const auto& p : c.points) {
-        append_number(text, p.x);
-        text += ' ';
-        append_number(text, p.y);
-        text += '\n';
-      }
-      text += "}\n";
-    }
-    if (text.size() > (1u << 20)) {
-      out << text;
-      text.clear();
-    }
-  }
-  out << text;
-  out.flush();
-  if (!out) throw std::runtime_error("strata::phantoms::write_cnt_text: write failed");
-}
-
-namespace {
-
 Phantom scale_entry(const Options& options) {
   detail::require(options.points >= 100, "scale needs --points (total vertices) >= 100");
   return scale(static_cast<std::uint64_t>(options.points), options.seed);

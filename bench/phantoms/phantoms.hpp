@@ -168,13 +168,6 @@ Phantom scale(std::uint64_t vertices, std::uint64_t seed = 1);
 /// oriented as the generators write it.
 double prism_volume(const geom::ContourStack& stack);
 
-/// Writes the stack as NUAGES .cnt text (`s N`, then per section `v COUNT z Z` and one
-/// `{ x y ... }` block per contour, one vertex per line), every number in the shortest
-/// decimal form that reads back to the same double. A small local writer meant for
-/// generating examples/ and test files; the library's own writer lives in io. Throws
-/// std::runtime_error if the stream fails.
-void write_cnt_text(const geom::ContourStack& stack, std::ostream& out);
-
 /// A named generator of options (what strata-bench phantom NAME runs).
 struct Generator {
   const char* name;
