@@ -393,11 +393,12 @@ STRATA_TEST(cnt_text_reads_back_to_the_same_stack) {
   CHECK(out.str().find("0000000") == std::string::npos);
   CHECK(out.str().find('e') == std::string::npos);
   CHECK_EQ(out.str().substr(0, 4), std::string("s 2\n"));
-  // Arbitrary doubles of the exact range survive too.
+  // Arbitrary doubles of the exact range survive too (a clockwise outer contour, which
+  // the writer keeps as it is).
   geom::ContourStack odd;
   odd.sections.push_back({0.1 + 0.2,
-                          {geom::Contour{{{1.0 / 3.0, -2e-7}, {1e40, 5.0},
-                                          {0x1p-140, 123456789012345.6}}}}});
+                          {geom::Contour{{{1.0 / 3.0, -2e-7}, {0x1p-140, 123456789012345.6},
+                                          {1e40, 5.0}}}}});
   std::ostringstream out2;
   strata::io::write_cnt(out2, odd);
   std::string error;
