@@ -239,6 +239,23 @@ STRATA_TEST(ply_features) {
   CHECK(b.vertices[1] == (g::Point3{1, 0, 0}));
 }
 
+STRATA_TEST(last_line_without_newline) {
+  CHECK_EQ(parse("OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0", SurfaceFormat::Off).vertices.size(), 3u);
+  CHECK_EQ(parse("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2", SurfaceFormat::Off).triangles.size(), 1u);
+  CHECK_EQ(parse("ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nproperty double y\n"
+                 "property double z\nend_header\n0 0 0",
+                 SurfaceFormat::Ply)
+               .vertices.size(),
+           1u);
+  CHECK_EQ(parse("ply\nformat ascii 1.0\nelement vertex 3\nproperty uchar x\nproperty uchar y\n"
+                 "property uchar z\nelement face 1\nproperty list uchar uint vertex_indices\nend_header\n"
+                 "0 0 0 1 0 0 0 1 0 3 0 1 2",
+                 SurfaceFormat::Ply)
+               .triangles.size(),
+           1u);
+  CHECK_EQ(parse("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3", SurfaceFormat::Obj).triangles.size(), 1u);
+}
+
 STRATA_TEST(ply_errors) {
   const std::string head = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty double x\n"
                            "property double y\nproperty double z\nelement face 1\n"

@@ -213,8 +213,9 @@ SurfaceMesh read_off(std::string_view text, const std::string& name) {
   const std::uint64_t nv = t.count(tok, "vertex count");
   const std::uint64_t nf = t.count(t.next_on_line(), "face count");
   t.next_line();
-  // Each vertex takes at least 6 bytes ("0 0 0\n"), each face at least 8 ("3 0 0 0\n").
-  const std::uint64_t room = t.remaining();
+  // Each vertex takes at least 6 bytes ("0 0 0\n"), each face at least 8 ("3 0 0 0\n"),
+  // but for the newline the last line may lack.
+  const std::uint64_t room = t.remaining() + 1;
   if (nv > room / 6 || nf > room / 8 || nv * 6 + nf * 8 > room)
     t.fail("counts of " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
            " faces do not fit in the remaining " + std::to_string(room) + " bytes");
@@ -230,7 +231,7 @@ SurfaceMesh read_off(std::string_view text, const std::string& name) {
   for (std::uint64_t f = 0; f < nf; ++f) {
     const std::uint64_t k = t.count(t.next(), "polygon size");
     if (k < 3) t.fail("a face needs at least 3 vertices, found " + std::to_string(k));
-    if (k > t.remaining() / 2) t.fail("polygon size " + std::to_string(k) + " exceeds the file");
+    if (k > (t.remaining() + 1) / 2) t.fail("polygon size " + std::to_string(k) + " exceeds the file");
     poly.clear();
     for (std::uint64_t j = 0; j < k; ++j) {
       const std::uint64_t v = t.count(t.next_on_line(), "vertex index");
@@ -338,7 +339,8 @@ class PlyBody {
     return 0;
   }
 
-  std::uint64_t remaining() const { return binary_ ? bytes_.size() - pos_ : text_.remaining(); }
+  // Bytes left; in text, one more, for the white space the last value may lack.
+  std::uint64_t remaining() const { return binary_ ? bytes_.size() - pos_ : text_.remaining() + 1; }
   bool at_end() { return binary_ ? pos_ == bytes_.size() : text_.at_end(); }
 
   [[noreturn]] void fail(const std::string& what, std::size_t back = 0) const {
