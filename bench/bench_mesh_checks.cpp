@@ -1,9 +1,9 @@
 // strata-bench mesh-checks: cost per triangle of the surface checks (topology, exact
-// volume sign, self-intersection search) on tori of 10^5 .. 10^6 triangles.
+// volume sign, self-intersection search) on tori of 10^5 .. 10^6 triangles, in CPU time.
 //
 //   strata-bench mesh-checks [--triangles N[,N...]] [--json]
-#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -45,11 +45,13 @@ SurfaceMesh torus(std::size_t triangles) {
   return m;
 }
 
+// CPU seconds of the process (the checks are single-threaded), so a busy machine
+// inflates the figures less than wall-clock time would.
 template <class F>
 double seconds(F&& f) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t t0 = std::clock();
   f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
 }
 
 int run(const std::vector<std::string>& args) {
@@ -97,7 +99,7 @@ int run(const std::vector<std::string>& args) {
   return 0;
 }
 
-const strata::bench::Command kCommand{"mesh-checks", "ns per triangle of the surface checks (10^5..10^6 triangles)",
+const strata::bench::Command kCommand{"mesh-checks", "CPU ns per triangle of the surface checks (10^5..10^6 triangles)",
                                       &run};
 
 }  // namespace
