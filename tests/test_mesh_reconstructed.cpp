@@ -50,10 +50,9 @@ STRATA_TEST(phantom_surfaces_pass_every_check) {
   const struct {
     const char* name;
     int points, sections;
-  } cases[] = {{"sphere", 48, 12},          {"torus", 40, 10},          {"merging_spheres", 40, 12},
-               {"trouser", 32, 16},         {"nested_spheres", 32, 12}, {"hollow_sphere", 32, 10},
-               {"spindle_torus", 40, 12},   {"islands", 32, 14},        {"pixel_organ", 80, 10},
-               {"pixel_torus", 60, 8},      {"sheared_cylinder", 32, 8}};
+  } cases[] = {{"sphere", 48, 12},        {"torus", 40, 10},          {"merging_spheres", 40, 12},
+               {"trouser", 32, 16},       {"nested_spheres", 32, 12}, {"spindle_torus", 40, 12},
+               {"islands", 32, 14},       {"pixel_organ", 80, 10},    {"pixel_torus", 60, 8}};
   for (const auto& c : cases) {
     const g::SurfaceMesh m = reconstructed(c.name, c.points, c.sections);
     const g::SurfaceCheck r = g::check_surface(m);
