@@ -83,9 +83,7 @@ PlaneTriangulation::PlaneTriangulation(const std::vector<geom::Contour>& contour
                                        const PlaneOptions& options)
     : z_(z), options_(options) {
   build(contours);
-  std::vector<VertexId> work(tri_.vertex_count());
-  for (std::size_t v = 0; v < work.size(); ++v) work[v] = static_cast<VertexId>(v);
-  refine(std::move(work));
+  refine();
 }
 
 void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
@@ -93,12 +91,10 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
   stats_.contours = count;
   contour_vertices_.resize(count);
   std::vector<geom::Point2> all;
-  std::vector<std::pair<std::uint32_t, std::size_t>> origin;  // contour, input index
   std::vector<std::size_t> first(count + 1, 0);
   std::size_t total = 0;
   for (const geom::Contour& c : contours) total += c.points.size();
   all.reserve(total);
-  origin.reserve(total);
   for (std::uint32_t c = 0; c < count; ++c) {
     const std::vector<geom::Point2>& pts = contours[c].points;
     for (std::size_t k = 0; k < pts.size(); ++k) {
@@ -118,7 +114,6 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
         ++stats_.merged_duplicates;
       } else {
         all.push_back(pts[k]);
-        origin.push_back({c, k});
       }
       map[k] = static_cast<VertexId>(all.size() - 1);
     }
@@ -128,7 +123,6 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
         if (m == gone) m = static_cast<VertexId>(base);
       }
       all.pop_back();
-      origin.pop_back();
       ++stats_.merged_duplicates;
     }
     const std::size_t m = all.size() - base;
@@ -162,6 +156,21 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
       prev_[base + j] = static_cast<VertexId>(base + (j + m - 1) % m);
     }
   }
+  // Two contour vertices at the same point: name both by contour and input index.
+  const auto throw_touching = [this](VertexId v, VertexId w) {
+    const auto where = [this](VertexId u) {
+      const std::vector<VertexId>& map = contour_vertices_[contour_[u]];
+      const std::size_t k = std::find(map.begin(), map.end(), u) - map.begin();
+      return std::make_pair(contour_[u], k);
+    };
+    const auto here = where(v);
+    const auto there = where(w);
+    throw DegenerateContourError("contour " + std::to_string(here.first) + " vertex " +
+                                     std::to_string(here.second) + " equals contour " +
+                                     std::to_string(there.first) + " vertex " +
+                                     std::to_string(there.second) + " (contours touch)",
+                                 here.first, here.second);
+  };
   tri_.reserve(n + n / 2 + 16);
   tri_.points_ = std::move(all);
   tri_.vertex_triangle_.assign(n, kNoTriangle);
@@ -170,12 +179,7 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
     for (const std::uint32_t v : hilbert_order(tri_.points_)) {
       const InsertResult r = tri_.insert_reserved(v, kNoTriangle);
       if (!r.inserted) {
-        throw DegenerateContourError(
-            "contour " + std::to_string(origin[v].first) + " vertex " +
-                std::to_string(origin[v].second) + " equals contour " +
-                std::to_string(origin[r.vertex].first) + " vertex " +
-                std::to_string(origin[r.vertex].second) + " (contours touch)",
-            origin[v].first, origin[v].second);
+        throw_touching(v, r.vertex);
       }
     }
     stats_.insertions = tri_.stats().insertions;
@@ -214,13 +218,7 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
                  : kNoTriangle;
       const InsertResult r = tri_.insert_reserved(v, start);
       if (!r.inserted) {
-        const auto& here = origin[v];
-        const auto& there = origin[r.vertex];
-        throw DegenerateContourError(
-            "contour " + std::to_string(here.first) + " vertex " + std::to_string(here.second) +
-                " equals contour " + std::to_string(there.first) + " vertex " +
-                std::to_string(there.second) + " (contours touch)",
-            here.first, here.second);
+        throw_touching(v, r.vertex);
       }
     };
     if (!options_.coarse_to_fine) {
@@ -308,7 +306,7 @@ geom::Point2 split_point(const geom::Point2& p, bool p_input, const geom::Point2
 
 }  // namespace
 
-void PlaneTriangulation::refine(std::vector<VertexId> work) {
+void PlaneTriangulation::refine() {
   if (!options_.containment) {  // (a) only: nothing is classified
     inside_.assign(tri_.triangle_count(), 0);
     contour_edge_bits_.assign(tri_.triangle_count(), 0);
@@ -323,14 +321,17 @@ void PlaneTriangulation::refine(std::vector<VertexId> work) {
   tri_.touched_ = &touched;
   try {
     ++stats_.refinement_passes;
+    std::vector<VertexId> work = pieces_to_check(nullptr);
     restore_containment(work, touched);
     classify();
     if (options_.obtuse) {
       ++stats_.refinement_passes;
-      for (std::size_t v = 0; v < next_.size(); ++v) {
-        if (next_[v] != kInfiniteVertex) work.push_back(static_cast<VertexId>(v));
+      std::vector<std::uint8_t> inside_left(stats_.contours, 1);
+      for (const ContourEdge& e : contour_edges_) {
+        inside_left[e.contour] = next_[e.a] == e.b ? 1 : 0;
       }
-      if (fix_obtuse_angles(work, touched)) classify();
+      work = pieces_to_check(&inside_left);
+      if (fix_obtuse_angles(work, touched, inside_left)) classify();
     }
   } catch (...) {
     tri_.touched_ = nullptr;
@@ -410,9 +411,8 @@ void PlaneTriangulation::restore_containment(std::vector<VertexId>& work,
 // Steps (b) and (c) together on one worklist; needs the inside side of each contour
 // (classify() after a first containment pass). Returns whether anything was inserted.
 bool PlaneTriangulation::fix_obtuse_angles(std::vector<VertexId>& work,
-                                           std::vector<VertexId>& touched) {
-  std::vector<std::uint8_t> inside_left(stats_.contours, 1);
-  for (const ContourEdge& e : contour_edges_) inside_left[e.contour] = next_[e.a] == e.b ? 1 : 0;
+                                           std::vector<VertexId>& touched,
+                                           const std::vector<std::uint8_t>& inside_left) {
   const std::size_t budget = 64 * stats_.contour_vertices + 100000;
   bool inserted = false;
   touched.clear();
@@ -462,23 +462,65 @@ bool PlaneTriangulation::fix_obtuse_angles(std::vector<VertexId>& work,
 
 // ---- classification -------------------------------------------------------------------------
 
+// One pass over the triangles: the pieces that are not edges, and (given the inside side
+// of each contour) the pieces that see an obtuse angle in their inside triangle.
+std::vector<VertexId> PlaneTriangulation::pieces_to_check(
+    const std::vector<std::uint8_t>* inside_left) const {
+  const std::size_t n = next_.size();
+  std::vector<std::uint8_t> present(n, 0);
+  std::vector<VertexId> work;
+  for (TriangleId t = 0; t < tri_.triangle_count(); ++t) {
+    const Triangle& tr = tri_.triangle(t);
+    for (int i = 0; i < 3; ++i) {
+      const VertexId x = tr.v[kNext[i]];
+      const VertexId y = tr.v[kPrev[i]];
+      if (x == kInfiniteVertex || y == kInfiniteVertex) continue;
+      // t has the directed edge x->y: the piece x->y with t on its left, or the piece
+      // y->x with t on its right.
+      VertexId piece = kInfiniteVertex;
+      bool on_left = false;
+      if (next_[x] == y) {
+        piece = x;
+        on_left = true;
+      } else if (next_[y] == x) {
+        piece = y;
+      }
+      if (piece == kInfiniteVertex) continue;
+      present[piece] = 1;
+      if (inside_left != nullptr && tr.v[i] != kInfiniteVertex &&
+          ((*inside_left)[contour_[piece]] != 0) == on_left && obtuse_opposite(x, y, tr.v[i])) {
+        work.push_back(piece);
+      }
+    }
+  }
+  for (std::size_t v = 0; v < n; ++v) {
+    if (next_[v] != kInfiniteVertex && !present[v]) work.push_back(static_cast<VertexId>(v));
+  }
+  return work;
+}
+
 void PlaneTriangulation::classify() {
   const std::size_t f = tri_.triangle_count();
   inside_.assign(f, 0);
   contour_edge_bits_.assign(f, 0);
   contour_edges_.clear();
   if (tri_.dimension() < 2) return;
-  for (std::size_t v = 0; v < next_.size(); ++v) {
-    const VertexId w = next_[v];
-    if (w == kInfiniteVertex) continue;
-    int e = 0;
-    const TriangleId t = tri_.find_edge(static_cast<VertexId>(v), w, &e);
-    if (t == kNoTriangle) continue;  // containment disabled: not an edge
-    const TriangleId u = tri_.triangle(t).n[e];
-    const Triangle& ut = tri_.triangle(u);
-    const int j = ut.n[0] == t ? 0 : ut.n[1] == t ? 1 : 2;
-    contour_edge_bits_[t] |= static_cast<std::uint8_t>(1u << e);
-    contour_edge_bits_[u] |= static_cast<std::uint8_t>(1u << j);
+  // Contour marks, in one pass over the triangles (an edge xy is a piece if one follows
+  // the other on a contour); remember where each piece x->next(x) is, for the list below.
+  std::vector<std::uint32_t> piece_at(next_.size(), 0xFFFFFFFFu);  // t * 3 + edge, t has x->y
+  for (TriangleId t = 0; t < f; ++t) {
+    const Triangle& tr = tri_.triangle(t);
+    for (int i = 0; i < 3; ++i) {
+      const VertexId x = tr.v[kNext[i]];
+      const VertexId y = tr.v[kPrev[i]];
+      if (x == kInfiniteVertex || y == kInfiniteVertex) continue;
+      if (next_[x] == y) {
+        piece_at[x] = t * 3 + static_cast<std::uint32_t>(i);
+      } else if (next_[y] != x) {
+        continue;
+      }
+      contour_edge_bits_[t] |= static_cast<std::uint8_t>(1u << i);
+    }
   }
   // Flood fill from the unbounded region (outside), toggling across contour edges.
   std::vector<std::uint8_t> seen(f, 0);
@@ -511,10 +553,9 @@ void PlaneTriangulation::classify() {
     VertexId a = start;
     do {
       const VertexId b = next_[a];
-      int e = 0;
-      const TriangleId t = tri_.find_edge(a, b, &e);
-      if (t != kNoTriangle) {
-        const TriangleId u = tri_.triangle(t).n[e];
+      if (piece_at[a] != 0xFFFFFFFFu) {
+        const TriangleId t = piece_at[a] / 3;
+        const TriangleId u = tri_.triangle(t).n[piece_at[a] % 3];
         if (inside_[t]) {
           contour_edges_.push_back({a, b, c, t, u});
         } else {
@@ -690,7 +731,6 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
       const geom::Point2 x = lerp(a, b, u / len);
       double step = min_step;
       const Location loc = base.locate(x, base.incident_triangle(hint));
-      stats_.walk_steps += loc.steps;
       const bool in_face = loc.kind == Location::Kind::Face && base_inside[loc.triangle];
       const bool in_edge = loc.kind == Location::Kind::Edge && base_inside[loc.triangle] &&
                            !((base_bits[loc.triangle] >> loc.index) & 1u);
@@ -699,11 +739,14 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
         VertexId start = tr.v[0] != kInfiniteVertex ? tr.v[0] : tr.v[1];
         const VertexId near = nearest_vertex(base, x, start);
         hint = near;
+        // Distance to the contour, estimated from the pieces at the nearest vertex and at
+        // the corners of the triangle holding x.
         double contour_distance = std::sqrt(dist2(x, base.point(near)));
-        if (next_[near] != kInfiniteVertex) {
+        for (const VertexId w : {near, tr.v[0], tr.v[1], tr.v[2]}) {
+          if (w == kInfiniteVertex || next_[w] == kInfiniteVertex) continue;
           contour_distance = std::min(
-              {contour_distance, segment_distance(x, base.point(near), base.point(next_[near])),
-               segment_distance(x, base.point(prev_[near]), base.point(near))});
+              {contour_distance, segment_distance(x, base.point(w), base.point(next_[w])),
+               segment_distance(x, base.point(prev_[w]), base.point(w))});
         }
         step = std::max(step, contour_distance * 0.5);
         if (in_face || in_edge) {
@@ -725,11 +768,7 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
     }
   }
   if (added == 0) return 0;
-  std::vector<VertexId> work;
-  for (std::size_t v = 0; v < next_.size(); ++v) {
-    if (next_[v] != kInfiniteVertex) work.push_back(static_cast<VertexId>(v));
-  }
-  refine(std::move(work));
+  refine();
   return added;
 }
 
