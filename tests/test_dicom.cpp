@@ -520,7 +520,8 @@ STRATA_TEST(not_an_rt_structure_set) {
   } catch (const DicomError& e) {
     CHECK_EQ(std::string(e.what()), "/nonexistent/plan.dcm: byte 0: cannot open file");
     CHECK_EQ(e.tag(), DicomError::kNoTag);
-    CHECK_EQ(e.message(), "cannot open file");
+    CHECK_EQ(e.reason(), "cannot open file");
+    CHECK_EQ(e.message(), "byte 0: cannot open file");
   }
 }
 
@@ -545,7 +546,9 @@ STRATA_TEST(error_fields) {
     CHECK_EQ(e.file(), "x.dcm");
     CHECK_EQ(e.offset(), std::uint64_t{0});
     CHECK_EQ(e.tag(), 0x00080060u);
-    CHECK_EQ(e.message(), "value length 1000 exceeds the 0 bytes left in the file");
+    CHECK_EQ(e.reason(), "value length 1000 exceeds the 0 bytes left in the file");
+    const strata::io::InputError& base = e;
+    CHECK_EQ(base.message(), "byte 0: (0008,0060): value length 1000 exceeds the 0 bytes left in the file");
   }
 }
 

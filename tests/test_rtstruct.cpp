@@ -486,6 +486,12 @@ STRATA_TEST(planes_that_are_not_parallel_are_refused) {
   CHECK(e.find("ROI 5 'S': contour ") == 0);
   CHECK(e.find("is not in a plane perpendicular to the common normal") != std::string::npos);
   CHECK(e.find("the planes of a structure must be parallel") != std::string::npos);
+  try {
+    prepare_roi(r);
+  } catch (const strata::io::InputError& base) {  // the CLI's usual catch
+    CHECK_EQ(base.file(), "ROI 5 'S'");
+    CHECK(base.message().find("contour 1 (item at byte 0) is not in a plane") == 0);
+  }
 }
 
 STRATA_TEST(keyhole_becomes_outer_and_hole) {

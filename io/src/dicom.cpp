@@ -12,21 +12,20 @@
 namespace strata::io {
 
 namespace {
-std::string format_dicom_error(const std::string& file, std::uint64_t offset, std::uint32_t tag,
-                               const std::string& message) {
-  std::string s = file + ": byte " + std::to_string(offset) + ": ";
+std::string located_reason(std::uint64_t offset, std::uint32_t tag, const std::string& reason) {
+  std::string s = "byte " + std::to_string(offset) + ": ";
   if (tag != DicomError::kNoTag) s += dicom::tag_string(tag) + ": ";
-  return s + message;
+  return s + reason;
 }
 }  // namespace
 
 DicomError::DicomError(std::string file, std::uint64_t offset, std::uint32_t tag,
-                       std::string message)
-    : std::runtime_error(format_dicom_error(file, offset, tag, message)),
-      file_(std::move(file)),
+                       std::string reason)
+    : InputError(InputLocation{std::move(file), 0, InputLocation::kNone, InputLocation::kNone},
+                 located_reason(offset, tag, reason)),
       offset_(offset),
       tag_(tag),
-      message_(std::move(message)) {}
+      reason_(std::move(reason)) {}
 
 namespace dicom {
 

@@ -181,7 +181,7 @@ Planes group_planes(const RtRoi& roi, const PrepareOptions& opt) {
     }
     if (hi - lo > opt.plane_tolerance_mm)
       throw RtGeometryError(
-          roi_label(roi) + ": contour " + std::to_string(idx) + " (item at byte " +
+          roi_label(roi), "contour " + std::to_string(idx) + " (item at byte " +
           std::to_string(c.offset) + ") is not in a plane perpendicular to the common normal (" +
           fmt(P.frame.n.x) + ", " + fmt(P.frame.n.y) + ", " + fmt(P.frame.n.z) +
           "): its points spread " + fmt(hi - lo) + " mm along it (tolerance " +
@@ -350,10 +350,10 @@ int orientation(const Ring& r) {
 // A rotated coordinate for the exact predicates: -0 becomes +0, a magnitude below
 // geom::kMinMagnitude (far below any physical meaning in mm) becomes 0, and one at or above
 // geom::kMaxMagnitude is refused.
-double local_coordinate(double c, const std::string& where) {
+double local_coordinate(double c, const std::string& roi, const std::string& plane) {
   if (std::fabs(c) < geom::kMinMagnitude) return 0.0;
   if (!geom::in_exact_range(c))
-    throw RtGeometryError(where + ": a coordinate in the plane frame, " + fmt(c) +
+    throw RtGeometryError(roi, plane + ": a coordinate in the plane frame, " + fmt(c) +
                           ", is outside the supported range");
   return c + 0.0;
 }
@@ -710,7 +710,8 @@ PreparedRoi prepare_roi(const RtRoi& roi, const PrepareOptions& opt) {
     std::size_t last = first;
     while (last < P.placed.size() && P.plane_of[last] == s) ++last;
     const double z = P.positions[s];
-    const std::string where = label + ": plane at " + fmt(z) + " mm";
+    const std::string plane = "plane at " + fmt(z) + " mm";
+    const std::string where = label + ": " + plane;
 
     // 1. Contours to rings in the local frame; repeated points, spikes, keyholes, pinches.
     std::vector<Piece> pieces;
@@ -721,7 +722,7 @@ PreparedRoi prepare_roi(const RtRoi& roi, const PrepareOptions& opt) {
       ring.reserve(c.points.size());
       for (const Point3& p : c.points) {
         const Point3 l = P.frame.to_local(p);
-        ring.push_back({local_coordinate(l.x, where), local_coordinate(l.y, where)});
+        ring.push_back({local_coordinate(l.x, label, plane), local_coordinate(l.y, label, plane)});
       }
       add_pieces(std::move(ring), ci, c.offset, where, opt, st, out.warnings, pieces);
     }
@@ -737,7 +738,7 @@ PreparedRoi prepare_roi(const RtRoi& roi, const PrepareOptions& opt) {
     if (!problem.empty()) {
       std::vector<std::pair<Ring, std::size_t>> loops;
       if (!xor_boundary(uncut, loops))
-        throw RtGeometryError(where + ": " + problem + "; combining them by XOR failed");
+        throw RtGeometryError(label, plane + ": " + problem + "; combining them by XOR failed");
       out.warnings.push_back(where + ": " + problem + "; the plane's contours are combined by XOR "
                              "(even-odd)");
       ++st.xor_sections;
@@ -747,13 +748,13 @@ PreparedRoi prepare_roi(const RtRoi& roi, const PrepareOptions& opt) {
       cut_touching(pieces, where, opt, st, out.warnings);
       problem = check_section(pieces);
       if (!problem.empty())
-        throw RtGeometryError(where + ": after combining the contours by XOR: " + problem);
+        throw RtGeometryError(label, plane + ": after combining the contours by XOR: " + problem);
     }
 
     // 4. Nesting (even-odd) and orientation: outer boundaries clockwise, holes
     //    counter-clockwise seen from +z.
     geom::Section sec;
-    sec.z = local_coordinate(z, where);
+    sec.z = local_coordinate(z, label, plane);
     std::vector<std::array<double, 4>> box(pieces.size());
     for (std::size_t p = 0; p < pieces.size(); ++p) {
       auto& bx = box[p];

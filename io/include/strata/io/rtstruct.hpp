@@ -34,25 +34,25 @@
 #include "strata/geom/contours.hpp"
 #include "strata/geom/mesh.hpp"
 #include "strata/geom/point.hpp"
+#include "strata/io/input_error.hpp"
 
 namespace strata::io {
 
-/// A malformed, unsupported or non-RTSTRUCT file. what() reads
-/// "FILE: byte OFFSET: (GGGG,EEEE): MESSAGE" (the tag part only when a tag is known).
-class DicomError : public std::runtime_error {
+/// A malformed, unsupported or non-RTSTRUCT file: an InputError located in the file by byte
+/// offset. what() reads "FILE: byte OFFSET: (GGGG,EEEE): REASON" (the tag part only when a
+/// tag is known); InputError::message() is what() without "FILE: ".
+class DicomError : public InputError {
  public:
   static constexpr std::uint32_t kNoTag = 0xFFFFFFFFu;
-  DicomError(std::string file, std::uint64_t offset, std::uint32_t tag, std::string message);
-  const std::string& file() const { return file_; }
+  DicomError(std::string file, std::uint64_t offset, std::uint32_t tag, std::string reason);
   std::uint64_t offset() const { return offset_; }     ///< byte offset in the file
   std::uint32_t tag() const { return tag_; }           ///< (group << 16) | element, or kNoTag
-  const std::string& message() const { return message_; }  ///< without file/offset/tag
+  const std::string& reason() const { return reason_; }  ///< without file, offset and tag
 
  private:
-  std::string file_;
   std::uint64_t offset_;
   std::uint32_t tag_;
-  std::string message_;
+  std::string reason_;
 };
 
 /// Sequences nested deeper than this are refused (DicomError).
@@ -98,11 +98,13 @@ RtStructSet read_rtstruct_bytes(const void* data, std::size_t size, const std::s
 
 // ---- Preparation for reconstruction -----------------------------------------------
 
-/// A contour that cannot be made to obey the input rules (crossing or overlapping contours,
-/// planes that are not parallel). what() names the ROI and the plane.
-class RtGeometryError : public std::runtime_error {
+/// Contours that cannot be made to obey the input rules (planes that are not parallel, a
+/// contour that is not planar, a plane still invalid after the repairs): an InputError whose
+/// file() is the ROI ("ROI 5 'BODY'"), so what() reads "ROI 5 'BODY': plane at 12 mm: ...".
+class RtGeometryError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  RtGeometryError(const std::string& roi, const std::string& message)
+      : InputError(InputLocation{roi, 0, InputLocation::kNone, InputLocation::kNone}, message) {}
 };
 
 enum class PlaneOrientation { Axial, Sagittal, Coronal, Oblique };
