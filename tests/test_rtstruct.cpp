@@ -490,7 +490,7 @@ STRATA_TEST(planes_that_are_not_parallel_are_refused) {
     prepare_roi(r);
   } catch (const strata::io::InputError& base) {  // the CLI's usual catch
     CHECK_EQ(base.file(), "ROI 5 'S'");
-    CHECK(base.message().find("contour 1 (item at byte 0) is not in a plane") == 0);
+    CHECK(base.message().find("contour 0 (item at byte 0) is not in a plane") == 0);
   }
 }
 
