@@ -451,7 +451,7 @@ void add_pieces(Ring ring, std::size_t ci, std::uint64_t offset, const std::stri
   st.keyholes_split += channels;
   for (Ring& r : loops) st.duplicate_points += clean_ring(r);
   // A repeated point still on two loops is a pinch (a keyhole's channel ends are not).
-  {
+  if (!repeated.empty()) {
     std::unordered_map<Point2, std::size_t, PointHash> on;
     for (const Ring& r : loops)
       if (r.size() >= 3)
@@ -485,23 +485,39 @@ void add_pieces(Ring ring, std::size_t ci, std::uint64_t offset, const std::stri
 }
 
 // Where pieces share a vertex, keeps it in the largest and cuts it off the others.
+// When anything is cut and `before` is given, *before receives the pieces as they were.
 void cut_touching(std::vector<Piece>& pieces, const std::string& where, const PrepareOptions& opt,
-                  PrepareStats& st, std::vector<std::string>& warnings) {
-  std::unordered_map<Point2, std::vector<std::pair<std::size_t, std::size_t>>, PointHash> at;
+                  PrepareStats& st, std::vector<std::string>& warnings,
+                  std::vector<Piece>* before = nullptr) {
+  struct Occurrence {
+    Point2 p;
+    std::size_t piece, index;
+  };
+  std::vector<Occurrence> occ;
   for (std::size_t p = 0; p < pieces.size(); ++p)
-    for (std::size_t i = 0; i < pieces[p].ring.size(); ++i) at[pieces[p].ring[i]].push_back({p, i});
+    for (std::size_t i = 0; i < pieces[p].ring.size(); ++i) occ.push_back({pieces[p].ring[i], p, i});
+  std::sort(occ.begin(), occ.end(), [](const Occurrence& a, const Occurrence& b) {
+    if (a.p.x != b.p.x) return a.p.x < b.p.x;
+    if (a.p.y != b.p.y) return a.p.y < b.p.y;
+    return a.piece < b.piece || (a.piece == b.piece && a.index < b.index);
+  });
   std::vector<std::vector<std::size_t>> cuts(pieces.size());
-  for (auto& kv : at) {
-    auto& occ = kv.second;
-    if (occ.size() < 2) continue;
-    std::size_t keep = 0;
-    for (std::size_t m = 1; m < occ.size(); ++m) {
-      const Piece& a = pieces[occ[m].first];
-      const Piece& b = pieces[occ[keep].first];
-      if (a.area > b.area || (a.area == b.area && occ[m].first < occ[keep].first)) keep = m;
+  for (std::size_t g = 0; g < occ.size();) {
+    std::size_t h = g + 1;
+    while (h < occ.size() && occ[h].p == occ[g].p) ++h;
+    if (h - g >= 2) {
+      std::size_t keep = g;
+      for (std::size_t m = g + 1; m < h; ++m)
+        if (pieces[occ[m].piece].area > pieces[occ[keep].piece].area) keep = m;
+      for (std::size_t m = g; m < h; ++m)
+        if (m != keep) cuts[occ[m].piece].push_back(occ[m].index);
     }
-    for (std::size_t m = 0; m < occ.size(); ++m)
-      if (m != keep) cuts[occ[m].first].push_back(occ[m].second);
+    g = h;
+  }
+  if (before) {
+    bool any = false;
+    for (const auto& c : cuts) any = any || !c.empty();
+    if (any) *before = pieces;
   }
   for (std::size_t p = 0; p < pieces.size(); ++p) {
     if (cuts[p].empty()) continue;
@@ -729,15 +745,15 @@ PreparedRoi prepare_roi(const RtRoi& roi, const PrepareOptions& opt) {
 
     // 2. Pieces that share a vertex (the two sides of a pinch, or two contours written
     //    touching) would touch: keep the vertex in the largest piece, cut it off the others.
-    const std::vector<Piece> uncut = pieces;
-    cut_touching(pieces, where, opt, st, out.warnings);
+    std::vector<Piece> cut_before;  // filled only when something is cut
+    cut_touching(pieces, where, opt, st, out.warnings, &cut_before);
 
     // 3. The input rules, checked exactly. Contours that cross or overlap are combined by
     //    XOR (the even-odd region of all of them), then checked again.
     std::string problem = check_section(pieces);
     if (!problem.empty()) {
       std::vector<std::pair<Ring, std::size_t>> loops;
-      if (!xor_boundary(uncut, loops))
+      if (!xor_boundary(cut_before.empty() ? pieces : cut_before, loops))
         throw RtGeometryError(label, plane + ": " + problem + "; combining them by XOR failed");
       out.warnings.push_back(where + ": " + problem + "; the plane's contours are combined by XOR "
                              "(even-odd)");
