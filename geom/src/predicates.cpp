@@ -129,12 +129,19 @@ inline Expansion<4> square_sum(double x, double y) {
 // sign(h1 * m1 - h2 * m2 + h3 * m3) for the translated 3x3 lifted determinant with rows
 // (x_i, y_i, h_i), h as expansions.
 template <int H1, int H2, int H3>
-int lifted3_sign(double x1, double y1, const Expansion<H1>& h1, double x2, double y2,
-                 const Expansion<H2>& h2, double x3, double y3, const Expansion<H3>& h3) {
+Expansion<8 * (H1 + H2 + H3)> lifted3(double x1, double y1, const Expansion<H1>& h1, double x2,
+                                      double y2, const Expansion<H2>& h2, double x3, double y3,
+                                      const Expansion<H3>& h3) {
   const auto t1 = h1 * cross_of(x2, y2, x3, y3);
   const auto t2 = h2 * cross_of(x1, y1, x3, y3);
   const auto t3 = h3 * cross_of(x1, y1, x2, y2);
-  return ((t1 - t2) + t3).sign();
+  return (t1 - t2) + t3;
+}
+
+template <int H1, int H2, int H3>
+int lifted3_sign(double x1, double y1, const Expansion<H1>& h1, double x2, double y2,
+                 const Expansion<H2>& h2, double x3, double y3, const Expansion<H3>& h3) {
+  return lifted3(x1, y1, h1, x2, y2, h2, x3, y3, h3).sign();
 }
 
 // ---- symbolic perturbation ----------------------------------------------------------
@@ -223,14 +230,90 @@ int incircle_filter(const Point2& a, const Point2& b, const Point2& c, const Poi
   return decide(det, kIncircleBound * permanent);
 }
 
+// Double-double numbers (hi + lo, |lo| <= ulp(hi)/2) for the first-order stage below.
+struct DoubleDouble {
+  double hi, lo;
+};
+inline DoubleDouble dd_product(double a, double b) {
+  DoubleDouble r;
+  exact::two_product(a, b, r.hi, r.lo);
+  return r;
+}
+// |result - (a + b)| <= 4 u^2 (|a| + |b|).
+inline DoubleDouble dd_add(DoubleDouble a, DoubleDouble b) {
+  double s, e;
+  exact::two_sum(a.hi, b.hi, s, e);
+  e += a.lo + b.lo;
+  DoubleDouble r;
+  exact::two_sum(s, e, r.hi, r.lo);
+  return r;
+}
+inline DoubleDouble dd_neg(DoubleDouble a) { return {-a.hi, -a.lo}; }
+// |result - a b| <= 6 u^2 |a| |b|.
+inline DoubleDouble dd_mul(DoubleDouble a, DoubleDouble b) {
+  double p, e;
+  exact::two_product(a.hi, b.hi, p, e);
+  e += a.hi * b.lo + a.lo * b.hi;
+  DoubleDouble r;
+  exact::two_sum(p, e, r.hi, r.lo);
+  return r;
+}
+
+// The exact path of incircle, in stages (after Shewchuk's adaptive incircle, with our own
+// bounds). With r = fl(p - d) the rounded differences and t their exact tails, the exact
+// value is P(r + t), P the degree-4 polynomial of the filter, perm = sum |m(r)| over its
+// monomials m (the filter's permanent).
+//  1. E = B + C1: B = P(r) in double-double arithmetic (error <= 40 u^2 perm: every dd
+//     operation errs by <= 6 u^2 times the permanent of its operands, at most 5 levels
+//     deep), C1 = sum dP/dr_i * t_i, the first-order tail correction, in doubles
+//     (|t_i| <= u'|r_i|, u' = u/(1-u): the order >= 2 terms sum to <= 6.01 u'^2 perm and
+//     C1's roundings to <= 10 u * 4 u' perm). So |P - E| <= 2u|E| + 128 u^2 perm, and the
+//     sign of E is the answer when |E| exceeds that.
+//  2. If every tail is zero, P(r) exactly with expansions on the single-double
+//     differences (the common case of grid coordinates, where E may be exactly zero).
+//  3. Otherwise the exact expansion of the raw determinant.
 int incircle_exact(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
-  ExactDifferences diff;
-  const double adx = diff(a.x, d.x), ady = diff(a.y, d.y);
-  const double bdx = diff(b.x, d.x), bdy = diff(b.y, d.y);
-  const double cdx = diff(c.x, d.x), cdy = diff(c.y, d.y);
-  if (diff.exact) {
-    return lifted3_sign(adx, ady, square_sum(adx, ady), bdx, bdy, square_sum(bdx, bdy), cdx,
-                        cdy, square_sum(cdx, cdy));
+  double adx, ady, bdx, bdy, cdx, cdy;
+  double adxt, adyt, bdxt, bdyt, cdxt, cdyt;
+  exact::two_sum(a.x, -d.x, adx, adxt);
+  exact::two_sum(a.y, -d.y, ady, adyt);
+  exact::two_sum(b.x, -d.x, bdx, bdxt);
+  exact::two_sum(b.y, -d.y, bdy, bdyt);
+  exact::two_sum(c.x, -d.x, cdx, cdxt);
+  exact::two_sum(c.y, -d.y, cdy, cdyt);
+
+  auto lift = [](double x, double y) { return dd_add(dd_product(x, x), dd_product(y, y)); };
+  auto minor = [](double x1, double y1, double x2, double y2) {
+    return dd_add(dd_product(x1, y2), dd_neg(dd_product(x2, y1)));
+  };
+  const DoubleDouble b_dd =
+      dd_add(dd_add(dd_mul(lift(adx, ady), minor(bdx, bdy, cdx, cdy)),
+                    dd_mul(lift(bdx, bdy), minor(cdx, cdy, adx, ady))),
+             dd_mul(lift(cdx, cdy), minor(adx, ady, bdx, bdy)));
+
+  const double bc = bdx * cdy - cdx * bdy, ca = cdx * ady - adx * cdy, ab = adx * bdy - bdx * ady;
+  const double alift = adx * adx + ady * ady;
+  const double blift = bdx * bdx + bdy * bdy;
+  const double clift = cdx * cdx + cdy * cdy;
+  const double d_bc = (bdx * cdyt + bdxt * cdy) - (cdx * bdyt + cdxt * bdy);
+  const double d_ca = (cdx * adyt + cdxt * ady) - (adx * cdyt + adxt * cdy);
+  const double d_ab = (adx * bdyt + adxt * bdy) - (bdx * adyt + bdxt * ady);
+  const double d_alift = 2.0 * (adx * adxt + ady * adyt);
+  const double d_blift = 2.0 * (bdx * bdxt + bdy * bdyt);
+  const double d_clift = 2.0 * (cdx * cdxt + cdy * cdyt);
+  const double first_order = (alift * d_bc + d_alift * bc) + (blift * d_ca + d_blift * ca) +
+                             (clift * d_ab + d_clift * ab);
+  const double permanent = (std::fabs(bdx * cdy) + std::fabs(cdx * bdy)) * alift +
+                           (std::fabs(cdx * ady) + std::fabs(adx * cdy)) * blift +
+                           (std::fabs(adx * bdy) + std::fabs(bdx * ady)) * clift;
+  const double e = b_dd.hi + (b_dd.lo + first_order);
+  const double bound = 2.0 * kU * std::fabs(e) + 128.0 * kU * kU * permanent;
+  if (e > bound) return 1;
+  if (-e > bound) return -1;
+
+  if (adxt == 0.0 && adyt == 0.0 && bdxt == 0.0 && bdyt == 0.0 && cdxt == 0.0 && cdyt == 0.0) {
+    return lifted3_sign(adx, ady, square_sum(adx, ady), bdx, bdy, square_sum(bdx, bdy), cdx, cdy,
+                        square_sum(cdx, cdy));
   }
   return lifted4(a, b, c, d).sign();
 }
