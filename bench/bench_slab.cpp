@@ -18,6 +18,7 @@
 #include "planes.hpp"
 #include "solid.hpp"
 #include "strata/delaunay2d/triangulation.hpp"
+#include "strata/io/validate.hpp"
 #include "strata/slab3d/reconstruct.hpp"
 
 namespace strata::bench {
@@ -175,16 +176,20 @@ int run_pipeline(const std::vector<std::string>& argv) {
                  "usage: strata-bench pipeline [FILE.cnt] [--threads N] [--repeat K] [--max N] [--no-skeleton] [--json]\n");
     return 2;
   }
-  if (!a.files.empty()) {
-    // The .cnt reader lives in io (branch cnt); until it is wired here, only the
-    // generated stacks run.
-    std::fprintf(stderr, "strata-bench pipeline: reading %s needs the .cnt reader (not in this build)\n",
-                 a.files[0].c_str());
-    return 2;
-  }
   std::vector<std::pair<std::string, geom::ContourStack>> inputs;
-  for (std::uint64_t n = 1000; n <= a.max_points; n *= 10)
-    inputs.push_back({"scale-" + std::to_string(n), phantoms::scale(n).stack});
+  if (!a.files.empty()) {
+    for (const std::string& f : a.files) {
+      try {
+        inputs.push_back({f, io::load_cnt(f).stack});
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "strata-bench pipeline: %s\n", e.what());
+        return 2;
+      }
+    }
+  } else {
+    for (std::uint64_t n = 1000; n <= a.max_points; n *= 10)
+      inputs.push_back({"scale-" + std::to_string(n), phantoms::scale(n).stack});
+  }
   std::vector<Run> out;
   for (const auto& [name, stack] : inputs) {
     for (unsigned threads : thread_counts(a)) {

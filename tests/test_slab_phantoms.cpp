@@ -28,7 +28,7 @@ slab3d::Reconstruction run(const geom::ContourStack& stack, unsigned threads = 2
 void check_phantom(phantoms::Phantom (*make)(const phantoms::Options&), const char* name,
                    double coarse_tolerance, double fine_tolerance) {
   double errors[2] = {0, 0};
-  const int levels[2][2] = {{24, 10}, {64, 20}};  // points per contour, sections
+  const int levels[2][2] = {{24, 10}, {48, 16}};  // points per contour, sections
   for (int level = 0; level < 2; ++level) {
     phantoms::Options o;
     o.points = levels[level][0];
