@@ -2,6 +2,15 @@
 // (Boissonnat & Geiger 1992; the pipeline is spelled out in reconstruct.cpp and in
 // DESIGN.md). The solid is a conforming tetrahedral mesh; its boundary is one closed,
 // outward-oriented triangle mesh.
+//
+// Always true (checked exactly by ReconstructOptions::verify and checks.hpp): the tets of
+// every slab are the perturbed Delaunay tetrahedrization of its two planes, the kept tets
+// are positively oriented and conforming, no kept tet meets a plane outside its region,
+// and the surface is exactly the outward boundary of the kept tets plus caps.
+// Not always true (known limitations of the elimination rules on coarse or fast-changing
+// contours): the surface can be non-manifold at an edge or vertex where two parts of the
+// solid touch, and a region triangle whose tets on both sides were removed as non-solid
+// connections is covered by nothing (Statistics::uncovered_region_triangles).
 #pragma once
 
 #include <cstddef>
