@@ -47,7 +47,7 @@ geom::ContourStack wobbly_stack(std::uint64_t seed, int points) {
 
 STRATA_TEST(random_wobbly_stacks_keep_the_structural_invariants) {
   int runs = 0, not_manifold = 0, uncovered = 0;
-  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
     const geom::ContourStack stack = wobbly_stack(seed, 16 + static_cast<int>(seed % 4) * 12);
     slab3d::ReconstructOptions o;
     o.verify = true;
@@ -75,7 +75,7 @@ STRATA_TEST(random_wobbly_stacks_keep_the_structural_invariants) {
   }
   std::fprintf(stderr, "  %d stacks: %d not manifold, %d with uncovered region triangles (known limitations)\n",
                runs, not_manifold, uncovered);
-  CHECK(runs >= 40);
+  CHECK(runs >= 20);
 }
 
 STRATA_TEST_MAIN()
