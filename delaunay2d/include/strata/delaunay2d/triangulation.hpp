@@ -116,6 +116,9 @@ class Triangulation {
   /// inserted (or merged) vertex, so that points given in contour order cost O(1) each.
   /// Returns the new id, or the id of an equal existing vertex (inserted = false).
   /// Throws CoordinateRangeError (triangulation unchanged) if p is out of range.
+  /// Note: location is O(1) in contour order, but the flips are not always: the vertices
+  /// of a long smooth curve of varying curvature, in order, cost hundreds of flips each
+  /// (516 per vertex measured on 20000). PlaneTriangulation inserts coarse to fine.
   InsertResult insert(const geom::Point2& p);
 
   /// As insert(p), but the walk starts at a triangle incident to vertex `near`
