@@ -112,4 +112,18 @@ STRATA_TEST(cross_plane_predicates_match_insphere_sos) {
   CHECK(checked > 1000);
 }
 
+// Found by the independent verification: one site against itself, a point given twice,
+// and coordinates outside the exact range (which must never give a wrong sign).
+STRATA_TEST(same_site_twice_and_out_of_range) {
+  const Point2 a{0, 0}, b{1, 0}, c{0, 1}, v{5, 5};
+  CHECK_EQ(nearer_to_circumcenter_sos(a, 0, b, 1, c, 2, v, 7, v, 7), 0);
+  CHECK_EQ(incircle_sos(a, 0, b, 1, c, 2, a, 0), 0);
+  const Point3 A{0, 0, 0}, B{1, 0, 0}, C{0, 1, 0}, D{0, 0, 1};
+  CHECK_EQ(insphere_sos(A, 0, B, 1, C, 2, D, 3, A, 0), 0);
+  CHECK_EQ(crossing_excludes_sos({-1, 0}, 0, {1, 0}, 1, {0, -1}, 2, {0, 1}, 3, {-1, 0}, 0), 0);
+  CHECK_THROWS(orient2d({0, 0}, {0x1p+700, 0}, {0, 0x1p+700}));
+  CHECK_THROWS(orient2d({0, 0}, {0x1p-540, 0}, {0, 0x1p-540}));
+  CHECK_THROWS(incircle({0x1p+300, 0}, {0, 0x1p+300}, {0x1p+299, 0x1p+299}, {0x1.8p+299, 0x1.8p+299}));
+}
+
 STRATA_TEST_MAIN()

@@ -20,6 +20,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "expansion.hpp"
 #include "predicates_internal.hpp"
@@ -144,6 +146,19 @@ int lifted3_sign(double x1, double y1, const Expansion<H1>& h1, double x2, doubl
   return lifted3(x1, y1, h1, x2, y2, h2, x3, y3, h3).sign();
 }
 
+// ---- the exactness range ----------------------------------------------------------
+//
+// The filter cannot return a wrong sign inside the range; outside it, overflow makes the
+// filter undecided (inf/NaN bounds) and sends the call here, where the range is checked
+// so that a result is never a wrong sign. Entry points check the range on input, so
+// this only fires on a caller's bug.
+template <class... P>
+void require_exact_range(const char* predicate, const P&... points) {
+  if (!(in_exact_range(points) && ...))
+    throw std::domain_error(std::string("geom::") + predicate +
+                            ": a coordinate is outside the exact range (0 or 2^-150 <= |c| < 2^150)");
+}
+
 // ---- symbolic perturbation ----------------------------------------------------------
 
 // One point of a perturbed predicate: its rank and the sign of the coefficient of its
@@ -191,6 +206,7 @@ int orient2d_filter(const Point2& a, const Point2& b, const Point2& c) {
 }
 
 int orient2d_exact(const Point2& a, const Point2& b, const Point2& c) {
+  require_exact_range("orient2d", a, b, c);
   ExactDifferences d;
   const double acx = d(a.x, c.x), bcy = d(b.y, c.y), acy = d(a.y, c.y), bcx = d(b.x, c.x);
   if (d.exact) return cross_of(acx, acy, bcx, bcy).sign();
@@ -205,6 +221,7 @@ int cross_filter(const Point2& a, const Point2& b, const Point2& c, const Point2
 }
 
 int cross_exact(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  require_exact_range("cross_of_differences", a, b, c, d);
   ExactDifferences diff;
   const double x1 = diff(b.x, a.x), y1 = diff(b.y, a.y), x2 = diff(d.x, c.x), y2 = diff(d.y, c.y);
   if (diff.exact) return cross_of(x1, y1, x2, y2).sign();
@@ -273,6 +290,7 @@ inline DoubleDouble dd_mul(DoubleDouble a, DoubleDouble b) {
 //     differences (the common case of grid coordinates, where E may be exactly zero).
 //  3. Otherwise the exact expansion of the raw determinant.
 int incircle_exact(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  require_exact_range("incircle", a, b, c, d);
   double adx, ady, bdx, bdy, cdx, cdy;
   double adxt, adyt, bdxt, bdyt, cdxt, cdyt;
   exact::two_sum(a.x, -d.x, adx, adxt);
@@ -334,6 +352,7 @@ int orient3d_filter(const Point3& a, const Point3& b, const Point3& c, const Poi
 }
 
 int orient3d_exact(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  require_exact_range("orient3d", a, b, c, d);
   ExactDifferences diff;
   const double adx = diff(a.x, d.x), ady = diff(a.y, d.y), adz = diff(a.z, d.z);
   const double bdx = diff(b.x, d.x), bdy = diff(b.y, d.y), bdz = diff(b.z, d.z);
@@ -391,6 +410,7 @@ int insphere_filter(const Point3& a, const Point3& b, const Point3& c, const Poi
 
 int insphere_exact(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
                    const Point3& e) {
+  require_exact_range("insphere", a, b, c, d, e);
   ExactDifferences diff;
   const double aex = diff(a.x, e.x), aey = diff(a.y, e.y), aez = diff(a.z, e.z);
   const double bex = diff(b.x, e.x), bey = diff(b.y, e.y), bez = diff(b.z, e.z);
@@ -438,6 +458,7 @@ int nearer_determinant_filter(const Point2& a, const Point2& b, const Point2& c,
 
 int nearer_determinant_exact(const Point2& a, const Point2& b, const Point2& c,
                              const Point2& v, const Point2& w) {
+  require_exact_range("nearer_to_circumcenter_sos", a, b, c, v, w);
   ExactDifferences diff;
   const double x1 = diff(b.x, a.x), y1 = diff(b.y, a.y);
   const double x2 = diff(c.x, a.x), y2 = diff(c.y, a.y);
@@ -474,6 +495,7 @@ int crossing_determinant_filter(const Point2& a, const Point2& b, const Point2& 
 
 int crossing_determinant_exact(const Point2& a, const Point2& b, const Point2& c,
                                const Point2& d, const Point2& e) {
+  require_exact_range("crossing_excludes_sos", a, b, c, d, e);
   ExactDifferences diff;
   const double x1 = diff(b.x, a.x), y1 = diff(b.y, a.y);
   const double x2 = diff(d.x, c.x), y2 = diff(d.y, c.y);
@@ -522,6 +544,7 @@ int incircle_sos(const Point2& a, Rank ra, const Point2& b, Rank rb, const Point
                  const Point2& d, Rank rd) {
   const int s = incircle(a, b, c, d);
   if (s != 0) return s;
+  if (ra == rb || ra == rc || ra == rd || rb == rc || rb == rd || rc == rd) return 0;  // equal rows
   return first_nonzero_in_rank_order(
       perturbed(ra, [&] { return orient2d(b, c, d); }),
       perturbed(rb, [&] { return -orient2d(a, c, d); }),
@@ -534,6 +557,10 @@ int insphere_sos(const Point3& a, Rank ra, const Point3& b, Rank rb, const Point
                  const Point3& d, Rank rd, const Point3& e, Rank re) {
   const int s = insphere(a, b, c, d, e);
   if (s != 0) return s;
+  const Rank r[5] = {ra, rb, rc, rd, re};
+  for (int i = 0; i < 5; ++i)
+    for (int j = i + 1; j < 5; ++j)
+      if (r[i] == r[j]) return 0;  // equal rows
   return first_nonzero_in_rank_order(
       perturbed(ra, [&] { return -orient3d(b, c, d, e); }),
       perturbed(rb, [&] { return orient3d(a, c, d, e); }),
@@ -550,7 +577,7 @@ int nearer_to_circumcenter_sos(const Point2& a, Rank ra, const Point2& b, Rank r
                                const Point2& c, Rank rc, const Point2& v, Rank rv,
                                const Point2& w, Rank rw) {
   const int orientation = orient2d(a, b, c);
-  if (orientation == 0) return 0;
+  if (orientation == 0 || rv == rw) return 0;  // no circle, or one site against itself
   int s = detail::nearer_determinant_filter(a, b, c, v, w);
   if (s == 0) s = detail::nearer_determinant_exact(a, b, c, v, w);
   if (s == 0) {
@@ -568,7 +595,7 @@ int nearer_to_circumcenter_sos(const Point2& a, Rank ra, const Point2& b, Rank r
 int crossing_excludes_sos(const Point2& a, Rank ra, const Point2& b, Rank rb, const Point2& c,
                           Rank rc, const Point2& d, Rank rd, const Point2& e, Rank re) {
   const int direction = cross_of_differences(a, b, c, d);
-  if (direction == 0) return 0;
+  if (direction == 0 || re == ra || re == rb) return 0;  // parallel, or e is a or b itself
   int s = detail::crossing_determinant_filter(a, b, c, d, e);
   if (s == 0) s = detail::crossing_determinant_exact(a, b, c, d, e);
   if (s == 0) {

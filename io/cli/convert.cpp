@@ -85,12 +85,6 @@ int run_convert(const std::vector<std::string>& args) {
   } catch (const io::InputError& e) {
     std::fprintf(stderr, "strata convert: %s\n", e.what());
     return kExitInvalid;
-  } catch (const io::DicomError& e) {
-    std::fprintf(stderr, "strata convert: %s\n", e.what());
-    return kExitInvalid;
-  } catch (const io::RtGeometryError& e) {
-    std::fprintf(stderr, "strata convert: %s: %s\n", files[0].c_str(), e.what());
-    return kExitInvalid;
   }
   return kExitOk;
 }

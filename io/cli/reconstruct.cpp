@@ -254,12 +254,6 @@ int run_reconstruct(const std::vector<std::string>& argv) {
   } catch (const io::InputError& e) {
     std::fprintf(stderr, "strata reconstruct: %s\n", e.what());
     return kExitInvalid;
-  } catch (const io::DicomError& e) {
-    std::fprintf(stderr, "strata reconstruct: %s\n", e.what());
-    return kExitInvalid;
-  } catch (const io::RtGeometryError& e) {
-    std::fprintf(stderr, "strata reconstruct: %s: %s\n", args.input.c_str(), e.what());
-    return kExitInvalid;
   } catch (const slab3d::InvalidInputError& e) {
     std::fprintf(stderr, "strata reconstruct: %s: %s\n", args.input.c_str(), e.what());
     return kExitInvalid;

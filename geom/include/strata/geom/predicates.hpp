@@ -10,7 +10,10 @@
 // geom::in_exact_range() (point.hpp). The filter's bounds and the exact path both rely on
 // that range: coordinates are multiples of 2^-202, so every product up to degree 5 is a
 // multiple of 2^-1010 (a normal double: no underflow anywhere) and below 2^770 (no
-// overflow). Callers validate the range once, on input.
+// overflow). Callers validate the range once, on input (the readers, the triangulation
+// and the reconstruction entry point all do). Outside the range a call that reaches the
+// exact stage throws std::domain_error rather than return a wrong sign (overflow always
+// gets there: it makes the filter's bound infinite or NaN).
 //
 // ---------------------------------------------------------------------------------
 // Symbolic perturbation (one scheme for the 2D and the cross-plane predicates)
@@ -73,13 +76,14 @@ int cross_of_differences(const Point2& a, const Point2& b, const Point2& c, cons
 
 // ---- Perturbed signs (never zero on non-degenerate arguments) ----------------------
 
-/// incircle() with the perturbed lifting. Zero only if a, b, c, d are all collinear.
-/// Two points with the same rank must be the same point.
+/// incircle() with the perturbed lifting. Zero only if a, b, c, d are all collinear, or
+/// two arguments have the same rank (the same point given twice: two equal rows). Distinct
+/// points must have distinct ranks.
 int incircle_sos(const Point2& a, Rank ra, const Point2& b, Rank rb, const Point2& c, Rank rc,
                  const Point2& d, Rank rd);
 
 /// insphere() with the perturbed lifting h = x^2 + y^2 + z^2 + eps^(rank+1). Zero only if
-/// the five points are coplanar.
+/// the five points are coplanar, or two arguments have the same rank (equal rows).
 int insphere_sos(const Point3& a, Rank ra, const Point3& b, Rank rb, const Point3& c, Rank rc,
                  const Point3& d, Rank rd, const Point3& e, Rank re);
 
@@ -106,7 +110,7 @@ int nearer_to_circumcenter_sos(const Point2& a, Rank ra, const Point2& b, Rank r
 /// and b: +1 if e's power distance to X exceeds a's (e is outside the circle centred at
 /// X through a and b, so X lies on e's far side of the Voronoi edge of ab), -1 if it is
 /// smaller. Returns 0 when ab and cd are parallel (the perturbed bisectors are parallel
-/// and never cross) -- and only then, for distinct points. The tetrahedron abcd (a t12)
+/// and never cross), or when e is a or b (same rank) -- and only then. The tetrahedron abcd (a t12)
 /// is Delaunay iff crossing_excludes_sos(a,b,c,d,e) > 0 for both vertices e opposite ab
 /// in DT(plane of ab) and crossing_excludes_sos(c,d,a,b,g) > 0 for both vertices g
 /// opposite cd in DT(plane of cd) (a side with no opposite vertex, on the hull, imposes
