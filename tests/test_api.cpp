@@ -87,6 +87,29 @@ STRATA_TEST(progress_is_monotone_and_cancels) {
   }
 }
 
+STRATA_TEST(cancel_in_the_middle_stops_at_once) {
+  strata::phantoms::Options po;
+  const strata::ContourStack stack = strata::phantoms::torus(po).stack;
+  for (unsigned threads : {1u, 3u}) {
+    int calls = 0;
+    double last = 0.0;
+    strata::Options options;
+    options.threads = threads;
+    options.progress = [&](double f, const char*) {
+      last = f;
+      return ++calls < 5;  // stop on the fifth report
+    };
+    try {
+      (void)strata::reconstruct(stack, options);
+      CHECK(false);
+    } catch (const strata::Error& e) {
+      CHECK(e.kind() == strata::Error::Kind::Cancelled);
+    }
+    CHECK_EQ(calls, 5);  // no report after the one that said stop
+    CHECK(last < 0.5);
+  }
+}
+
 STRATA_TEST(same_result_for_any_thread_count) {
   strata::phantoms::Options po;
   const strata::ContourStack stack = strata::phantoms::trouser(po).stack;

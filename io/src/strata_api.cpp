@@ -55,9 +55,17 @@ Result reconstruct(const ContourStack& contours, const Options& options) {
   o.threads = options.threads;
   o.skeleton_points = options.internal_points;
   o.keep_tets = options.tetrahedra;
+  if (options.progress) {
+    // The reconstruction's own fractions, mapped after validation's share.
+    o.progress = [&options](double fraction, const char* stage) {
+      return options.progress(0.05 + 0.95 * fraction, stage);
+    };
+  }
   slab3d::Reconstruction r;
   try {
     r = slab3d::reconstruct(stack, o);
+  } catch (const slab3d::Cancelled& e) {
+    throw Error(Error::Kind::Cancelled, e.what());
   } catch (const slab3d::InvalidInputError& e) {
     throw Error(Error::Kind::InvalidInput, e.what(), e.section(), e.contour());
   } catch (const std::bad_alloc&) {
@@ -67,7 +75,7 @@ Result reconstruct(const ContourStack& contours, const Options& options) {
   } catch (const std::exception& e) {
     throw Error(Error::Kind::Internal, std::string("internal error: ") + e.what());
   }
-  progress(1.0, "done");
+  if (!options.progress) progress(1.0, "done");
 
   Result result;
   result.surface = std::move(r.surface);

@@ -6,6 +6,8 @@
 #include <atomic>
 #include <cstddef>
 #include <exception>
+#include <functional>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -45,5 +47,33 @@ void parallel_for(std::size_t count, unsigned threads, F&& f) {
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
 }
+
+/// Progress over a fixed number of work units (planes, slabs), reported through the
+/// user's callback one call at a time; once the callback returns false, stopped() is true
+/// and the stages skip the items they have not started.
+class ProgressMeter {
+ public:
+  using Callback = std::function<bool(double, const char*)>;
+  ProgressMeter(const Callback& callback, std::size_t total_units)
+      : callback_(callback), total_(std::max<std::size_t>(total_units, 1)) {}
+
+  bool stopped() const { return stopped_.load(std::memory_order_relaxed); }
+
+  /// One unit of `stage` is done.
+  void step(const char* stage) {
+    if (!callback_) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    done_ = std::min(done_ + 1, total_);
+    if (!stopped() && !callback_(static_cast<double>(done_) / static_cast<double>(total_), stage))
+      stopped_.store(true, std::memory_order_relaxed);
+  }
+
+ private:
+  const Callback& callback_;
+  std::size_t total_;
+  std::size_t done_ = 0;
+  std::mutex mutex_;
+  std::atomic<bool> stopped_{false};
+};
 
 }  // namespace strata::slab3d

@@ -13,6 +13,8 @@
 
 namespace strata::slab3d {
 
+class ProgressMeter;  // parallel.hpp
+
 /// The finite triangles of a refined, classified plane; ranks (section << 32) | vertex id.
 PlaneMesh plane_mesh_from(const delaunay2d::PlaneTriangulation& plane, std::uint32_t section);
 
@@ -23,8 +25,11 @@ PlaneMesh plane_mesh_from(const delaunay2d::Triangulation& tri, double z, std::u
 /// Runs delaunay2d on every section (in parallel): (a)-(c), then, if
 /// options.skeleton_points, (d) with the external skeletons of both neighbours taken
 /// after their (c). Fills the point counters of stats. Throws InvalidInputError.
+/// `meter` (optional) is stepped once per plane and pass; a stopped meter makes the
+/// remaining planes skip, and the caller checks meter->stopped() afterwards.
 std::vector<PlaneMesh> triangulate_planes(const geom::ContourStack& stack,
-                                          const ReconstructOptions& options, Statistics& stats);
+                                          const ReconstructOptions& options, Statistics& stats,
+                                          ProgressMeter* meter = nullptr);
 
 /// Sets m.out_edge from corner/twin (hull vertices get their outgoing hull half-edge).
 void set_out_edges(PlaneMesh& m);

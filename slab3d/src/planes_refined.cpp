@@ -26,12 +26,14 @@ PlaneMesh plane_mesh_from(const delaunay2d::PlaneTriangulation& plane, std::uint
 }
 
 std::vector<PlaneMesh> triangulate_planes(const geom::ContourStack& stack,
-                                          const ReconstructOptions& options, Statistics& stats) {
+                                          const ReconstructOptions& options, Statistics& stats,
+                                          ProgressMeter* meter) {
   using delaunay2d::PlaneTriangulation;
   const std::size_t n = stack.sections.size();
   const unsigned threads = resolve_threads(options.threads);
   std::vector<std::unique_ptr<PlaneTriangulation>> planes(n);
   parallel_for(n, threads, [&](std::size_t i) {  // (a) Delaunay, (b) containment, (c) obtuse
+    if (meter && meter->stopped()) return;
     try {
       planes[i] = std::make_unique<PlaneTriangulation>(stack.sections[i]);
     } catch (const delaunay2d::DegenerateContourError& e) {
@@ -41,7 +43,9 @@ std::vector<PlaneMesh> triangulate_planes(const geom::ContourStack& stack,
     } catch (const delaunay2d::CoordinateRangeError& e) {
       throw InvalidInputError(located("coordinate out of range", i, e), i);
     }
+    if (meter) meter->step("planes");
   });
+  if (meter && meter->stopped()) return {};
   if (options.skeleton_points && n > 1) {  // (d) the neighbours' external skeletons
     std::vector<std::vector<delaunay2d::Segment2>> segments(n);
     parallel_for(n, threads, [&](std::size_t i) {
@@ -54,13 +58,17 @@ std::vector<PlaneMesh> triangulate_planes(const geom::ContourStack& stack,
       }
     });
     parallel_for(n, threads, [&](std::size_t i) {
-      if (segments[i].empty()) return;
-      try {
-        planes[i]->add_skeleton_points(segments[i]);
-      } catch (const delaunay2d::RefinementError& e) {
-        throw InvalidInputError(located("refinement failed", i, e), i, e.contour());
+      if (meter && meter->stopped()) return;
+      if (!segments[i].empty()) {
+        try {
+          planes[i]->add_skeleton_points(segments[i]);
+        } catch (const delaunay2d::RefinementError& e) {
+          throw InvalidInputError(located("refinement failed", i, e), i, e.contour());
+        }
       }
+      if (meter) meter->step("skeleton");
     });
+    if (meter && meter->stopped()) return {};
   }
   std::vector<PlaneMesh> meshes(n);
   parallel_for(n, threads, [&](std::size_t i) {

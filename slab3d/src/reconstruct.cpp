@@ -14,6 +14,7 @@
 #include <cmath>
 #include <string>
 
+#include "parallel.hpp"
 #include "planes.hpp"
 #include "solid.hpp"
 
@@ -48,13 +49,22 @@ Reconstruction reconstruct(const geom::ContourStack& stack, const ReconstructOpt
   Reconstruction r;
   r.stats.sections = stack.sections.size();
 
+  const std::size_t n = stack.sections.size();
+  // Units: each plane once for (a)-(c), once more for (d), each slab, the surface.
+  const bool skeleton_pass = options.skeleton_points && n > 1;
+  ProgressMeter meter(options.progress, n * (skeleton_pass ? 2 : 1) + (n > 1 ? n - 1 : 0) + 1);
+
   // 1. Per plane, (a)-(d): each section triangulated once, shared by both of its slabs.
-  const std::vector<PlaneMesh> planes = triangulate_planes(stack, options, r.stats);
+  const std::vector<PlaneMesh> planes = triangulate_planes(stack, options, r.stats, &meter);
+  if (meter.stopped()) throw Cancelled();
   r.stats.seconds.planes =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   // 2. Per slab, (a) graph G and (b) elimination; then the surface and caps.
-  build_solid(planes, options, r);
+  build_solid(planes, options, r, &meter);
+  if (meter.stopped()) throw Cancelled();
+  meter.step("surface");
+  if (meter.stopped()) throw Cancelled();
 
   r.stats.seconds.total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

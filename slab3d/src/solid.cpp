@@ -18,7 +18,7 @@ void add(TetCounts& a, const TetCounts& b) {
 }  // namespace
 
 void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions& options,
-                 Reconstruction& r) {
+                 Reconstruction& r, ProgressMeter* meter) {
   const std::size_t n = planes.size();
   std::vector<std::uint32_t> offset(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i)
@@ -29,9 +29,12 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   const std::size_t slab_count = n > 1 ? n - 1 : 0;
   std::vector<SlabOutput> slabs(slab_count);
   parallel_for(slab_count, resolve_threads(options.threads), [&](std::size_t i) {
+    if (meter && meter->stopped()) return;
     slabs[i] = process_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], options.keep_tets,
                             options.verify);
+    if (meter) meter->step("slabs");
   });
+  if (meter && meter->stopped()) return;
 
   // The surface: slab faces, then the caps, plane by plane.
   const auto clock = std::chrono::steady_clock::now();

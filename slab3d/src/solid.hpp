@@ -10,12 +10,16 @@
 
 namespace strata::slab3d {
 
+class ProgressMeter;  // parallel.hpp
+
 /// planes[i] is section i (any may be empty). Runs every slab (graph G, elimination,
 /// faces) on the thread pool, then assembles the surface: the slabs' faces, plus every
 /// region triangle whose plane is covered by a kept tet from exactly one side (a cap,
 /// facing the uncovered side). Fills r.surface, r.tets and the tet, surface and timing
 /// statistics (seconds.graph / elimination / surface).
+/// `meter` (optional) is stepped once per slab; when it is stopped the remaining slabs
+/// are skipped and build_solid() returns early (the caller throws Cancelled).
 void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions& options,
-                 Reconstruction& r);
+                 Reconstruction& r, ProgressMeter* meter = nullptr);
 
 }  // namespace strata::slab3d

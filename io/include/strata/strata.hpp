@@ -27,8 +27,8 @@
 // which every predicate is exact). reconstruct() checks all of them first.
 //
 // Thread safety: reconstruct() uses no global state; independent reconstructions may run
-// concurrently from several threads. The progress callback is called from the calling
-// thread only.
+// concurrently from several threads. The progress callback is called one call at a time,
+// but possibly from one of the reconstruction's worker threads.
 #pragma once
 
 #include <cstddef>
@@ -56,8 +56,10 @@ using geom::TetMesh;
 /// own plane (the paper's choice).
 enum class CapStyle { Flat };
 
-/// Called with the fraction done (0 to 1, non-decreasing) and the name of the stage
-/// ("validate", "planes", "slabs", "surface", "done"). Return false to cancel.
+/// Called with the fraction done (0 to 1, non-decreasing, ending at 1) and the name of the
+/// stage ("validate", "planes", "skeleton", "slabs", "surface"), after each section and
+/// each slab. Return false to cancel: reconstruct() then stops at the next section or slab
+/// and throws Error (Cancelled).
 using ProgressCallback = std::function<bool(double fraction, const char* stage)>;
 
 struct Options {

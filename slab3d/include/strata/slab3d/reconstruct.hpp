@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -53,6 +54,18 @@ struct ReconstructOptions {
   /// Run the exact internal checks (tiling of every slab, slice consistency of every
   /// plane) and report them in Statistics::verification. Slow: for tests and fuzzers.
   bool verify = false;
+  /// Optional: called after each plane and each slab with the fraction done (0 to 1,
+  /// non-decreasing) and the stage ("planes", "skeleton", "slabs", "surface"). Calls are
+  /// serialized (never two at once) but may come from worker threads. Returning false
+  /// cancels: the work in flight finishes, nothing new starts, reconstruct() throws
+  /// Cancelled.
+  std::function<bool(double fraction, const char* stage)> progress;
+};
+
+/// The progress callback asked to stop (ReconstructOptions::progress returned false).
+class Cancelled : public std::runtime_error {
+ public:
+  Cancelled() : std::runtime_error("reconstruction cancelled by the progress callback") {}
 };
 
 /// Tetrahedra by kind.
