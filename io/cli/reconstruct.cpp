@@ -17,6 +17,7 @@
 #include "strata/io/mesh_io.hpp"
 #include "strata/io/report.hpp"
 #include "strata/io/rtstruct.hpp"
+#include "strata/io/svg.hpp"
 #include "strata/io/validate.hpp"
 #include "strata/slab3d/reconstruct.hpp"
 
@@ -38,6 +39,9 @@ constexpr const char* kUsage =
     "  --format EXT        surface format for a .dcm input (default obj)\n"
     "  --tets PATH         also write the tetrahedra (.vtk unstructured grid or .mesh)\n"
     "  --report PATH       write the report as JSON (counts, timings, checks, volume)\n"
+    "  --svg DIR           one SVG per section: contours, triangulation, inside/outside,\n"
+    "                      internal (solid) and external (dashed) Voronoi skeletons, and\n"
+    "                      the inserted points by kind (for a .cnt input)\n"
     "  --roi NAME          with a .dcm input: reconstruct this structure (repeatable)\n"
     "  --threads N         worker threads (default: all cores); the output is the same\n"
     "  --no-skeleton       skip the points on the neighbours' external skeletons (step d)\n"
@@ -58,6 +62,7 @@ struct Arguments {
   bool skeleton = true;
   bool quiet = false;
   bool verify = false;
+  std::string svg;
 };
 
 bool ends_with(const std::string& s, const std::string& suffix) {
@@ -87,9 +92,10 @@ int parse(const std::vector<std::string>& args, Arguments& out) {
       const std::string* v = value("-o");
       if (!v) return kExitInvalid;
       out.output = *v;
-    } else if (a == "--tets" || a == "--report" || a == "--roi" || a == "--format") {
+    } else if (a == "--tets" || a == "--report" || a == "--roi" || a == "--format" || a == "--svg") {
       const std::string* v = value(a.c_str());
       if (!v) return kExitInvalid;
+      if (a == "--svg") out.svg = *v;
       if (a == "--tets") out.tets = *v;
       if (a == "--report") out.report = *v;
       if (a == "--roi") out.rois.push_back(*v);
@@ -248,6 +254,7 @@ int run_reconstruct(const std::vector<std::string>& argv) {
       io::ReconstructionReport report;
       reconstruct_one(name, loaded.stack, args, args.output, args.tets, read_seconds, nullptr,
                       report);
+      if (!args.svg.empty()) io::write_section_svgs(args.svg, loaded.stack, args.skeleton);
       if (progress) std::fputs("\r\033[K", stderr);
       reports.push_back(report);
     }
@@ -261,6 +268,9 @@ int run_reconstruct(const std::vector<std::string>& argv) {
     std::fprintf(stderr, "strata reconstruct: %s\n", e.what());
     return kExitInvalid;
   } catch (const io::MeshIoError& e) {
+    std::fprintf(stderr, "strata reconstruct: %s\n", e.what());
+    return kExitFailure;
+  } catch (const io::SvgWriteError& e) {
     std::fprintf(stderr, "strata reconstruct: %s\n", e.what());
     return kExitFailure;
   } catch (const std::filesystem::filesystem_error& e) {
