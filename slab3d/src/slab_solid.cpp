@@ -15,27 +15,46 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-SlabOutput process_slab(const PlaneMesh& lower, const PlaneMesh& upper, std::uint32_t lower_offset,
-                        std::uint32_t upper_offset, bool keep_tets, bool verify) {
-  SlabOutput out;
+SlabWork eliminate_slab(const PlaneMesh& lower, const PlaneMesh& upper, bool verify) {
+  SlabWork w;
   auto clock = std::chrono::steady_clock::now();
-  const SlabTets g = build_graph(lower, upper);  // (a) graph G
-  out.graph_seconds = seconds_since(clock);
-  out.graph = count_kept(g, std::vector<std::uint8_t>(g.size(), 1));
+  w.g = build_graph(lower, upper);  // (a) graph G
+  const SlabTets& g = w.g;
+  w.graph_seconds = seconds_since(clock);
+  w.graph = count_kept(g, std::vector<std::uint8_t>(g.size(), 1));
   if (verify) {
     const bool exhaustive = lower.vertex_count() + upper.vertex_count() <= 4000;
     const SlabCheck c = check_slab_tiling(lower, upper, g, exhaustive);
-    if (!c.ok) out.verification.push_back("slab tiling: " + c.message);
+    if (!c.ok) w.verification.push_back("slab tiling: " + c.message);
   }
-
   clock = std::chrono::steady_clock::now();
-  std::vector<std::uint8_t> keep;
-  remove_outside(lower, upper, g, keep);  // (b) outside edges and facets
-  out.after_outside = count_kept(g, keep);
-  out.after_non_solid = remove_non_solid(g, keep);  // (c) non-solid connections
-  out.elimination_seconds = seconds_since(clock);
+  remove_outside(lower, upper, g, w.keep);  // (b) outside edges and facets
+  w.after_outside = count_kept(g, w.keep);
+  w.after_non_solid = remove_non_solid(g, w.keep);  // (c) non-solid connections
+  w.elimination_seconds = seconds_since(clock);
+  return w;
+}
 
-  clock = std::chrono::steady_clock::now();
+SlabOutput process_slab(const PlaneMesh& lower, const PlaneMesh& upper, std::uint32_t lower_offset,
+                        std::uint32_t upper_offset, bool keep_tets, bool verify) {
+  return finish_slab(lower, upper, lower_offset, upper_offset, eliminate_slab(lower, upper, verify), keep_tets,
+                     verify);
+}
+
+SlabOutput finish_slab(const PlaneMesh& lower, const PlaneMesh& upper, std::uint32_t lower_offset,
+                       std::uint32_t upper_offset, SlabWork&& w, bool keep_tets, bool verify) {
+  SlabOutput out;
+  const SlabTets& g = w.g;
+  const std::vector<std::uint8_t>& keep = w.keep;
+  out.graph = w.graph;
+  out.after_outside = w.after_outside;
+  out.after_non_solid = std::move(w.after_non_solid);
+  out.graph_seconds = w.graph_seconds;
+  out.elimination_seconds = w.elimination_seconds;
+  out.verification = std::move(w.verification);
+  out.kept = count_kept(g, keep);
+
+  auto clock = std::chrono::steady_clock::now();
   auto global = [&](std::uint32_t x) {
     return x < g.lower_vertices ? lower_offset + x : upper_offset + (x - g.lower_vertices);
   };

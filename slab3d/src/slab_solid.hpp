@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "plane_mesh.hpp"
+#include "slab_graph.hpp"
 #include "strata/geom/mesh.hpp"
 #include "strata/slab3d/reconstruct.hpp"
 
@@ -26,10 +27,30 @@ struct SlabOutput {
   std::vector<std::uint8_t> upper_covered;
   TetCounts graph, after_outside;
   std::vector<TetCounts> after_non_solid;
+  TetCounts kept;  ///< the kept tets (after any manifold repair)
   double graph_seconds = 0.0, elimination_seconds = 0.0, surface_seconds = 0.0;
   std::vector<std::string> verification;  ///< failed checks (verify only)
 };
 
+/// A slab after graph G and elimination (b), (c): the tets and which are kept.
+struct SlabWork {
+  SlabTets g;
+  std::vector<std::uint8_t> keep;
+  TetCounts graph, after_outside;
+  std::vector<TetCounts> after_non_solid;
+  double graph_seconds = 0.0, elimination_seconds = 0.0;
+  std::vector<std::string> verification;
+};
+
+/// Graph G (and its tiling check if verify), (b) and (c).
+SlabWork eliminate_slab(const PlaneMesh& lower, const PlaneMesh& upper, bool verify);
+
+/// From the kept tets of w: faces, coverage, tets (keep_tets), the outside check (verify).
+/// Moves w's counters and messages into the output.
+SlabOutput finish_slab(const PlaneMesh& lower, const PlaneMesh& upper, std::uint32_t lower_offset,
+                       std::uint32_t upper_offset, SlabWork&& w, bool keep_tets, bool verify);
+
+/// eliminate_slab + finish_slab (no manifold repair across slabs).
 /// Global vertex id of slab vertex x = offset of its plane + its id in the plane.
 /// verify: run check_slab_tiling and check that no kept tet meets a plane outside its
 /// region.

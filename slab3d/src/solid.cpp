@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "manifold.hpp"
 #include "parallel.hpp"
 #include "slab_solid.hpp"
 
@@ -27,10 +28,21 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   // Per slab (independent): (a) graph G, (b) outside tets, (c) non-solid connections,
   // (d) the faces of kept tets that no other kept tet shares.
   const std::size_t slab_count = n > 1 ? n - 1 : 0;
+  const unsigned threads = resolve_threads(options.threads);
+  std::vector<SlabWork> work(slab_count);
+  parallel_for(slab_count, threads, [&](std::size_t i) {
+    work[i] = eliminate_slab(planes[i], planes[i + 1], options.verify);
+  });
+  // Across slabs, sequentially (deterministic): removals that make the boundary a
+  // 2-manifold at every vertex (manifold.hpp).
+  const auto repair_clock = std::chrono::steady_clock::now();
+  const ManifoldRepair repair = options.manifold_repair ? repair_manifold(planes, work) : ManifoldRepair{};
+  const double repair_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - repair_clock).count();
   std::vector<SlabOutput> slabs(slab_count);
-  parallel_for(slab_count, resolve_threads(options.threads), [&](std::size_t i) {
-    slabs[i] = process_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], options.keep_tets,
-                            options.verify);
+  parallel_for(slab_count, threads, [&](std::size_t i) {
+    slabs[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], std::move(work[i]),
+                           options.keep_tets, options.verify);
   });
 
   // The surface: slab faces, then the caps, plane by plane.
@@ -49,13 +61,20 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
       if (!s.after_non_solid.empty())
         add(st.tets_after_non_solid[p], s.after_non_solid[std::min(p, s.after_non_solid.size() - 1)]);
     }
-    if (!s.after_non_solid.empty()) add(st.tets_kept, s.after_non_solid.back());
+    add(st.tets_kept, s.kept);
     st.seconds.graph += s.graph_seconds;
     st.seconds.elimination += s.elimination_seconds;
     st.seconds.surface += s.surface_seconds;
     for (const auto& m : s.verification)
       st.verification.push_back("slab " + std::to_string(i) + ": " + m);
     faces.insert(faces.end(), s.faces.begin(), s.faces.end());
+  }
+  st.seconds.elimination += repair_seconds;
+  st.manifold_removed_tets = repair.removed_tets;
+  st.nonmanifold_vertices = repair.unrepaired_vertices;
+  if (options.verify && repair.unrepaired_vertices > 0) {
+    st.verification.push_back("manifold repair: " + std::to_string(repair.unrepaired_vertices) +
+                              " vertices stay non-manifold (no removable repair)");
   }
   for (std::size_t i = 0; i < n; ++i) {
     const PlaneMesh& p = planes[i];

@@ -41,6 +41,9 @@ struct ReconstructOptions {
   bool skeleton_points = true;
   /// Fill Reconstruction::tets (the kept tetrahedra). Off saves memory.
   bool keep_tets = true;
+  /// After elimination, remove tets so that the surface is a 2-manifold at every vertex
+  /// (Statistics::manifold_removed_tets); slices are unchanged. Off: the paper's output.
+  bool manifold_repair = true;
   /// Run the exact internal checks (tiling of every slab, slice consistency of every
   /// plane) and report them in Statistics::verification. Slow: for tests and fuzzers.
   bool verify = false;
@@ -76,9 +79,18 @@ struct Statistics {
   TetCounts tets_graph;                 ///< graph G, before elimination
   TetCounts tets_after_outside;         ///< after elimination (b)
   /// After each pass of elimination (c), summed over slabs (a slab that reached its fixed
-  /// point earlier counts with its final numbers). The last entry is the kept set.
+  /// point earlier counts with its final numbers). The last entry is the kept set before
+  /// the manifold repair.
   std::vector<TetCounts> tets_after_non_solid;
-  TetCounts tets_kept;
+  TetCounts tets_kept;                  ///< after the manifold repair
+  /// Tets removed after (c) so that the surface is a 2-manifold at every vertex (a kept
+  /// part of a vertex's link that is not a disk: an exterior notch touching the vertex
+  /// only, pieces meeting at the vertex or along an edge). Only t12s and t1 / t2 whose
+  /// facet is covered from the other side too are removed: slices are unchanged.
+  std::size_t manifold_removed_tets = 0;
+  /// Vertices where no such removal repairs the surface: it stays non-manifold there
+  /// (0 in every case known; with verify, reported in verification too).
+  std::size_t nonmanifold_vertices = 0;
   std::size_t surface_triangles = 0;
   std::size_t cap_triangles = 0;        ///< surface triangles lying in a section plane
   /// Region triangles covered by no kept tet from either side (the solid is flat there:

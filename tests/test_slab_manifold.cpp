@@ -1,0 +1,119 @@
+// Issue 4: on real, pixel-traced data (RT structures, the pixel phantoms) the surface must
+// be a closed 2-manifold and slice consistent. Every case is reconstructed with the
+// internal checks on, with and without the manifold repair (manifold.hpp), and checked
+// exactly: check_reconstruction() and geom::check_surface().
+//
+// Cases that pass are asserted to pass. Cases the repair does not fully fix yet (listed in
+// kKnownDefects) are asserted not to get worse and to be reported: the repair never
+// raises the number of non-manifold vertices, never changes the slices (uncovered region
+// triangles), and every vertex it leaves non-manifold is counted in
+// Statistics::nonmanifold_vertices (no silent defect).
+#include <cstdio>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "check.hpp"
+#include "phantoms/phantoms.hpp"
+#include "strata/geom/mesh_checks.hpp"
+#include "strata/io/cnt.hpp"
+#include "strata/io/rtstruct.hpp"
+#include "strata/slab3d/checks.hpp"
+#include "strata/slab3d/reconstruct.hpp"
+
+using namespace strata;
+
+namespace {
+
+// "name/skeleton" of the cases still failing after the repair (issue 4, open).
+const std::set<std::string> kKnownDefects = {
+    "dummy_ROI-1.cnt/0", "dummy_ROI-1.cnt/1", "dummy_ROI-3.cnt/0", "dummy_ROI-3.cnt/1", "dummy_ROI-4.cnt/0",
+    "dummy_ROI-4.cnt/1", "rtutils_dummy_rt.dcm/ROI-1/0", "rtutils_dummy_rt.dcm/ROI-1/1",
+    "rtutils_dummy_rt.dcm/ROI-2/0", "rtutils_dummy_rt.dcm/ROI-3/0", "rtutils_dummy_rt.dcm/ROI-3/1",
+    "rtutils_dummy_rt.dcm/ROI-4/0", "rtutils_dummy_rt.dcm/ROI-4/1", "rtutils_rt.dcm/ROI-1/0",
+    "rtutils_rt.dcm/ROI-1/1", "pixel_organ/1/24/0", "pixel_organ/1/24/1", "pixel_organ/1/64/0",
+    "pixel_organ/2/24/0", "pixel_organ/2/24/1", "pixel_organ/3/24/0", "pixel_organ/3/24/1",
+    "pixel_organ/3/64/0"};
+
+slab3d::Reconstruction run(const geom::ContourStack& stack, bool skeleton, bool repair) {
+  slab3d::ReconstructOptions o;
+  o.threads = 2;
+  o.verify = true;
+  o.skeleton_points = skeleton;
+  o.manifold_repair = repair;
+  return slab3d::reconstruct(stack, o);
+}
+
+void check_case(const geom::ContourStack& stack, const std::string& name) {
+  for (int skeleton = 0; skeleton < 2; ++skeleton) {
+    const std::string key = name + "/" + std::to_string(skeleton);
+    const slab3d::Reconstruction r = run(stack, skeleton != 0, true);
+    const std::vector<std::string> problems = slab3d::check_reconstruction(r);
+    const geom::SurfaceCheck sc = geom::check_surface(r.surface);
+    std::fprintf(stderr, "  %-32s %5zu tets removed, %zu unrepaired vertices, %zu problems\n", key.c_str(),
+                 r.stats.manifold_removed_tets, r.stats.nonmanifold_vertices, problems.size());
+    if (kKnownDefects.count(key) == 0) {
+      for (std::size_t i = 0; i < problems.size() && i < 4; ++i) std::fprintf(stderr, "    %s\n", problems[i].c_str());
+      CHECK(problems.empty());
+      CHECK(sc.passes());
+      CHECK_EQ(r.stats.nonmanifold_vertices, std::size_t{0});
+      continue;
+    }
+    const slab3d::Reconstruction off = run(stack, skeleton != 0, false);
+    const geom::SurfaceCheck sc_off = geom::check_surface(off.surface);
+    CHECK(sc.topology.nonmanifold_vertices <= sc_off.topology.nonmanifold_vertices);
+    CHECK(sc.topology.nonmanifold_edges <= sc_off.topology.nonmanifold_edges);
+    CHECK_EQ(r.stats.uncovered_region_triangles, off.stats.uncovered_region_triangles);
+    if (!sc.topology.manifold()) CHECK(r.stats.nonmanifold_vertices > 0);  // reported, not silent
+    // A case that became good must leave the list (so the list stays honest).
+    if (problems.empty()) std::fprintf(stderr, "    %s now passes: remove it from kKnownDefects\n", key.c_str());
+    CHECK(!problems.empty());
+  }
+}
+
+}  // namespace
+
+STRATA_TEST(regress_dummy_rois) {
+  for (const char* f : {"dummy_ROI-1.cnt", "dummy_ROI-3.cnt", "dummy_ROI-4.cnt"}) {
+    const io::CntDocument d = io::read_cnt(std::string(STRATA_TEST_DATA_DIR) + "/regress/" + f);
+    check_case(d.stack, f);
+  }
+}
+
+// dicompyler_rtss.dcm's BODY and Lt Lung (tens of thousands of points) are left out for
+// time; both still have defects (BODY: 1 problem after the repair; Lt Lung: ~22).
+STRATA_TEST(rtstruct_structures) {
+  for (const char* f : {"rtutils_dummy_rt.dcm", "rtutils_rt.dcm", "pydicom_rtstruct.dcm", "dicompyler_rtss.dcm"}) {
+    const io::RtStructSet set = io::read_rtstruct(std::string(STRATA_TEST_DATA_DIR) + "/rtstruct/" + f);
+    for (const io::RtRoi& roi : set.rois) {
+      if (roi.name == "BODY" || roi.name == "Lt Lung") continue;
+      const io::PreparedRoi p = io::prepare_roi(roi);
+      std::size_t points = 0;
+      for (const auto& s : p.stack.sections)
+        for (const auto& c : s.contours) points += c.points.size();
+      if (points == 0) continue;
+      check_case(p.stack, std::string(f) + "/" + roi.name);
+    }
+  }
+}
+
+STRATA_TEST(pixel_phantoms) {
+  using Make = phantoms::Phantom (*)(const phantoms::Options&);
+  const std::pair<Make, const char*> makers[] = {
+      {&phantoms::pixel_torus, "pixel_torus"}, {&phantoms::pixel_spheres, "pixel_spheres"},
+      {&phantoms::pixel_organ, "pixel_organ"}};
+  for (const auto& m : makers) {
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      for (int size : {24, 64}) {
+        phantoms::Options o;
+        o.points = size;
+        o.sections = size / 4;
+        o.seed = seed;
+        check_case(m.first(o).stack,
+                   std::string(m.second) + "/" + std::to_string(seed) + "/" + std::to_string(size));
+      }
+    }
+  }
+}
+
+STRATA_TEST_MAIN()
