@@ -19,9 +19,11 @@
 //      vw, if all removable.
 // Slice consistency holds throughout: removing a t12 uncovers no region triangle, and a
 // t1 / t2 is removed only while the other side still covers its facet (the triangle
-// becomes a cap); removal never makes a kept tet meet a plane outside its region. It
-// terminates: every repair removes at least one tet, and a vertex is examined again only
-// when a tet around it was removed. Work: O(total link size * repairs), linear in practice.
+// becomes a cap); removal never makes a kept tet meet a plane outside its region. A choice
+// is applied only if it strictly lowers the number of non-manifold vertices among the
+// vertices of the removed tets (the only links it changes); otherwise it is undone and v
+// counts as unrepaired. So the repair never makes the surface worse, and it terminates:
+// every applied repair lowers the global count of non-manifold vertices. Work: O(total link size * repairs), linear in practice.
 // Deterministic: vertices are examined sequentially in a fixed order (a FIFO queue seeded
 // in global vertex order), independent of the thread count.
 // When no removable choice exists the vertex stays non-manifold and is counted.
