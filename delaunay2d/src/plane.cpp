@@ -705,17 +705,56 @@ double circumradius(const Triangulation& t, TriangleId id) {
 
 }  // namespace
 
+namespace {
+
+// Parameter (in the units of u, along a + d * u / len) where the line leaves triangle tr,
+// from parameter u inside or on it: the least crossing ahead of u of an edge line the
+// line goes out by. Placement only (the next triangle is located again exactly).
+// For an infinite triangle only its finite edge is a wall: the hull is beyond it.
+double exit_parameter(const Triangulation& t, const Triangle& tr, const geom::Point2& a,
+                      const geom::Point2& d, double len, double u, bool& leaves) {
+  double best = INFINITY;
+  leaves = false;
+  for (int i = 0; i < 3; ++i) {
+    const VertexId p = tr.v[kNext[i]];
+    const VertexId q = tr.v[kPrev[i]];
+    if (p == kInfiniteVertex || q == kInfiniteVertex) continue;
+    const geom::Point2& pp = t.point(p);
+    const geom::Point2& pq = t.point(q);
+    const double ex = pq.x - pp.x;
+    const double ey = pq.y - pp.y;
+    // side(s) = e x (a + d s - pp), s = u / len; positive on the left (inside, ccw).
+    const double slope = ex * d.y - ey * d.x;
+    if (!(slope < 0)) continue;  // not going out by this edge
+    const double at0 = ex * (a.y - pp.y) - ey * (a.x - pp.x);
+    const double s = -at0 / slope;
+    const double cross_u = s * len;
+    leaves = true;
+    best = std::min(best, std::max(cross_u, u));
+  }
+  return best;
+}
+
+struct SkeletonCandidate {
+  geom::Point2 x;
+  double spacing;
+  VertexId near;
+};
+
+}  // namespace
+
 std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>& segments) {
   if (tri_.dimension() < 2 || segments.empty()) return 0;
-  // Decisions about where the region is and how far the contour is are taken on the plane
-  // as it is now (after (c)); spacing between new points on the growing triangulation.
-  const Triangulation base = tri_;
-  const std::vector<std::uint8_t> base_inside = inside_;
-  const std::vector<std::uint8_t> base_bits = contour_edge_bits_;
+  // Phase 1, on the plane as it is now (after (c)), unchanged: walk along each segment
+  // through the triangles it crosses. Outside triangles (and the exterior of the hull)
+  // are skipped in one step to where the segment leaves them; inside ones are sampled,
+  // and each sample that passes the contour-distance rule becomes a candidate.
+  // Phase 2: candidates are inserted in order if no vertex of the growing triangulation
+  // is nearer than their spacing.
   const Box box = bounding_box();
   const double diag = std::sqrt(dist2(box.lo, box.hi));
-  std::size_t added = 0;
-  VertexId hint = 0;
+  std::vector<SkeletonCandidate> candidates;
+  TriangleId hint = kNoTriangle;
   for (const Segment2& s : segments) {
     if (!finite_point(s.a) || !finite_point(s.b)) continue;
     const geom::Point2 d{s.b.x - s.a.x, s.b.y - s.a.y};
@@ -724,47 +763,56 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
     if (!clip(box, s.a, d, t0, t1)) continue;
     const geom::Point2 a{s.a.x + d.x * t0, s.a.y + d.y * t0};
     const geom::Point2 b{s.a.x + d.x * t1, s.a.y + d.y * t1};
+    const geom::Point2 ab{b.x - a.x, b.y - a.y};
     const double len = std::sqrt(dist2(a, b));
     if (!(len > 0)) continue;
     const double min_step = std::max(len / 1024, diag * 1e-6);
+    const double nudge = std::max(len * 1e-9, diag * 1e-12);  // progress past an edge
     for (double u = 0; u <= len;) {
       const geom::Point2 x = lerp(a, b, u / len);
-      double step = min_step;
-      const Location loc = base.locate(x, base.incident_triangle(hint));
-      const bool in_face = loc.kind == Location::Kind::Face && base_inside[loc.triangle];
-      const bool in_edge = loc.kind == Location::Kind::Edge && base_inside[loc.triangle] &&
-                           !((base_bits[loc.triangle] >> loc.index) & 1u);
-      if (loc.kind != Location::Kind::Outside && loc.kind != Location::Kind::None) {
-        const Triangle& tr = base.triangle(loc.triangle);
-        VertexId start = tr.v[0] != kInfiniteVertex ? tr.v[0] : tr.v[1];
-        const VertexId near = nearest_vertex(base, x, start);
-        hint = near;
-        // Distance to the contour, estimated from the pieces at the nearest vertex and at
-        // the corners of the triangle holding x.
-        double contour_distance = std::sqrt(dist2(x, base.point(near)));
-        for (const VertexId w : {near, tr.v[0], tr.v[1], tr.v[2]}) {
-          if (w == kInfiniteVertex || next_[w] == kInfiniteVertex) continue;
-          contour_distance = std::min(
-              {contour_distance, segment_distance(x, base.point(w), base.point(next_[w])),
-               segment_distance(x, base.point(prev_[w]), base.point(w))});
-        }
-        step = std::max(step, contour_distance * 0.5);
-        if (in_face || in_edge) {
-          const double spacing = 0.5 * circumradius(base, loc.triangle);
-          const VertexId now = nearest_vertex(tri_, x, near);
-          if (contour_distance >= spacing && std::sqrt(dist2(x, tri_.point(now))) >= spacing &&
-              geom::in_exact_range(x)) {
-            const InsertResult r = tri_.insert_near(x, now);
-            if (r.inserted) {
-              add_vertex_record(VertexKind::Skeleton, kNoContour);
-              ++added;
-              ++stats_.added_skeleton;
-            }
-          }
-          step = std::max(step, spacing * 0.5);
-        }
+      if (!geom::in_exact_range(x)) break;
+      const Location loc = tri_.locate(x, hint);
+      if (loc.kind == Location::Kind::None) break;
+      hint = loc.triangle;
+      const Triangle& tr = tri_.triangle(loc.triangle);
+      const bool in_face = loc.kind == Location::Kind::Face && inside_[loc.triangle];
+      const bool in_edge = loc.kind == Location::Kind::Edge && inside_[loc.triangle] &&
+                           !((contour_edge_bits_[loc.triangle] >> loc.index) & 1u);
+      if (!in_face && !in_edge) {
+        // Not inside the region here: jump to where the segment leaves this triangle
+        // (beyond the hull: to where it crosses the line of this hull edge; if it never
+        // does, the rest of the segment is beyond the hull).
+        bool leaves = false;
+        const double out = exit_parameter(tri_, tr, a, ab, len, u, leaves);
+        if (!leaves) break;
+        u = std::max(out, u) + nudge;
+        continue;
       }
-      u += step;
+      VertexId start = tr.v[0] != kInfiniteVertex ? tr.v[0] : tr.v[1];
+      const VertexId near = nearest_vertex(tri_, x, start);
+      // Distance to the contour, estimated from the pieces at the nearest vertex and at
+      // the corners of the triangle holding x.
+      double contour_distance = std::sqrt(dist2(x, tri_.point(near)));
+      for (const VertexId w : {near, tr.v[0], tr.v[1], tr.v[2]}) {
+        if (w == kInfiniteVertex || next_[w] == kInfiniteVertex) continue;
+        contour_distance = std::min(
+            {contour_distance, segment_distance(x, tri_.point(w), tri_.point(next_[w])),
+             segment_distance(x, tri_.point(prev_[w]), tri_.point(w))});
+      }
+      const double spacing = 0.5 * circumradius(tri_, loc.triangle);
+      if (contour_distance >= spacing) candidates.push_back({x, spacing, near});
+      u += std::max({min_step, contour_distance * 0.5, spacing * 0.5});
+    }
+  }
+  std::size_t added = 0;
+  for (const SkeletonCandidate& c : candidates) {
+    const VertexId now = nearest_vertex(tri_, c.x, c.near);
+    if (std::sqrt(dist2(c.x, tri_.point(now))) < c.spacing) continue;
+    const InsertResult r = tri_.insert_near(c.x, now);
+    if (r.inserted) {
+      add_vertex_record(VertexKind::Skeleton, kNoContour);
+      ++added;
+      ++stats_.added_skeleton;
     }
   }
   if (added == 0) return 0;
