@@ -351,6 +351,29 @@ STRATA_TEST(skeleton_points_on_random_planes) {
   }
 }
 
+STRATA_TEST(skeleton_points_from_a_segment_entering_from_beyond_the_hull) {
+  // The segment starts in a corner of the bounding box, beyond the hull, and crosses the
+  // disk diagonally: the walk must enter the hull and sample the inside part only.
+  PlaneTriangulation p({circle(0, 0, 4, 120)}, 0.0);
+  const std::size_t added = p.add_skeleton_points({Segment2{{-3.95, -3.9}, {3.9, 3.95}}});
+  require_valid(p, "after (d)");
+  CHECK(added > 0);
+  std::vector<Point2> pts;
+  for (VertexId v = 0; v < p.vertex_count(); ++v) {
+    if (p.kind(v) != VertexKind::Skeleton) continue;
+    pts.push_back(p.point(v));
+    CHECK(inside_by_crossings(p, p.point(v)));
+    CHECK(std::fabs(p.point(v).x - p.point(v).y) < 0.1);  // on the segment's line
+  }
+  CHECK_EQ(pts.size(), added);
+  // Spaced: fewer points than the inside length (8) over the smallest spacing step 1/1024.
+  CHECK(added < 200);
+  // A segment beyond the hull, parallel to a hull edge line, adds nothing.
+  PlaneTriangulation q({circle(0, 0, 4, 120)}, 0.0);
+  CHECK_EQ(q.add_skeleton_points({Segment2{{-3.99, -3.99}, {-3.99, 3.99}}}), 0u);
+  require_valid(q, "untouched");
+}
+
 STRATA_TEST(random_polygons_validate) {
   // Star-shaped random polygons (radius varies per vertex), with random holes.
   Rng rng(11);
