@@ -1,10 +1,10 @@
-cmake_minimum_required(VERSION 3.20)
+cmake_minimum_required(VERSION 3.21)
 project(strata VERSION 0.1.0 LANGUAGES CXX)
 
 # strata: reconstruction of solids from parallel cross-section contours
 # (Boissonnat & Geiger 1992). No dependencies beyond the C++17 standard library.
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
@@ -15,9 +15,11 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 option(STRATA_WERROR "Treat compiler warnings as errors" OFF)
 option(STRATA_SANITIZE "Build with -fsanitize=address,undefined" OFF)
-option(STRATA_BUILD_TESTS "Build the tests" ON)
-option(STRATA_BUILD_BENCH "Build strata-bench" ON)
-option(STRATA_BUILD_FUZZ "Build the fuzz targets (libFuzzer when the compiler is Clang)" ON)
+# Tests, benchmarks and fuzzers are on when strata is the top-level project, off when it
+# is pulled in with add_subdirectory() or FetchContent.
+option(STRATA_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(STRATA_BUILD_BENCH "Build strata-bench" ${PROJECT_IS_TOP_LEVEL})
+option(STRATA_BUILD_FUZZ "Build the fuzz targets (libFuzzer when the compiler is Clang)" ${PROJECT_IS_TOP_LEVEL})
 
 include(cmake/StrataFlags.cmake)
 

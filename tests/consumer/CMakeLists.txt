@@ -1,8 +1,14 @@
-# A project outside strata that uses the installed package, as an embedding application
-# would: CI installs strata to a prefix and builds this against it.
-cmake_minimum_required(VERSION 3.20)
+# A project outside strata that uses it as an embedding application would. CI builds it
+# twice: against the installed package (find_package, with CMAKE_PREFIX_PATH), and with
+# the source tree added directly (-DSTRATA_SOURCE_DIR=..., as add_subdirectory or
+# FetchContent do).
+cmake_minimum_required(VERSION 3.21)
 project(strata_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
-find_package(strata 0.1 REQUIRED)
+if(STRATA_SOURCE_DIR)
+  add_subdirectory(${STRATA_SOURCE_DIR} strata)
+else()
+  find_package(strata 0.1 REQUIRED)
+endif()
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE strata::strata)
