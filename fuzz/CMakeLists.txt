@@ -1,6 +1,20 @@
 # Fuzz targets: fuzz/fuzz_*.cpp each define LLVMFuzzerTestOneInput. With Clang they are
 # built as libFuzzer binaries (fuzz_NAME); with every compiler they are also built as a
 # replay executable (replay_NAME) registered with CTest, which runs fuzz/corpus/NAME/*.
+#
+# libFuzzer only sees the code compiled with coverage instrumentation. The fuzz_NAME
+# sources get it from -fsanitize=fuzzer; the library and the test support (brute forces,
+# exact evaluator) get it only with STRATA_FUZZ_COVERAGE (Clang + STRATA_SANITIZE, whose
+# runtime supplies the coverage callbacks for the executables that do not link libFuzzer).
+# Without it the fuzzers mutate blind: they see only the fuzz file and inlined headers.
+option(STRATA_FUZZ_COVERAGE "Clang + STRATA_SANITIZE: coverage-instrument the library for the fuzzers" OFF)
+if(STRATA_FUZZ_COVERAGE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND STRATA_SANITIZE)
+  foreach(lib strata strata_test_support)
+    target_compile_options(${lib} PRIVATE -fsanitize-coverage=inline-8bit-counters,pc-table,trace-cmp)
+  endforeach()
+elseif(STRATA_FUZZ_COVERAGE)
+  message(WARNING "STRATA_FUZZ_COVERAGE needs Clang and STRATA_SANITIZE=ON; ignored")
+endif()
 file(GLOB strata_fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 foreach(source ${strata_fuzz_sources})
   get_filename_component(target ${source} NAME_WE)
