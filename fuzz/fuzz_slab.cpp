@@ -139,6 +139,9 @@ Decoded decode(const uint8_t* data, size_t size) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace strata;
   const Decoded d = decode(data, size);
+#ifdef STRATA_FUZZ_SLAB_TRACE  // to see what a corpus exercises
+  std::fprintf(stderr, "lower %zu upper %zu\n", d.lower.size(), d.upper.size());
+#endif
   if (d.lower.size() < 3 || d.upper.size() < 3) return 0;
   if (test::all_collinear(d.lower) || test::all_collinear(d.upper)) return 0;
   const std::uint32_t section = size > 2 ? data[2] >> 4 : 0;
