@@ -13,7 +13,7 @@
 #include "strata/delaunay2d/triangulation.hpp"
 
 using namespace strata;
-using strata::test::Rng;
+using Rng = strata::test::SplitMix64;
 
 namespace {
 

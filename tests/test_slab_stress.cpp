@@ -18,7 +18,7 @@ using namespace strata;
 namespace {
 
 geom::ContourStack wobbly_stack(std::uint64_t seed, int points) {
-  test::Rng rng{seed};
+  test::SplitMix64 rng{seed};
   geom::ContourStack stack;
   const int sections = 3 + rng.below(6);
   const int contours = 1 + rng.below(2);

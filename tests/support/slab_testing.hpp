@@ -13,8 +13,10 @@
 
 namespace strata::test {
 
-/// Deterministic generator (splitmix64), identical on every platform.
-struct Rng {
+/// Deterministic generator (splitmix64), identical on every platform. (Not named Rng:
+/// d2d_brute.hpp has a different strata::test::Rng, and two inline classes of one name
+/// would break the one-definition rule.)
+struct SplitMix64 {
   std::uint64_t state;
   std::uint64_t next() {
     std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
