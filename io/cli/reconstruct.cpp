@@ -160,7 +160,15 @@ void reconstruct_one(const std::string& name, const geom::ContourStack& stack,
   options.skeleton_points = args.skeleton;
   options.keep_tets = !tets_path.empty();
   options.verify = args.verify;
+  if (!args.quiet && isatty(2)) {
+    options.progress = [&name](double fraction, const char* stage) {
+      std::fprintf(stderr, "\r%s: %-9s %3.0f%%", name.c_str(), stage, 100.0 * fraction);
+      std::fflush(stderr);
+      return true;
+    };
+  }
   slab3d::Reconstruction r = slab3d::reconstruct(stack, options);
+  if (options.progress) std::fputs("\r\033[K", stderr);
   if (frame != nullptr && frame->orientation != io::PlaneOrientation::Axial) {
     for (auto& p : r.surface.vertices) p = frame->to_patient(p);
     for (auto& p : r.tets.vertices) p = frame->to_patient(p);
@@ -192,7 +200,6 @@ void reconstruct_one(const std::string& name, const geom::ContourStack& stack,
 int run_reconstruct(const std::vector<std::string>& argv) {
   Arguments args;
   if (const int status = parse(argv, args); status >= 0) return status;
-  const bool progress = !args.quiet && isatty(2);
   std::vector<io::ReconstructionReport> reports;
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds_since = [](std::chrono::steady_clock::time_point t) {
@@ -217,7 +224,6 @@ int run_reconstruct(const std::vector<std::string>& argv) {
         std::size_t contours = 0;
         for (const auto& s : prepared.stack.sections) contours += s.contours.size();
         if (contours == 0) continue;
-        if (progress) std::fprintf(stderr, "\rreconstructing %s ...", roi.name.c_str());
         const std::string stem = args.output + "/" + file_safe(roi.name);
         io::ReconstructionReport report;
         reconstruct_one(roi.name, prepared.stack, args, stem + "." + args.format,
@@ -226,7 +232,6 @@ int run_reconstruct(const std::vector<std::string>& argv) {
         reports.push_back(report);
         ++done;
       }
-      if (progress) std::fputs("\r\033[K", stderr);
       for (const std::string& name : wanted) {
         if (!found.count(name)) {
           std::fprintf(stderr, "strata reconstruct: %s: no structure named '%s'\n",
@@ -249,13 +254,11 @@ int run_reconstruct(const std::vector<std::string>& argv) {
       if (!args.quiet)
         for (const io::InputWarning& w : loaded.validation.warnings)
           std::fprintf(stderr, "strata reconstruct: warning: %s\n", w.text().c_str());
-      if (progress) std::fprintf(stderr, "reconstructing %zu sections ...", loaded.stack.sections.size());
       const std::string name = std::filesystem::path(args.input).stem().string();
       io::ReconstructionReport report;
       reconstruct_one(name, loaded.stack, args, args.output, args.tets, read_seconds, nullptr,
                       report);
       if (!args.svg.empty()) io::write_section_svgs(args.svg, loaded.stack, args.skeleton);
-      if (progress) std::fputs("\r\033[K", stderr);
       reports.push_back(report);
     }
   } catch (const io::InputError& e) {
