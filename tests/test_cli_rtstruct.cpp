@@ -9,25 +9,12 @@
 #include <string>
 
 #include "check.hpp"
+#include "cli_run.hpp"
 
 namespace {
 
-struct Run {
-  int status = -1;
-  std::string out;
-};
-
-Run run(const std::string& args) {
-  Run r;
-  std::FILE* p = popen((std::string(STRATA_CLI_PATH) + " " + args + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int raw = pclose(p);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
+using Run = strata::test::CliRun;
+Run run(const std::string& args) { return strata::test::run_cli(args); }
 
 const std::string kData = std::string(STRATA_TEST_DATA_DIR) + "/rtstruct/";
 
@@ -36,16 +23,16 @@ const std::string kData = std::string(STRATA_TEST_DATA_DIR) + "/rtstruct/";
 STRATA_TEST(info_lists_the_inventory) {
   const Run r = run("info " + kData + "dicompyler_rtss.dcm --json");
   CHECK_EQ(r.status, 0);
-  CHECK(r.out.find("\"name\": \"BODY\", \"closed_planar_contours\": 141, \"other_contours\": 0, "
+  CHECK(r.output.find("\"name\": \"BODY\", \"closed_planar_contours\": 141, \"other_contours\": 0, "
                    "\"points\": 51846, \"planes\": 98") != std::string::npos);
-  CHECK(r.out.find("\"name\": \"Lt Lung\", \"closed_planar_contours\": 165, \"other_contours\": 0, "
+  CHECK(r.output.find("\"name\": \"Lt Lung\", \"closed_planar_contours\": 165, \"other_contours\": 0, "
                    "\"points\": 19956, \"planes\": 80") != std::string::npos);
-  CHECK(r.out.find("\"name\": \"Areola\", \"closed_planar_contours\": 0") != std::string::npos);
+  CHECK(r.output.find("\"name\": \"Areola\", \"closed_planar_contours\": 0") != std::string::npos);
   const Run p = run("info " + kData + "pydicom_rtstruct.dcm --json");
   CHECK_EQ(p.status, 0);
-  CHECK(p.out.find("\"name\": \"patient\", \"closed_planar_contours\": 3, \"other_contours\": 0, "
+  CHECK(p.output.find("\"name\": \"patient\", \"closed_planar_contours\": 3, \"other_contours\": 0, "
                    "\"points\": 17, \"planes\": 3") != std::string::npos);
-  CHECK(p.out.find("\"name\": \"Isocenter 1\", \"closed_planar_contours\": 0, \"other_contours\": 1")
+  CHECK(p.output.find("\"name\": \"Isocenter 1\", \"closed_planar_contours\": 0, \"other_contours\": 1")
         != std::string::npos);
 }
 
@@ -56,10 +43,10 @@ STRATA_TEST(convert_writes_a_valid_cnt) {
   CHECK_EQ(c.status, 0);
   const Run i = run("info " + out.string() + " --json");
   CHECK_EQ(i.status, 0);
-  CHECK(i.out.find("\"sections\": 3") != std::string::npos);
+  CHECK(i.output.find("\"sections\": 3") != std::string::npos);
   const Run ambiguous = run("convert " + kData + "dicompyler_rtss.dcm " + out.string());
   CHECK_EQ(ambiguous.status, 2);
-  CHECK(ambiguous.out.find("--roi") != std::string::npos);
+  CHECK(ambiguous.output.find("--roi") != std::string::npos);
   const Run missing = run("convert " + kData + "pydicom_rtstruct.dcm " + out.string() + " --roi nope");
   CHECK_EQ(missing.status, 2);
   std::filesystem::remove(out);
