@@ -93,11 +93,11 @@ inline std::string check_stack_rules(const geom::ContourStack& st) {
       const auto& pts = s.contours[c].points;
       const std::string cat = at + "contour " + std::to_string(c) + ": ";
       if (pts.size() < 3) return cat + "fewer than 3 vertices";
-      bool area = false;
-      for (const auto& p : pts) {
+      for (const auto& p : pts)  // first, so that no predicate sees an out-of-range point
         if (!geom::in_exact_range(p)) return cat + "coordinate out of range";
+      bool area = false;
+      for (const auto& p : pts)
         if (geom::orient2d(pts[0], pts[1], p) != 0) area = true;
-      }
       if (!area) return cat + "all vertices collinear (zero area)";
       for (std::size_t k = 0; k < pts.size(); ++k) {
         segs.push_back({pts[k], pts[(k + 1) % pts.size()], c, k});
