@@ -16,7 +16,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 option(STRATA_WERROR "Treat compiler warnings as errors" OFF)
 option(STRATA_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 # Tests, benchmarks and fuzzers are on when strata is the top-level project, off when it
-# is pulled in with add_subdirectory() or FetchContent.
+# is pulled into another project as a subdirectory (add_subdirectory, or fetched).
 option(STRATA_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(STRATA_BUILD_BENCH "Build strata-bench" ${PROJECT_IS_TOP_LEVEL})
 option(STRATA_BUILD_FUZZ "Build the fuzz targets (libFuzzer when the compiler is Clang)" ${PROJECT_IS_TOP_LEVEL})
@@ -48,7 +48,7 @@ if(STRATA_BUILD_FUZZ AND STRATA_BUILD_TESTS)
   add_subdirectory(fuzz)
 endif()
 
-# ---- Installation and the CMake package: find_package(strata) + strata::strata --------
+# ---- Installation and the CMake package (consumers link strata::strata) ---------------
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS strata EXPORT strataTargets

@@ -1,7 +1,7 @@
 # A project outside strata that uses it as an embedding application would. CI builds it
 # twice: against the installed package (find_package, with CMAKE_PREFIX_PATH), and with
-# the source tree added directly (-DSTRATA_SOURCE_DIR=..., as add_subdirectory or
-# FetchContent do).
+# the source tree added directly (-DSTRATA_SOURCE_DIR=..., as add_subdirectory does, and
+# CMake's content fetching after it).
 cmake_minimum_required(VERSION 3.21)
 project(strata_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
