@@ -24,12 +24,7 @@ namespace {
 
 constexpr std::size_t kPerFamily = 101000;  // x 10 families
 
-int parity(const int* perm, int n) {
-  int inv = 0;
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) inv += perm[i] > perm[j];
-  return inv % 2 == 0 ? 1 : -1;
-}
+int parity(const int* perm, int n) { return cs::permutation_parity(perm, n); }
 
 int insphere_sos(const Point3* p, const Rank* r) {
   return geom::insphere_sos(p[0], r[0], p[1], r[1], p[2], r[2], p[3], r[3], p[4], r[4]);

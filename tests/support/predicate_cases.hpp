@@ -18,6 +18,14 @@
 
 namespace strata::test::cases {
 
+/// +1 for an even permutation of 0..n-1, -1 for an odd one (counted by inversions).
+inline int permutation_parity(const int* perm, int n) {
+  int inversions = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) inversions += perm[i] > perm[j];
+  return inversions % 2 == 0 ? 1 : -1;
+}
+
 /// The case-count factor described above.
 double scale();
 /// full * scale(), at least 1.
