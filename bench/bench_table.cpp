@@ -108,7 +108,7 @@ int run_table(const std::vector<std::string>& args) {
     const geom::ContourStack stack = generators[i](phantoms::Options{}).stack;
     const slab3d::Reconstruction r = median_reconstruction(stack, o);
     const auto& s = r.stats;
-    const std::size_t added = s.added_containment + s.added_obtuse + s.added_skeleton;
+    const std::size_t added = s.added_containment + s.added_obtuse + s.added_skeleton + s.added_steiner;
     const double ms_per_point = 1e3 * s.seconds.total / static_cast<double>(s.points);
     const double speedup = p.ms_per_point / ms_per_point;
     if (o.json) {

@@ -374,6 +374,33 @@ STRATA_TEST(skeleton_points_from_a_segment_entering_from_beyond_the_hull) {
   require_valid(q, "untouched");
 }
 
+STRATA_TEST(steiner_points_keep_the_region) {
+  // Points inside, outside, on a contour segment and on a vertex: the plane stays valid,
+  // the classification stays the nesting parity (check_classification decides it by
+  // crossings, independently), and only the non-duplicate points are counted.
+  PlaneTriangulation p({circle(0, 0, 4, 40), circle(0, 0, 2, 24)}, 0.0);
+  require_valid(p, "annulus");
+  const std::size_t before = p.vertex_count();
+  const Point2 on_vertex = p.point(p.contour_vertex(0, 3));
+  const Point2 a = p.point(p.contour_vertex(0, 0)), b = p.point(p.contour_vertex(0, 1));
+  const Point2 on_segment{0.5 * (a.x + b.x), 0.5 * (a.y + b.y)};
+  const std::vector<Point2> points = {{3, 0.1}, {0.3, 0.2}, {6, 6}, on_segment, on_vertex, {3, 0.1}};
+  const std::size_t added = p.add_steiner_points(points);
+  require_valid(p, "annulus after Steiner points");
+  CHECK_EQ(added, std::size_t{3});  // not the points on the contour, nor the repeat
+  CHECK_EQ(p.stats().added_steiner, added);
+  std::size_t steiner = 0;
+  for (VertexId v = 0; v < p.vertex_count(); ++v) {
+    if (p.kind(v) != VertexKind::Steiner) continue;
+    ++steiner;
+    CHECK_EQ(p.contour(v), kNoContour);
+  }
+  CHECK_EQ(steiner, added);
+  CHECK(p.vertex_count() >= before + added);
+  check_classification(p);
+  CHECK_THROWS(p.add_steiner_points({{1e300, 0}}));
+}
+
 STRATA_TEST(random_polygons_validate) {
   // Star-shaped random polygons (radius varies per vertex), with random holes.
   Rng rng(11);

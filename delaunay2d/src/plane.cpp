@@ -820,6 +820,38 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
   return added;
 }
 
+std::size_t PlaneTriangulation::add_steiner_points(const std::vector<geom::Point2>& points) {
+  if (tri_.dimension() < 2 || points.empty()) return 0;
+  for (const geom::Point2& x : points)
+    if (!finite_point(x) || !geom::in_exact_range(x))
+      throw CoordinateRangeError("Steiner point outside the exact coordinate range", x);
+  // One point at a time, each followed by (b) and (c). A point so near a contour piece
+  // that restoring (b) would split the piece exactly at it makes refine() throw: the
+  // plane is then restored and the point dropped. Rare (a few points per repair), so
+  // the copy per point is affordable.
+  std::size_t added = 0;
+  for (const geom::Point2& x : points) {
+    // A point on a contour (a vertex, or a contour piece: every piece is an edge after
+    // (b)) would change the contour: skipped. Exact location.
+    const Location loc = tri_.locate(x, kNoTriangle);
+    if (loc.kind == Location::Kind::None || loc.kind == Location::Kind::Vertex) continue;
+    if (loc.kind == Location::Kind::Edge && ((contour_edge_bits_[loc.triangle] >> loc.index) & 1u)) continue;
+    const VertexId near = tri_.triangle(loc.triangle).v[0] != kInfiniteVertex ? tri_.triangle(loc.triangle).v[0]
+                                                                             : tri_.triangle(loc.triangle).v[1];
+    PlaneTriangulation backup = *this;
+    try {
+      if (!tri_.insert_near(x, near).inserted) continue;
+      add_vertex_record(VertexKind::Steiner, kNoContour);
+      ++stats_.added_steiner;
+      refine();
+      ++added;
+    } catch (const RefinementError&) {
+      *this = std::move(backup);
+    }
+  }
+  return added;
+}
+
 // ---- validation ----------------------------------------------------------------------------
 
 Validation PlaneTriangulation::validate() const {
@@ -837,7 +869,7 @@ Validation PlaneTriangulation::validate() const {
   // Contour cycles: next_/prev_ inverse, each contour one cycle through all its vertices.
   std::vector<std::size_t> on_contour(contour_vertices_.size(), 0);
   for (std::size_t v = 0; v < n; ++v) {
-    const bool skeleton = kind_[v] == VertexKind::Skeleton;
+    const bool skeleton = kind_[v] == VertexKind::Skeleton || kind_[v] == VertexKind::Steiner;
     if (skeleton != (next_[v] == kInfiniteVertex) || skeleton != (contour_[v] == kNoContour)) {
       return fail("vertex " + std::to_string(v) + ": kind, contour and links disagree");
     }

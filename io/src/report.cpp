@@ -22,6 +22,7 @@ ReconstructionReport make_report(const std::string& name, const slab3d::Statisti
   r.added_points.containment = stats.added_containment;
   r.added_points.obtuse = stats.added_obtuse;
   r.added_points.skeleton = stats.added_skeleton;
+  r.added_points.steiner = stats.added_steiner;
   r.tets.t1 = stats.tets_graph.t1;
   r.tets.t2 = stats.tets_graph.t2;
   r.tets.t12 = stats.tets_graph.t12;
@@ -58,6 +59,7 @@ std::string report_json(const ReconstructionReport& r) {
   w.key("containment").value(r.added_points.containment);
   w.key("obtuse").value(r.added_points.obtuse);
   w.key("skeleton").value(r.added_points.skeleton);
+  w.key("steiner").value(r.added_points.steiner);
   w.key("total").value(r.added_points.total());
   w.end_object();
   w.key("tets").begin_object();

@@ -88,6 +88,7 @@ Result reconstruct(const ContourStack& contours, const Options& options) {
   s.added_containment = t.added_containment;
   s.added_obtuse = t.added_obtuse;
   s.added_internal = t.added_skeleton;
+  s.added_steiner = t.added_steiner;
   s.tets_t1 = t.tets_graph.t1;
   s.tets_t2 = t.tets_graph.t2;
   s.tets_t12 = t.tets_graph.t12;

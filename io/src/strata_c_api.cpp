@@ -155,7 +155,8 @@ strata_status strata_reconstruct(const strata_contours* contours, const strata_o
     result->tets.reserve(r.tets.tets.size() * 4);
     for (const auto& t : r.tets.tets) result->tets.insert(result->tets.end(), t.begin(), t.end());
     result->input_points = r.stats.points;
-    result->added_points = r.stats.added_containment + r.stats.added_obtuse + r.stats.added_internal;
+    result->added_points = r.stats.added_containment + r.stats.added_obtuse + r.stats.added_internal +
+                            r.stats.added_steiner;
     *out = result.release();
     return STRATA_OK;
   });

@@ -121,6 +121,11 @@ void marker(std::ostream& out, VertexKind kind, const std::string& cls, const Po
           << num(p.x + 5) << ' ' << y << 'L' << x << ' ' << num(p.y + 5) << 'L'
           << num(p.x - 5) << ' ' << y << "Z\"/>\n";
       return;
+    case VertexKind::Steiner:  // a cross
+      out << "<path class=\"" << cls << "\" d=\"M" << num(p.x - 4) << ' ' << num(p.y - 4) << 'L'
+          << num(p.x + 4) << ' ' << num(p.y + 4) << 'M' << num(p.x - 4) << ' ' << num(p.y + 4) << 'L'
+          << num(p.x + 4) << ' ' << num(p.y - 4) << "\"/>\n";
+      return;
   }
 }
 
@@ -130,6 +135,7 @@ const char* kind_class(VertexKind k) {
     case VertexKind::Containment: return "pt-containment";
     case VertexKind::Obtuse: return "pt-obtuse";
     case VertexKind::Skeleton: return "pt-skeleton";
+    case VertexKind::Steiner: return "pt-steiner";
   }
   return "pt-contour";
 }

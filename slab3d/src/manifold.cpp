@@ -3,12 +3,17 @@
 #include <algorithm>
 #include <array>
 #include <deque>
+#include <cmath>
 #include <numeric>
+#ifdef STRATA_DEBUG_MANIFOLD
+#include <cstdio>
+#endif
 
 namespace strata::slab3d {
 namespace {
 
 constexpr std::int32_t kVoid = -1;
+constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 
 struct Node {
   std::uint32_t slab = 0;
@@ -16,8 +21,16 @@ struct Node {
   std::int32_t nb[3] = {kVoid, kVoid, kVoid};  // link neighbours (node index or kVoid)
   std::uint32_t edge[3][2] = {};                // link edge (global vertex ids) per neighbour
   bool kept = false;
-  bool removable = false;
+  bool admissible = false;  // passes elimination (b): may be kept
 };
+
+/// One tet of one slab set to `keep`.
+struct Toggle {
+  std::uint32_t slab = 0;
+  std::uint32_t tet = 0;
+  std::uint8_t keep = 0;
+};
+using Move = std::vector<Toggle>;
 
 struct UnionFind {
   std::vector<std::uint32_t> p;
@@ -35,8 +48,18 @@ struct UnionFind {
 
 class Repairer {
  public:
-  Repairer(const std::vector<PlaneMesh>& planes, std::vector<SlabWork>& slabs) : slabs_(slabs) {
+  Repairer(const std::vector<PlaneMesh>& planes, std::vector<SlabWork>& slabs) : planes_(planes), slabs_(slabs) {
     offset_.assign(planes.size() + 1, 0);
+    lo_.assign(planes.size(), {0, 0});
+    hi_.assign(planes.size(), {0, 0});
+    for (std::size_t i = 0; i < planes.size(); ++i) {
+      if (planes[i].points.empty()) continue;
+      lo_[i] = hi_[i] = planes[i].points[0];
+      for (const geom::Point2& q : planes[i].points) {
+        lo_[i] = {std::min(lo_[i].x, q.x), std::min(lo_[i].y, q.y)};
+        hi_[i] = {std::max(hi_[i].x, q.x), std::max(hi_[i].y, q.y)};
+      }
+    }
     for (std::size_t i = 0; i < planes.size(); ++i)
       offset_[i + 1] = offset_[i] + static_cast<std::uint32_t>(planes[i].vertex_count());
     // Vertex -> tets incidence per slab (CSR over slab vertex ids).
@@ -62,65 +85,45 @@ class Repairer {
 
   ManifoldRepair run() {
     const std::uint32_t total = offset_.back();
-    std::vector<std::uint8_t> queued(total, 1), failed(total, 0);
-    std::deque<std::uint32_t> queue(total);
-    std::iota(queue.begin(), queue.end(), 0u);
-    ManifoldRepair result;
-    std::vector<std::uint32_t> touched;
-    while (!queue.empty()) {
-      const std::uint32_t v = queue.front();
-      queue.pop_front();
-      queued[v] = 0;
-      gather(v);
-      if (manifold()) {
-        failed[v] = 0;
-        continue;
-      }
-      const std::vector<std::uint32_t> chosen = choose();
-      if (chosen.empty()) {
-        failed[v] = 1;
-        continue;
-      }
-      // Apply the choice only if it lowers the number of non-manifold vertices among
-      // those of the removed tets (the only links that change); else undo it.
-      std::vector<Node> picked;  // copied: bad() below rebuilds nodes_
-      for (std::uint32_t j : chosen) picked.push_back(nodes_[j]);
-      touched.clear();
-      for (const Node& n : picked)
-        for (std::uint32_t y : slabs_[n.slab].g.v[n.tet]) touched.push_back(global(n.slab, y));
-      std::sort(touched.begin(), touched.end());
-      touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-      std::size_t bad_before = 0, bad_after = 0;
-      for (std::uint32_t u : touched) bad_before += bad(u) ? 1 : 0;
-      // Removed one at a time: a t1 and the t2 across its facet are never both removed.
-      std::vector<std::pair<std::uint32_t, std::uint32_t>> applied;  // (slab, tet)
-      for (const Node& n : picked) {
-        if (!still_removable(n)) continue;  // its partner across the plane went first
-        slabs_[n.slab].keep[n.tet] = 0;
-        applied.push_back({n.slab, n.tet});
-      }
-      for (std::uint32_t u : touched) bad_after += bad(u) ? 1 : 0;
-      if (applied.empty() || bad_after >= bad_before) {
-        for (const auto& a : applied) slabs_[a.first].keep[a.second] = 1;
-        failed[v] = 1;
-        continue;
-      }
-      failed[v] = 0;
-      result.removed_tets += applied.size();
-      for (std::uint32_t u : touched) {
-        failed[u] = 0;
-        if (!queued[u]) {
-          queued[u] = 1;
-          queue.push_back(u);
+    queued_.assign(total, 1);
+    failed_.assign(total, 0);
+    queue_.resize(total);
+    std::iota(queue_.begin(), queue_.end(), 0u);
+    for (;;) {
+      while (!queue_.empty()) {
+        const std::uint32_t v = queue_.front();
+        queue_.pop_front();
+        queued_[v] = 0;
+        gather(v);
+        if (manifold()) {
+          failed_[v] = 0;
+          continue;
+        }
+        const std::vector<Move> moves = vertex_moves();
+        bool done = false;
+        for (const Move& m : moves)
+          if (try_move(m)) {
+            done = true;
+            break;
+          }
+        failed_[v] = done ? 0 : 1;
+        if (done && !queued_[v]) {  // look again: one repair may leave a second defect at v
+          queued_[v] = 1;
+          queue_.push_back(v);
         }
       }
-      if (!queued[v]) {  // look again: one repair may leave a second defect at v
-        queued[v] = 1;
-        queue.push_back(v);
-      }
+      cover_pass();
+      if (queue_.empty()) break;
     }
-    for (std::uint8_t f : failed) result.unrepaired_vertices += f;
-    return result;
+    for (std::uint8_t f : failed_) result_.unrepaired_vertices += f;
+    result_.steiner.assign(planes_.size(), {});
+    for (std::uint32_t v = 0; v < failed_.size(); ++v)
+      if (failed_[v]) propose_steiner(v);
+#ifdef STRATA_DEBUG_MANIFOLD
+    for (std::uint32_t v = 0; v < failed_.size(); ++v)
+        if (failed_[v]) dump(v);
+#endif
+    return result_;
   }
 
  private:
@@ -129,6 +132,43 @@ class Repairer {
     return y < lv ? offset_[s] + y : offset_[s + 1] + (y - lv);
   }
   bool has(std::size_t s) const { return s < slabs_.size() && slabs_[s].g.size() > 0; }
+  std::uint32_t plane_of(std::uint32_t v) const {
+    return static_cast<std::uint32_t>(std::upper_bound(offset_.begin(), offset_.end(), v) - offset_.begin()) - 1;
+  }
+
+  bool admissible(std::uint32_t s, std::uint32_t t) const {
+    const SlabTets& g = slabs_[s].g;
+    if (t < g.t1_count) return planes_[s].inside[t] != 0;
+    if (t < g.first_t12()) return planes_[s + 1].inside[t - g.t1_count] != 0;
+    const std::size_t k = t - g.first_t12();
+    return !planes_[s].outside_edge(g.t12_lower_edge[k]) && !planes_[s + 1].outside_edge(g.t12_upper_edge[k]);
+  }
+
+  // The tet of the adjacent slab across the plane facet of a t1 / t2 (kNone: none).
+  std::pair<std::uint32_t, std::uint32_t> twin(std::uint32_t s, std::uint32_t t) const {
+    const SlabTets& g = slabs_[s].g;
+    if (t < g.t1_count) {
+      if (s >= 1 && has(s - 1)) return {s - 1, slabs_[s - 1].g.t1_count + t};
+    } else if (t < g.first_t12()) {
+      if (has(s + 1)) return {s + 1, t - g.t1_count};
+    }
+    return {kNone, kNone};
+  }
+  bool twin_kept(std::uint32_t s, std::uint32_t t) const {
+    const auto w = twin(s, t);
+    return w.first != kNone && slabs_[w.first].keep[w.second] != 0;
+  }
+  bool is_facet_tet(std::uint32_t s, std::uint32_t t) const { return t < slabs_[s].g.first_t12(); }
+
+  // The region triangle (plane, triangle) of a t1 / t2, and whether it is covered.
+  std::pair<std::uint32_t, std::uint32_t> facet_triangle(std::uint32_t s, std::uint32_t t) const {
+    const SlabTets& g = slabs_[s].g;
+    return t < g.t1_count ? std::make_pair(s, t) : std::make_pair(s + 1, t - g.t1_count);
+  }
+  bool covered(std::uint32_t plane, std::uint32_t tri) const {
+    if (has(plane) && slabs_[plane].keep[tri]) return true;
+    return plane >= 1 && has(plane - 1) && slabs_[plane - 1].keep[slabs_[plane - 1].g.t1_count + tri];
+  }
 
   std::int32_t lookup(std::uint32_t s, std::uint32_t t) const { return slot_of_[s][t]; }
 
@@ -136,13 +176,12 @@ class Repairer {
   void gather(std::uint32_t v) {
     for (const Node& n : nodes_) slot_of_[n.slab][n.tet] = -1;
     nodes_.clear();
-    const std::size_t i =
-        static_cast<std::size_t>(std::upper_bound(offset_.begin(), offset_.end(), v) - offset_.begin()) - 1;
+    const std::uint32_t i = plane_of(v);
     const std::uint32_t x = v - offset_[i];
     std::uint32_t sv[2] = {0, 0};  // v's slab vertex id in slab i-1, i
     for (int side = 0; side < 2; ++side) {
       if (side == 0 && i == 0) continue;
-      const std::uint32_t s = static_cast<std::uint32_t>(side == 0 ? i - 1 : i);
+      const std::uint32_t s = side == 0 ? i - 1 : i;
       if (!has(s)) continue;
       sv[side] = side == 0 ? slabs_[s].g.lower_vertices + x : x;
       for (std::uint32_t k = start_[s][sv[side]]; k < start_[s][sv[side] + 1]; ++k) {
@@ -155,8 +194,8 @@ class Repairer {
     }
     for (Node& n : nodes_) {
       const SlabTets& g = slabs_[n.slab].g;
-      const auto& keep = slabs_[n.slab].keep;
-      n.kept = keep[n.tet] != 0;
+      n.kept = slabs_[n.slab].keep[n.tet] != 0;
+      n.admissible = admissible(n.slab, n.tet);
       const std::uint32_t me = n.slab + 1 == i ? sv[0] : sv[1];
       const auto& tv = g.v[n.tet];
       int kv = 0;
@@ -175,24 +214,12 @@ class Repairer {
         if (nb >= 0) {
           link = lookup(n.slab, static_cast<std::uint32_t>(nb));
         } else if (nb == kPlaneFace) {
-          if (g.kind[n.tet] == geom::TetKind::T1 && n.slab >= 1 && has(n.slab - 1))
-            link = lookup(n.slab - 1, slabs_[n.slab - 1].g.t1_count + n.tet);
-          else if (g.kind[n.tet] == geom::TetKind::T2 && has(n.slab + 1))
-            link = lookup(n.slab + 1, n.tet - g.t1_count);
+          const auto w = twin(n.slab, n.tet);
+          if (w.first != kNone) link = lookup(w.first, w.second);
         }
         n.nb[e++] = link;
       }
-      n.removable = still_removable(n);
     }
-  }
-
-  // A t12, or a t1 / t2 whose facet the kept tet of the adjacent slab covers too.
-  bool still_removable(const Node& n) const {
-    const SlabTets& g = slabs_[n.slab].g;
-    if (g.kind[n.tet] == geom::TetKind::T12) return true;
-    if (g.kind[n.tet] == geom::TetKind::T1)
-      return n.slab >= 1 && has(n.slab - 1) && slabs_[n.slab - 1].keep[slabs_[n.slab - 1].g.t1_count + n.tet] != 0;
-    return has(n.slab + 1) && slabs_[n.slab + 1].keep[n.tet - g.t1_count] != 0;
   }
 
   bool bad(std::uint32_t u) {
@@ -202,7 +229,8 @@ class Repairer {
 
   bool kept(std::int32_t j) const { return j != kVoid && nodes_[static_cast<std::size_t>(j)].kept; }
 
-  // Whether the boundary edges of the kept link form one simple cycle (or none).
+  // Whether the boundary edges of the kept link form one simple cycle (or none). Sets
+  // pinch_ to a link vertex with more than two boundary edges, if any.
   bool manifold() {
     boundary_.clear();
     for (const Node& n : nodes_) {
@@ -210,6 +238,7 @@ class Repairer {
       for (int e = 0; e < 3; ++e)
         if (!kept(n.nb[e])) boundary_.push_back({n.edge[e][0], n.edge[e][1]});
     }
+    pinch_ = kNone;
     if (boundary_.empty()) return true;
     ends_.clear();
     for (const auto& b : boundary_) {
@@ -217,14 +246,13 @@ class Repairer {
       ends_.push_back(b[1]);
     }
     std::sort(ends_.begin(), ends_.end());
-    pinch_ = 0xFFFFFFFFu;
     for (std::size_t k = 0; k < ends_.size();) {
       std::size_t m = k;
       while (m < ends_.size() && ends_[m] == ends_[k]) ++m;
-      if (m - k != 2 && pinch_ == 0xFFFFFFFFu) pinch_ = ends_[k];
+      if (m - k != 2 && pinch_ == kNone) pinch_ = ends_[k];
       k = m;
     }
-    if (pinch_ != 0xFFFFFFFFu) return false;
+    if (pinch_ != kNone) return false;
     ends_.erase(std::unique(ends_.begin(), ends_.end()), ends_.end());
     UnionFind uf(ends_.size());
     auto id = [&](std::uint32_t a) {
@@ -236,71 +264,99 @@ class Repairer {
     return true;
   }
 
-  // The tets to remove at the current vertex (empty: no removable repair).
-  std::vector<std::uint32_t> choose() {
+  // Applies m if it strictly lowers (non-manifold vertices + uncovered region triangles)
+  // over everything it can change: the vertices of its tets and their facet triangles.
+  bool try_move(const Move& m) {
+    if (m.empty()) return false;
+    touched_.clear();
+    tris_.clear();
+    for (const Toggle& t : m) {
+      for (std::uint32_t y : slabs_[t.slab].g.v[t.tet]) touched_.push_back(global(t.slab, y));
+      if (is_facet_tet(t.slab, t.tet)) tris_.push_back(facet_triangle(t.slab, t.tet));
+    }
+    std::sort(touched_.begin(), touched_.end());
+    touched_.erase(std::unique(touched_.begin(), touched_.end()), touched_.end());
+    std::sort(tris_.begin(), tris_.end());
+    tris_.erase(std::unique(tris_.begin(), tris_.end()), tris_.end());
+    auto cost = [&] {
+      std::size_t c = 0;
+      for (std::uint32_t u : touched_) c += bad(u) ? 1 : 0;
+      for (const auto& tr : tris_) c += planes_[tr.first].inside[tr.second] && !covered(tr.first, tr.second) ? 1 : 0;
+      return c;
+    };
+    const std::size_t before = cost();
+    undo_.clear();
+    for (const Toggle& t : m) {
+      std::uint8_t& k = slabs_[t.slab].keep[t.tet];
+      if (k == t.keep) continue;
+      undo_.push_back({t.slab, t.tet, k});
+      k = t.keep;
+    }
+    if (undo_.empty()) return false;
+#ifdef STRATA_DEBUG_MANIFOLD
+    {
+      std::fprintf(stderr, "move:");
+      for (const Toggle& t : m) std::fprintf(stderr, " s%u/t%u=%d", t.slab, t.tet, t.keep);
+      std::fprintf(stderr, "\n  before %zu, bad after:", before);
+      for (std::uint32_t u : touched_) if (bad(u)) std::fprintf(stderr, " %u", u);
+      std::fprintf(stderr, "\n");
+    }
+#endif
+    if (cost() >= before) {
+      for (auto it = undo_.rbegin(); it != undo_.rend(); ++it) slabs_[it->slab].keep[it->tet] = it->keep;
+      return false;
+    }
+    for (const Toggle& t : undo_) (t.keep ? result_.removed_tets : result_.added_tets) += 1;
+    for (std::uint32_t u : touched_) {
+      failed_[u] = 0;
+      if (!queued_[u]) {
+        queued_[u] = 1;
+        queue_.push_back(u);
+      }
+    }
+    return true;
+  }
+
+  Toggle set(const Node& n, bool keep) const { return {n.slab, n.tet, static_cast<std::uint8_t>(keep ? 1 : 0)}; }
+
+  // A kept node may leave the link without uncovering a region triangle (a t12, or a
+  // t1 / t2 whose facet the other side covers); with `swap`, also a t1 / t2 whose
+  // triangle is then covered from the other side instead.
+  bool leavable(const Node& n, bool swap) const {
+    if (!is_facet_tet(n.slab, n.tet) || twin_kept(n.slab, n.tet)) return true;
+    return swap && twin(n.slab, n.tet).first != kNone;
+  }
+  void add_removal(Move& m, const Node& n) const {
+    m.push_back(set(n, false));
+    if (is_facet_tet(n.slab, n.tet) && !twin_kept(n.slab, n.tet)) {
+      const auto w = twin(n.slab, n.tet);
+      if (w.first != kNone) m.push_back({w.first, w.second, 1});
+    }
+  }
+
+  // Candidate moves at the current (non-manifold) vertex, most conservative first.
+  std::vector<Move> vertex_moves() {
+    std::vector<Move> moves;
     const std::uint32_t n = static_cast<std::uint32_t>(nodes_.size());
     const std::uint32_t void_node = n;
-    // Complement components (VOID included as node n).
+    // Components of the complement (VOID, node n, stands for the hull side / no slab).
     UnionFind cu(n + 1);
+    bool void_used = false;
     for (std::uint32_t j = 0; j < n; ++j) {
+      for (std::int32_t nb : nodes_[j].nb) void_used = void_used || nb == kVoid;
       if (nodes_[j].kept) continue;
       for (std::int32_t nb : nodes_[j].nb) {
         if (nb == kVoid) cu.unite(j, void_node);
         else if (!nodes_[static_cast<std::size_t>(nb)].kept) cu.unite(j, static_cast<std::uint32_t>(nb));
       }
     }
-    auto comp_of = [&](std::int32_t nb) { return cu.find(nb == kVoid ? void_node : static_cast<std::uint32_t>(nb)); };
-    bool void_used = false;
-    for (const Node& node : nodes_)
-      for (std::int32_t nb : node.nb) void_used = void_used || nb == kVoid;
     std::vector<std::uint32_t> comps;
     if (void_used) comps.push_back(cu.find(void_node));
     for (std::uint32_t j = 0; j < n; ++j)
       if (!nodes_[j].kept) comps.push_back(cu.find(j));
     std::sort(comps.begin(), comps.end());
     comps.erase(std::unique(comps.begin(), comps.end()), comps.end());
-    if (comps.size() >= 2) {
-      // 1. Join a complement component A (not VOID's) to another: BFS through removable
-      // kept tets.
-      std::uint32_t a = void_used ? 0xFFFFFFFFu : comps[0];
-      if (void_used) {
-        const std::uint32_t vc = cu.find(void_node);
-        for (std::uint32_t c : comps)
-          if (c != vc) { a = c; break; }
-      }
-      std::vector<std::int32_t> parent(n, -2);
-      std::deque<std::uint32_t> q;
-      for (std::uint32_t j = 0; j < n; ++j) {
-        const Node& node = nodes_[j];
-        if (!node.kept || !node.removable) continue;
-        for (std::int32_t nb : node.nb)
-          if (!kept(nb) && comp_of(nb) == a) {
-            parent[j] = -1;
-            q.push_back(j);
-            break;
-          }
-      }
-      while (!q.empty()) {
-        const std::uint32_t j = q.front();
-        q.pop_front();
-        for (std::int32_t nb : nodes_[j].nb) {
-          if (!kept(nb)) {
-            if (comp_of(nb) != a) {  // reached another component: the path
-              std::vector<std::uint32_t> path;
-              for (std::int32_t u = static_cast<std::int32_t>(j); u >= 0; u = parent[static_cast<std::size_t>(u)])
-                path.push_back(static_cast<std::uint32_t>(u));
-              return path;
-            }
-            continue;
-          }
-          const std::uint32_t w = static_cast<std::uint32_t>(nb);
-          if (parent[w] != -2 || !nodes_[w].removable) continue;
-          parent[w] = static_cast<std::int32_t>(j);
-          q.push_back(w);
-        }
-      }
-      return {};
-    }
+    const std::uint32_t void_comp = void_used ? cu.find(void_node) : kNone;
     // Components of the kept link.
     UnionFind ku(n);
     for (std::uint32_t j = 0; j < n; ++j) {
@@ -308,34 +364,166 @@ class Repairer {
       for (std::int32_t nb : nodes_[j].nb)
         if (kept(nb)) ku.unite(j, static_cast<std::uint32_t>(nb));
     }
-    std::vector<std::uint32_t> kcomp;
+    std::vector<std::uint32_t> kcomps;
     for (std::uint32_t j = 0; j < n; ++j)
-      if (nodes_[j].kept) kcomp.push_back(ku.find(j));
-    std::sort(kcomp.begin(), kcomp.end());
-    kcomp.erase(std::unique(kcomp.begin(), kcomp.end()), kcomp.end());
-    if (kcomp.size() >= 2) return smallest_removable_group(ku, [](const Node& node) { return node.kept; });
-    // 3. A pinch at link vertex pinch_: fans of kept tets around the edge v-pinch_.
-    const std::uint32_t w = pinch_;
-    auto holds_w = [w](const Node& node) {
-      for (const auto& e : node.edge)
-        if (e[0] == w || e[1] == w) return true;
-      return false;
-    };
-    UnionFind fu(n);
-    for (std::uint32_t j = 0; j < n; ++j) {
-      const Node& node = nodes_[j];
-      if (!node.kept || !holds_w(node)) continue;
-      for (int e = 0; e < 3; ++e)
-        if ((node.edge[e][0] == w || node.edge[e][1] == w) && kept(node.nb[e]))
-          fu.unite(j, static_cast<std::uint32_t>(node.nb[e]));
+      if (nodes_[j].kept) kcomps.push_back(ku.find(j));
+    std::sort(kcomps.begin(), kcomps.end());
+    kcomps.erase(std::unique(kcomps.begin(), kcomps.end()), kcomps.end());
+
+    if (comps.size() >= 2) {
+      // A hole in the kept link: cut a channel to another complement component through
+      // kept nodes, or fill the hole with admissible tets.
+      std::uint32_t a = kNone;
+      for (std::uint32_t c : comps)
+        if (c != void_comp) { a = c; break; }
+      auto comp_of = [&](std::int32_t nb) { return cu.find(nb == kVoid ? void_node : static_cast<std::uint32_t>(nb)); };
+      for (int swap = 0; swap < 2; ++swap) {
+        moves.push_back(channel(a, comp_of, swap != 0));
+        if (swap == 0)
+          for (std::uint32_t c : comps) {
+            if (c == void_comp) continue;
+            Move fill;
+            bool ok = true;
+            for (std::uint32_t j = 0; j < n && ok; ++j)
+              if (!nodes_[j].kept && cu.find(j) == c) {
+                ok = nodes_[j].admissible;
+                fill.push_back(set(nodes_[j], true));
+              }
+            if (ok) moves.push_back(fill);
+          }
+      }
     }
-    return smallest_removable_group(fu, [&](const Node& node) { return node.kept && holds_w(node); });
+    if (kcomps.size() >= 2) {
+      // Pieces meeting at the vertex: remove the smallest, or bridge two of them.
+      moves.push_back(smallest_group(ku, [](const Node& node) { return node.kept; }, false));
+      for (std::uint32_t c : kcomps) moves.push_back(bridge(ku, c));
+      moves.push_back(smallest_group(ku, [](const Node& node) { return node.kept; }, true));
+    }
+    if (pinch_ != kNone) {
+      // Fans of kept tets around the edge v-w meeting only along it: remove the smallest
+      // fan, or fill a gap between two fans.
+      const std::uint32_t w = pinch_;
+      auto holds_w = [w](const Node& node) {
+        for (const auto& e : node.edge)
+          if (e[0] == w || e[1] == w) return true;
+        return false;
+      };
+      UnionFind fu(n), gu(n);
+      for (std::uint32_t j = 0; j < n; ++j) {
+        const Node& node = nodes_[j];
+        if (!holds_w(node)) continue;
+        for (int e = 0; e < 3; ++e) {
+          if (!(node.edge[e][0] == w || node.edge[e][1] == w) || node.nb[e] == kVoid) continue;
+          const std::uint32_t o = static_cast<std::uint32_t>(node.nb[e]);
+          if (node.kept && nodes_[o].kept) fu.unite(j, o);
+          if (!node.kept && !nodes_[o].kept) gu.unite(j, o);
+        }
+      }
+      moves.push_back(smallest_group(fu, [&](const Node& node) { return node.kept && holds_w(node); }, false));
+      std::vector<std::uint32_t> gaps;
+      for (std::uint32_t j = 0; j < n; ++j)
+        if (!nodes_[j].kept && holds_w(nodes_[j])) gaps.push_back(gu.find(j));
+      std::sort(gaps.begin(), gaps.end());
+      gaps.erase(std::unique(gaps.begin(), gaps.end()), gaps.end());
+      for (std::uint32_t r : gaps) {
+        Move fill;
+        bool ok = true;
+        for (std::uint32_t j = 0; j < n && ok; ++j)
+          if (!nodes_[j].kept && holds_w(nodes_[j]) && gu.find(j) == r) {
+            ok = nodes_[j].admissible;
+            fill.push_back(set(nodes_[j], true));
+          }
+        if (ok) moves.push_back(fill);
+      }
+      moves.push_back(smallest_group(fu, [&](const Node& node) { return node.kept && holds_w(node); }, true));
+    }
+    // Smallest first within the conservative order above is not needed: try_move judges.
+    moves.erase(std::remove_if(moves.begin(), moves.end(), [](const Move& m) { return m.empty(); }), moves.end());
+    return moves;
   }
 
-  // Among the groups (union-find roots) of the nodes passing `member`, the smallest
-  // (ties: lowest root) whose nodes are all removable, if there are at least two groups.
+  // The shortest path of leavable kept nodes from complement component a to another one.
+  template <class CompOf>
+  Move channel(std::uint32_t a, CompOf comp_of, bool swap) {
+    const std::uint32_t n = static_cast<std::uint32_t>(nodes_.size());
+    std::vector<std::int32_t> parent(n, -2);
+    std::deque<std::uint32_t> q;
+    for (std::uint32_t j = 0; j < n; ++j) {
+      const Node& node = nodes_[j];
+      if (!node.kept || !leavable(node, swap)) continue;
+      for (std::int32_t nb : node.nb)
+        if (!kept(nb) && comp_of(nb) == a) {
+          parent[j] = -1;
+          q.push_back(j);
+          break;
+        }
+    }
+    while (!q.empty()) {
+      const std::uint32_t j = q.front();
+      q.pop_front();
+      for (std::int32_t nb : nodes_[j].nb) {
+        if (!kept(nb)) {
+          if (comp_of(nb) != a) {
+            Move m;
+            for (std::int32_t u = static_cast<std::int32_t>(j); u >= 0; u = parent[static_cast<std::size_t>(u)])
+              add_removal(m, nodes_[static_cast<std::size_t>(u)]);
+            return m;
+          }
+          continue;
+        }
+        const std::uint32_t w = static_cast<std::uint32_t>(nb);
+        if (parent[w] != -2 || !leavable(nodes_[w], swap)) continue;
+        parent[w] = static_cast<std::int32_t>(j);
+        q.push_back(w);
+      }
+    }
+    return {};
+  }
+
+  // The shortest path of admissible unkept nodes from kept component c (roots of ku) to
+  // another kept component, to be added.
+  Move bridge(UnionFind& ku, std::uint32_t c) {
+    const std::uint32_t n = static_cast<std::uint32_t>(nodes_.size());
+    std::vector<std::int32_t> parent(n, -2);
+    std::deque<std::uint32_t> q;
+    for (std::uint32_t j = 0; j < n; ++j) {
+      const Node& node = nodes_[j];
+      if (node.kept || !node.admissible) continue;
+      for (std::int32_t nb : node.nb)
+        if (kept(nb) && ku.find(static_cast<std::uint32_t>(nb)) == c) {
+          parent[j] = -1;
+          q.push_back(j);
+          break;
+        }
+    }
+    while (!q.empty()) {
+      const std::uint32_t j = q.front();
+      q.pop_front();
+      for (std::int32_t nb : nodes_[j].nb) {
+        if (nb == kVoid) continue;
+        const std::uint32_t w = static_cast<std::uint32_t>(nb);
+        if (nodes_[w].kept) {
+          if (ku.find(w) != c) {
+            Move m;
+            for (std::int32_t u = static_cast<std::int32_t>(j); u >= 0; u = parent[static_cast<std::size_t>(u)])
+              m.push_back(set(nodes_[static_cast<std::size_t>(u)], true));
+            return m;
+          }
+          continue;
+        }
+        if (parent[w] != -2 || !nodes_[w].admissible) continue;
+        parent[w] = static_cast<std::int32_t>(j);
+        q.push_back(w);
+      }
+    }
+    return {};
+  }
+
+  // Among the groups (union-find roots) of the nodes passing `member`, if there are at
+  // least two, the removal of the smallest (ties: lowest root) whose nodes are all
+  // leavable.
   template <class Member>
-  std::vector<std::uint32_t> smallest_removable_group(UnionFind& uf, Member member) {
+  Move smallest_group(UnionFind& uf, Member member, bool swap) {
     const std::uint32_t n = static_cast<std::uint32_t>(nodes_.size());
     std::vector<std::uint32_t> size(n, 0);
     std::vector<std::uint8_t> ok(n, 1);
@@ -344,27 +532,143 @@ class Repairer {
       if (!member(nodes_[j])) continue;
       const std::uint32_t r = uf.find(j);
       if (size[r]++ == 0) ++groups;
-      if (!nodes_[j].removable) ok[r] = 0;
+      if (!leavable(nodes_[j], swap)) ok[r] = 0;
     }
     if (groups < 2) return {};
     std::uint32_t best = n;
     for (std::uint32_t r = 0; r < n; ++r)
       if (size[r] > 0 && ok[r] && (best == n || size[r] < size[best])) best = r;
     if (best == n) return {};
-    std::vector<std::uint32_t> out;
+    Move m;
     for (std::uint32_t j = 0; j < n; ++j)
-      if (member(nodes_[j]) && uf.find(j) == best) out.push_back(j);
-    return out;
+      if (member(nodes_[j]) && uf.find(j) == best) add_removal(m, nodes_[j]);
+    return m;
   }
 
+  // Region triangles no kept tet covers (elimination (c) removed the t1 / t2 on both
+  // sides): put one back, alone or with a bridge at its apex joining it to the solid there.
+  void cover_pass() {
+    for (std::uint32_t i = 0; i < planes_.size(); ++i) {
+      const PlaneMesh& p = planes_[i];
+      for (std::uint32_t t = 0; t < p.triangle_count(); ++t) {
+        if (!p.inside[t] || covered(i, t)) continue;
+        std::vector<Move> moves;
+        for (int side = 0; side < 2; ++side) {
+          if (side == 0 ? !has(i) : (i == 0 || !has(i - 1))) continue;
+          const std::uint32_t s = side == 0 ? i : i - 1;
+          const std::uint32_t tet = side == 0 ? t : slabs_[s].g.t1_count + t;
+          moves.push_back({Toggle{s, tet, 1}});
+        }
+        const std::size_t singles = moves.size();
+        for (std::size_t k = 0; k < singles; ++k) {
+          const Toggle add = moves[k][0];
+          // The apex: the tet's vertex off the triangle's plane.
+          const SlabTets& g = slabs_[add.slab].g;
+          const bool is_t1 = add.tet < g.t1_count;
+          std::uint32_t apex = kNone;
+          for (std::uint32_t y : g.v[add.tet])
+            if ((y < g.lower_vertices) != is_t1) apex = global(add.slab, y);
+          slabs_[add.slab].keep[add.tet] = 1;
+          gather(apex);
+          UnionFind ku(nodes_.size());
+          for (std::uint32_t j = 0; j < nodes_.size(); ++j) {
+            if (!nodes_[j].kept) continue;
+            for (std::int32_t nb : nodes_[j].nb)
+              if (kept(nb)) ku.unite(j, static_cast<std::uint32_t>(nb));
+          }
+          const std::int32_t me = lookup(add.slab, add.tet);
+          Move m = me >= 0 ? bridge(ku, ku.find(static_cast<std::uint32_t>(me))) : Move{};
+          slabs_[add.slab].keep[add.tet] = 0;
+          if (m.empty()) continue;
+          m.insert(m.begin(), add);
+          moves.push_back(m);
+        }
+        for (const Move& m : moves)
+          if (try_move(m)) break;
+      }
+    }
+  }
+
+  // Circumcentres of the outside facets of the notches at v: tets with apex v whose facet
+  // (in the other plane) is outside, in a complement component of v's link that does not
+  // reach v's own plane (no node there has v in its facet) nor the void.
+  void propose_steiner(std::uint32_t v) {
+    gather(v);
+    const std::uint32_t i = plane_of(v);
+    const std::uint32_t n = static_cast<std::uint32_t>(nodes_.size());
+    UnionFind cu(n + 1);
+    for (std::uint32_t j = 0; j < n; ++j) {
+      if (nodes_[j].kept) continue;
+      for (std::int32_t nb : nodes_[j].nb) {
+        if (nb == kVoid) cu.unite(j, n);
+        else if (!nodes_[static_cast<std::size_t>(nb)].kept) cu.unite(j, static_cast<std::uint32_t>(nb));
+      }
+    }
+    std::vector<std::uint8_t> reaches(n + 1, 0);
+    reaches[cu.find(n)] = 1;
+    for (std::uint32_t j = 0; j < n; ++j) {
+      const Node& node = nodes_[j];
+      if (node.kept || !is_facet_tet(node.slab, node.tet)) continue;
+      if (facet_triangle(node.slab, node.tet).first == i) reaches[cu.find(j)] = 1;
+    }
+    const PlaneMesh& here = planes_[i];
+    for (std::uint32_t j = 0; j < n; ++j) {
+      const Node& node = nodes_[j];
+      if (node.kept || node.admissible || !is_facet_tet(node.slab, node.tet) || reaches[cu.find(j)]) continue;
+      const auto tr = facet_triangle(node.slab, node.tet);
+      const PlaneMesh& p = planes_[tr.first];
+      const geom::Point2& a = p.points[p.corner[3 * tr.second]];
+      const geom::Point2& b = p.points[p.corner[3 * tr.second + 1]];
+      const geom::Point2& c = p.points[p.corner[3 * tr.second + 2]];
+      const double bx = b.x - a.x, by = b.y - a.y, cx = c.x - a.x, cy = c.y - a.y;
+      const double d = 2.0 * (bx * cy - by * cx);
+      if (!(d != 0.0)) continue;
+      const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+      const geom::Point2 x{a.x + (cy * b2 - by * c2) / d, a.y + (bx * c2 - cx * b2) / d};
+      if (!std::isfinite(x.x) || !std::isfinite(x.y) || !geom::in_exact_range(x)) continue;
+      if (x.x < lo_[i].x || x.y < lo_[i].y || x.x > hi_[i].x || x.y > hi_[i].y) continue;
+      (void)here;
+      result_.steiner[i].push_back(x);
+    }
+  }
+
+#ifdef STRATA_DEBUG_MANIFOLD
+  // Developer aid (compile with -DSTRATA_DEBUG_MANIFOLD): the link of an unrepaired vertex.
+  void dump(std::uint32_t v) {
+    gather(v);
+    manifold();
+    const std::uint32_t i = plane_of(v);
+    const PlaneMesh& p = planes_[i];
+    const std::uint32_t x = v - offset_[i];
+    std::fprintf(stderr, "vertex %u plane %u (%g %g) pinch %d nodes %zu\n", v, i, p.points[x].x, p.points[x].y,
+                 pinch_ == kNone ? -1 : (int)pinch_, nodes_.size());
+    for (std::size_t j = 0; j < nodes_.size(); ++j) {
+      const Node& n = nodes_[j];
+      const SlabTets& g = slabs_[n.slab].g;
+      const char* kind = n.tet < g.t1_count ? "t1" : n.tet < g.first_t12() ? "t2" : "t12";
+      std::fprintf(stderr, "  [%2zu] slab %u %-3s %s%s tri(", j, n.slab, kind, n.kept ? "K" : "-", n.admissible ? "a" : "x");
+      for (int e = 0; e < 3; ++e) std::fprintf(stderr, " %u-%u:%d", n.edge[e][0], n.edge[e][1], n.nb[e]);
+      std::fprintf(stderr, " )\n");
+    }
+  }
+#endif
+
+  const std::vector<PlaneMesh>& planes_;
   std::vector<SlabWork>& slabs_;
   std::vector<std::uint32_t> offset_;
+  std::vector<geom::Point2> lo_, hi_;  // bounding box of each plane's points
   std::vector<std::vector<std::uint32_t>> start_, list_;
   std::vector<std::vector<std::int32_t>> slot_of_;
   std::vector<Node> nodes_;
   std::vector<std::array<std::uint32_t, 2>> boundary_;
   std::vector<std::uint32_t> ends_;
-  std::uint32_t pinch_ = 0xFFFFFFFFu;
+  std::uint32_t pinch_ = kNone;
+  std::vector<std::uint8_t> queued_, failed_;
+  std::deque<std::uint32_t> queue_;
+  std::vector<std::uint32_t> touched_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> tris_;
+  std::vector<Toggle> undo_;
+  ManifoldRepair result_;
 };
 
 }  // namespace

@@ -9,24 +9,26 @@
 // with holes (an exterior notch reaching down from the other plane and touching v only),
 // two pieces, or pieces pinched at a link vertex w (a non-manifold edge vw).
 //
-// Rule (removal only): while some v fails, remove kept tets around v that are
-// *removable* -- a t12 (it meets each plane only in an edge), or a t1 / t2 whose facet
-// triangle is also covered by the kept tet of the adjacent slab across it -- chosen as:
-//   1. the complement of L is disconnected: the shortest path of removable kept tets
-//      (across faces containing v) joining one complement component to another;
-//   2. else L is disconnected: the smallest component of L, if all removable;
-//   3. else L is pinched at a link vertex w: the smallest fan of kept tets around edge
-//      vw, if all removable.
-// Slice consistency holds throughout: removing a t12 uncovers no region triangle, and a
-// t1 / t2 is removed only while the other side still covers its facet (the triangle
-// becomes a cap); removal never makes a kept tet meet a plane outside its region. A choice
-// is applied only if it strictly lowers the number of non-manifold vertices among the
-// vertices of the removed tets (the only links it changes); otherwise it is undone and v
-// counts as unrepaired. So the repair never makes the surface worse, and it terminates:
-// every applied repair lowers the global count of non-manifold vertices. Work: O(total link size * repairs), linear in practice.
-// Deterministic: vertices are examined sequentially in a fixed order (a FIFO queue seeded
-// in global vertex order), independent of the thread count.
-// When no removable choice exists the vertex stays non-manifold and is counted.
+// Moves, tried at each non-manifold vertex in this order (most conservative first):
+//   1. the complement of L is disconnected (a hole: e.g. an exterior notch of the other
+//      plane touching v only): cut the shortest channel of kept tets from the hole to
+//      another complement component, or fill the hole with admissible tets;
+//   2. L is disconnected (pieces meeting at v): remove the smallest piece, or bridge two
+//      pieces with the shortest path of admissible tets;
+//   3. L is pinched at a link vertex w (pieces meeting along the edge vw): remove the
+//      smallest fan of kept tets around vw, or fill a gap between two fans.
+// Removals take t12s and t1 / t2 whose facet the other side also covers; a second try
+// also removes a t1 / t2 whose facet is then covered by its twin across the plane
+// (swap). Admissible = passes elimination (b): it meets both planes inside the regions,
+// so slices never grow beyond the regions. After the vertices, every region triangle
+// that (c) left uncovered gets its t1 or t2 back, alone or with a bridge at its apex.
+// A move is applied only if it strictly lowers (non-manifold vertices + uncovered region
+// triangles) over everything it changes (the vertices of its tets, their facets); so the
+// repair never makes the result worse, and it terminates. Deterministic: vertices are
+// examined sequentially in a fixed order (a FIFO queue seeded in global vertex order),
+// independent of the thread count. When no move helps, the vertex stays non-manifold and
+// is counted; for the notches among those, the circumcentres of the notch triangles are
+// proposed as Steiner points for v's plane (reconstruct.cpp inserts them and rebuilds).
 #pragma once
 
 #include <cstddef>
@@ -34,13 +36,19 @@
 #include <vector>
 
 #include "plane_mesh.hpp"
+#include "strata/geom/point.hpp"
 #include "slab_solid.hpp"
 
 namespace strata::slab3d {
 
 struct ManifoldRepair {
   std::size_t removed_tets = 0;         ///< tets removed by the repair
+  std::size_t added_tets = 0;           ///< tets put back by the repair
   std::size_t unrepaired_vertices = 0;  ///< vertices still non-manifold at the end
+  /// Per plane: points whose insertion would move the apex of an outside t1 / t2 off an
+  /// unrepaired vertex (an exterior notch of the other plane touching the vertex only):
+  /// the circumcentres of the notch triangles, projected. Placement only.
+  std::vector<std::vector<geom::Point2>> steiner;
 };
 
 /// slabs[s] is the slab between planes[s] and planes[s + 1]. Updates slabs[s].keep.

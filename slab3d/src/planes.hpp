@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "plane_mesh.hpp"
@@ -21,6 +22,19 @@ PlaneMesh plane_mesh_from(const delaunay2d::PlaneTriangulation& plane, std::uint
 /// The finite triangles of a bare triangulation (no contours: every triangle inside, no
 /// contour edge), at height z. For tests and benchmarks of graph G.
 PlaneMesh plane_mesh_from(const delaunay2d::Triangulation& tri, double z, std::uint32_t section);
+
+/// The refined planes, one per section (kept so that points can be added later).
+using RefinedPlanes = std::vector<std::unique_ptr<delaunay2d::PlaneTriangulation>>;
+
+/// Steps (a)-(d) of every section, as triangulate_planes; no statistics.
+RefinedPlanes refine_planes(const geom::ContourStack& stack, const ReconstructOptions& options,
+                            ProgressMeter* meter = nullptr);
+
+/// The flat meshes of refined planes (in parallel on `threads`).
+std::vector<PlaneMesh> plane_meshes(const RefinedPlanes& planes, unsigned threads);
+
+/// Adds the point counters of the planes (contours, points, added points) to stats.
+void add_plane_statistics(const RefinedPlanes& planes, Statistics& stats);
 
 /// Runs delaunay2d on every section (in parallel): (a)-(c), then, if
 /// options.skeleton_points, (d) with the external skeletons of both neighbours taken

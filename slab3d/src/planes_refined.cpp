@@ -25,13 +25,12 @@ PlaneMesh plane_mesh_from(const delaunay2d::PlaneTriangulation& plane, std::uint
                  });
 }
 
-std::vector<PlaneMesh> triangulate_planes(const geom::ContourStack& stack,
-                                          const ReconstructOptions& options, Statistics& stats,
-                                          ProgressMeter* meter) {
+RefinedPlanes refine_planes(const geom::ContourStack& stack, const ReconstructOptions& options,
+                            ProgressMeter* meter) {
   using delaunay2d::PlaneTriangulation;
   const std::size_t n = stack.sections.size();
   const unsigned threads = resolve_threads(options.threads);
-  std::vector<std::unique_ptr<PlaneTriangulation>> planes(n);
+  RefinedPlanes planes(n);
   parallel_for(n, threads, [&](std::size_t i) {  // (a) Delaunay, (b) containment, (c) obtuse
     if (meter && meter->stopped()) return;
     try {
@@ -70,10 +69,18 @@ std::vector<PlaneMesh> triangulate_planes(const geom::ContourStack& stack,
     });
     if (meter && meter->stopped()) return {};
   }
-  std::vector<PlaneMesh> meshes(n);
-  parallel_for(n, threads, [&](std::size_t i) {
+  return planes;
+}
+
+std::vector<PlaneMesh> plane_meshes(const RefinedPlanes& planes, unsigned threads) {
+  std::vector<PlaneMesh> meshes(planes.size());
+  parallel_for(planes.size(), threads, [&](std::size_t i) {
     meshes[i] = plane_mesh_from(*planes[i], static_cast<std::uint32_t>(i));
   });
+  return meshes;
+}
+
+void add_plane_statistics(const RefinedPlanes& planes, Statistics& stats) {
   for (const auto& p : planes) {
     const delaunay2d::PlaneStats& s = p->stats();
     stats.contours += s.contours;
@@ -81,8 +88,17 @@ std::vector<PlaneMesh> triangulate_planes(const geom::ContourStack& stack,
     stats.added_containment += s.added_containment;
     stats.added_obtuse += s.added_obtuse;
     stats.added_skeleton += s.added_skeleton;
+    stats.added_steiner += s.added_steiner;
   }
-  return meshes;
+}
+
+std::vector<PlaneMesh> triangulate_planes(const geom::ContourStack& stack,
+                                          const ReconstructOptions& options, Statistics& stats,
+                                          ProgressMeter* meter) {
+  const RefinedPlanes planes = refine_planes(stack, options, meter);
+  if (planes.empty() || (meter && meter->stopped())) return {};
+  add_plane_statistics(planes, stats);
+  return plane_meshes(planes, resolve_threads(options.threads));
 }
 
 }  // namespace strata::slab3d

@@ -21,6 +21,9 @@
 namespace strata::slab3d {
 namespace {
 
+/// Rounds of Steiner points (see Statistics::added_steiner).
+constexpr int kSteinerRounds = 4;
+
 /// Checks what the later stages rely on and cannot report themselves: z strictly
 /// increasing and exactly representable in the predicates' range; coordinates in range.
 void validate(const geom::ContourStack& stack) {
@@ -55,14 +58,57 @@ Reconstruction reconstruct(const geom::ContourStack& stack, const ReconstructOpt
   ProgressMeter meter(options.progress, n * (skeleton_pass ? 2 : 1) + (n > 1 ? n - 1 : 0) + 1);
 
   // 1. Per plane, (a)-(d): each section triangulated once, shared by both of its slabs.
-  const std::vector<PlaneMesh> planes = triangulate_planes(stack, options, r.stats, &meter);
+  RefinedPlanes refined = refine_planes(stack, options, &meter);
   if (meter.stopped()) throw Cancelled();
-  r.stats.seconds.planes =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const unsigned threads = resolve_threads(options.threads);
+  std::vector<PlaneMesh> planes = plane_meshes(refined, threads);
+  double planes_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  // 2. Per slab, (a) graph G and (b) elimination; then the surface and caps.
-  build_solid(planes, options, r, &meter);
-  if (meter.stopped()) throw Cancelled();
+  // 2. Per slab, (a) graph G and (b) elimination; then the surface and caps. Where the
+  // manifold repair cannot fix a vertex by choosing tets, it proposes points to insert
+  // in that vertex's plane; the plane is refined again and the solid rebuilt.
+  // Every round is kept only if it has fewer defects (non-manifold vertices + uncovered
+  // region triangles) than the best so far.
+  std::vector<std::vector<geom::Point2>> steiner;
+  bool have_best = false;
+  std::size_t best_defects = 0;
+  Statistics best_planes;
+  for (int round = 0;; ++round) {
+    const bool last = round == kSteinerRounds || !options.manifold_repair;
+    Reconstruction attempt;
+    attempt.stats.sections = r.stats.sections;
+    build_solid(planes, options, attempt, &meter, last ? nullptr : &steiner);
+    if (meter.stopped()) throw Cancelled();
+    const std::size_t defects = attempt.stats.nonmanifold_vertices + attempt.stats.uncovered_region_triangles;
+    if (!have_best || defects < best_defects) {
+      have_best = true;
+      best_defects = defects;
+      r.surface = std::move(attempt.surface);
+      r.tets = std::move(attempt.tets);
+      r.stats = std::move(attempt.stats);
+      best_planes = Statistics{};
+      add_plane_statistics(refined, best_planes);
+    }
+    if (last || defects == 0) break;
+    const auto clock = std::chrono::steady_clock::now();
+    std::size_t inserted = 0;
+    for (std::size_t i = 0; i < steiner.size(); ++i) {
+      if (steiner[i].empty()) continue;
+      const std::size_t k = refined[i]->add_steiner_points(steiner[i]);
+      if (k == 0) continue;
+      inserted += k;
+      planes[i] = plane_mesh_from(*refined[i], static_cast<std::uint32_t>(i));
+    }
+    planes_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
+    if (inserted == 0) break;
+  }
+  r.stats.contours = best_planes.contours;
+  r.stats.points = best_planes.points;
+  r.stats.added_containment = best_planes.added_containment;
+  r.stats.added_obtuse = best_planes.added_obtuse;
+  r.stats.added_skeleton = best_planes.added_skeleton;
+  r.stats.added_steiner = best_planes.added_steiner;
+  r.stats.seconds.planes = planes_seconds;
   meter.step("surface");
   if (meter.stopped()) throw Cancelled();
 

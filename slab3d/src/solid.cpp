@@ -19,7 +19,8 @@ void add(TetCounts& a, const TetCounts& b) {
 }  // namespace
 
 void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions& options,
-                 Reconstruction& r, ProgressMeter* meter) {
+                 Reconstruction& r, ProgressMeter* meter,
+                 std::vector<std::vector<geom::Point2>>* steiner) {
   const std::size_t n = planes.size();
   std::vector<std::uint32_t> offset(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i)
@@ -38,7 +39,11 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   // Across slabs, sequentially (deterministic): removals that make the boundary a
   // 2-manifold at every vertex (manifold.hpp).
   const auto repair_clock = std::chrono::steady_clock::now();
-  const ManifoldRepair repair = options.manifold_repair ? repair_manifold(planes, work) : ManifoldRepair{};
+  ManifoldRepair repair = options.manifold_repair ? repair_manifold(planes, work) : ManifoldRepair{};
+  if (steiner) {
+    steiner->clear();
+    if (repair.unrepaired_vertices > 0) *steiner = std::move(repair.steiner);
+  }
   const double repair_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - repair_clock).count();
   std::vector<SlabOutput> slabs(slab_count);
@@ -76,6 +81,7 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   }
   st.seconds.elimination += repair_seconds;
   st.manifold_removed_tets = repair.removed_tets;
+  st.manifold_added_tets = repair.added_tets;
   st.nonmanifold_vertices = repair.unrepaired_vertices;
   if (options.verify && repair.unrepaired_vertices > 0) {
     st.verification.push_back("manifold repair: " + std::to_string(repair.unrepaired_vertices) +

@@ -19,7 +19,10 @@ class ProgressMeter;  // parallel.hpp
 /// statistics (seconds.graph / elimination / surface).
 /// `meter` (optional) is stepped once per slab; when it is stopped the remaining slabs
 /// are skipped and build_solid() returns early (the caller throws Cancelled).
+/// `steiner` (optional): filled per plane with the points that the manifold repair
+/// proposes to insert (see manifold.hpp) when it leaves vertices non-manifold.
 void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions& options,
-                 Reconstruction& r, ProgressMeter* meter = nullptr);
+                 Reconstruction& r, ProgressMeter* meter = nullptr,
+                 std::vector<std::vector<geom::Point2>>* steiner = nullptr);
 
 }  // namespace strata::slab3d

@@ -83,6 +83,7 @@ struct Statistics {
   std::size_t added_containment = 0;    ///< points added so contours are Delaunay edges
   std::size_t added_obtuse = 0;         ///< points added against obtuse angles
   std::size_t added_internal = 0;       ///< points added along external skeletons
+  std::size_t added_steiner = 0;        ///< points added to keep the surface manifold
   std::size_t tets_t1 = 0, tets_t2 = 0, tets_t12 = 0;  ///< before elimination
   std::size_t tets_kept = 0;
   std::size_t surface_triangles = 0;

@@ -45,9 +45,10 @@ enum class VertexKind : std::uint8_t {
   Containment,  ///< inserted on a contour segment by step (b)
   Obtuse,       ///< inserted on a contour segment by step (c)
   Skeleton,     ///< inserted inside the region by step (d)
+  Steiner,      ///< inserted by add_steiner_points (the reconstruction's repair)
 };
 
-/// contour() of a vertex that is on no contour (Skeleton points).
+/// contour() of a vertex that is on no contour (Skeleton and Steiner points).
 inline constexpr std::uint32_t kNoContour = 0xFFFFFFFFu;
 
 /// Class of a Delaunay edge after classification.
@@ -139,6 +140,7 @@ struct PlaneStats {
   std::size_t added_containment = 0;   ///< step (b)
   std::size_t added_obtuse = 0;        ///< step (c)
   std::size_t added_skeleton = 0;      ///< step (d)
+  std::size_t added_steiner = 0;       ///< add_steiner_points
   std::size_t unresolved_obtuse = 0;   ///< obtuse angles (c) left: projection hit a vertex
   std::size_t refinement_passes = 0;   ///< rounds of (b) + (c) until nothing changed
   std::uint64_t walk_steps = 0;        ///< location walk, summed over all insertions
@@ -205,6 +207,15 @@ class PlaneTriangulation {
   /// segments of both neighbours (computed from their planes after (c)). Throws
   /// RefinementError.
   std::size_t add_skeleton_points(const std::vector<Segment2>& segments);
+
+  /// Inserts the given points (kind Steiner; inside or outside the region, anywhere in
+  /// the exact range), except those lying exactly on a contour (on a vertex or a contour
+  /// segment: decided exactly) or on another vertex; then restores (b) and (c) and
+  /// classifies the plane again. The region and its contours are unchanged. Used by the
+  /// reconstruction to move the apex of a tet off a contour vertex. Returns the number
+  /// of points inserted. Triangle ids change. Throws RefinementError, and
+  /// CoordinateRangeError for a point outside the exact range.
+  std::size_t add_steiner_points(const std::vector<geom::Point2>& points);
 
   const PlaneStats& stats() const { return stats_; }
 

@@ -25,7 +25,8 @@ struct ReconstructionReport {
     std::uint64_t containment = 0;  // splits that make every contour segment a Delaunay edge
     std::uint64_t obtuse = 0;       // projections that remove obtuse angles opposite segments
     std::uint64_t skeleton = 0;     // points on the neighbours' projected external skeleton
-    std::uint64_t total() const { return containment + obtuse + skeleton; }
+    std::uint64_t steiner = 0;      // points added by the manifold repair
+    std::uint64_t total() const { return containment + obtuse + skeleton + steiner; }
   } added_points;
 
   struct Tets {
@@ -62,7 +63,7 @@ ReconstructionReport make_report(const std::string& name, const slab3d::Statisti
                                  std::optional<bool> slice_consistent = std::nullopt);
 
 /// The report as a JSON object (pretty-printed, keys in a fixed order, ending with a
-/// newline): sections, contours, points, added_points{containment, obtuse, skeleton,
+/// newline): sections, contours, points, added_points{containment, obtuse, skeleton, steiner,
 /// total}, tets{t1, t2, t12, kept}, surface_triangles, seconds{<stage>..., total},
 /// checks{closed, manifold, oriented, slice_consistent}, volume, area. Non-finite numbers
 /// are written as null. Throws std::invalid_argument if a stage is named "total" or two

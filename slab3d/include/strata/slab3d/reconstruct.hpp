@@ -51,8 +51,10 @@ struct ReconstructOptions {
   bool skeleton_points = true;
   /// Fill Reconstruction::tets (the kept tetrahedra). Off saves memory.
   bool keep_tets = true;
-  /// After elimination, remove tets so that the surface is a 2-manifold at every vertex
-  /// (Statistics::manifold_removed_tets); slices are unchanged. Off: the paper's output.
+  /// After elimination, remove or put back tets so that the surface is a 2-manifold at
+  /// every vertex and every region triangle is covered (Statistics::manifold_removed_tets,
+  /// manifold_added_tets); where that is not enough, insert Steiner points in the planes
+  /// and rebuild (Statistics::added_steiner). Off: the paper's output.
   bool manifold_repair = true;
   /// Run the exact internal checks (tiling of every slab, slice consistency of every
   /// plane) and report them in Statistics::verification. Slow: for tests and fuzzers.
@@ -97,6 +99,11 @@ struct Statistics {
   std::size_t added_containment = 0;    ///< per-plane step (b)
   std::size_t added_obtuse = 0;         ///< per-plane step (c)
   std::size_t added_skeleton = 0;       ///< per-plane step (d)
+  /// Points added where a vertex could not be made manifold by choosing tets: an
+  /// exterior notch of one plane touching a contour vertex of the next only at that
+  /// vertex gets a point below it (in or beside the region: slices are unchanged), and
+  /// both slabs of that plane are rebuilt. At most kSteinerRounds rounds.
+  std::size_t added_steiner = 0;
   std::size_t slabs = 0;                ///< pairs of adjacent non-empty sections
   TetCounts tets_graph;                 ///< graph G, before elimination
   TetCounts tets_after_outside;         ///< after elimination (b)
@@ -107,9 +114,12 @@ struct Statistics {
   TetCounts tets_kept;                  ///< after the manifold repair
   /// Tets removed after (c) so that the surface is a 2-manifold at every vertex (a kept
   /// part of a vertex's link that is not a disk: an exterior notch touching the vertex
-  /// only, pieces meeting at the vertex or along an edge). Only t12s and t1 / t2 whose
-  /// facet is covered from the other side too are removed: slices are unchanged.
+  /// only, pieces meeting at the vertex or along an edge). A t1 / t2 is removed only
+  /// when the tet across its facet covers it (kept, or put back): slices never shrink.
   std::size_t manifold_removed_tets = 0;
+  /// Tets put back after (c) for the same reason (admissible ones only: they meet both
+  /// planes inside the regions), or to cover a region triangle (c) left uncovered.
+  std::size_t manifold_added_tets = 0;
   /// Vertices where no such removal repairs the surface: it stays non-manifold there
   /// (0 in every case known; with verify, reported in verification too).
   std::size_t nonmanifold_vertices = 0;
