@@ -589,9 +589,13 @@ class Repairer {
     }
   }
 
-  // Circumcentres of the outside facets of the notches at v: tets with apex v whose facet
-  // (in the other plane) is outside, in a complement component of v's link that does not
-  // reach v's own plane (no node there has v in its facet) nor the void.
+  // The tets of the holes at v (complement components of v's link that reach neither
+  // v's own plane -- no node there has v in its facet -- nor the void): exterior of
+  // another plane reaching v only. Each is proposed its sphere's centre, projected on
+  // v's plane, as a Steiner point: the new point is nearer to that centre than v, so the
+  // tet no longer has v as a vertex. Projected centre of a t1 / t2: the circumcentre of
+  // its facet; of a t12 ab-cd: where the bisectors of ab and of cd cross. Placement only
+  // (rounded); decisions about the new point are exact later.
   void propose_steiner(std::uint32_t v) {
     gather(v);
     const std::uint32_t i = plane_of(v);
@@ -611,25 +615,46 @@ class Repairer {
       if (node.kept || !is_facet_tet(node.slab, node.tet)) continue;
       if (facet_triangle(node.slab, node.tet).first == i) reaches[cu.find(j)] = 1;
     }
-    const PlaneMesh& here = planes_[i];
     for (std::uint32_t j = 0; j < n; ++j) {
       const Node& node = nodes_[j];
-      if (node.kept || node.admissible || !is_facet_tet(node.slab, node.tet) || reaches[cu.find(j)]) continue;
-      const auto tr = facet_triangle(node.slab, node.tet);
+      if (node.kept || node.admissible || reaches[cu.find(j)]) continue;
+      geom::Point2 x;
+      if (!sphere_centre(node.slab, node.tet, x)) continue;
+      if (!std::isfinite(x.x) || !std::isfinite(x.y) || !geom::in_exact_range(x)) continue;
+      if (x.x < lo_[i].x || x.y < lo_[i].y || x.x > hi_[i].x || x.y > hi_[i].y) continue;
+      result_.steiner[i].push_back(x);
+    }
+  }
+
+  // The projection of the centre of the sphere through tet t of slab s (false if flat).
+  bool sphere_centre(std::uint32_t s, std::uint32_t t, geom::Point2& x) const {
+    const SlabTets& g = slabs_[s].g;
+    auto point = [&](std::uint32_t y) {
+      return y < g.lower_vertices ? planes_[s].points[y] : planes_[s + 1].points[y - g.lower_vertices];
+    };
+    if (is_facet_tet(s, t)) {
+      const auto tr = facet_triangle(s, t);
       const PlaneMesh& p = planes_[tr.first];
       const geom::Point2& a = p.points[p.corner[3 * tr.second]];
       const geom::Point2& b = p.points[p.corner[3 * tr.second + 1]];
       const geom::Point2& c = p.points[p.corner[3 * tr.second + 2]];
       const double bx = b.x - a.x, by = b.y - a.y, cx = c.x - a.x, cy = c.y - a.y;
       const double d = 2.0 * (bx * cy - by * cx);
-      if (!(d != 0.0)) continue;
+      if (!(d != 0.0)) return false;
       const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
-      const geom::Point2 x{a.x + (cy * b2 - by * c2) / d, a.y + (bx * c2 - cx * b2) / d};
-      if (!std::isfinite(x.x) || !std::isfinite(x.y) || !geom::in_exact_range(x)) continue;
-      if (x.x < lo_[i].x || x.y < lo_[i].y || x.x > hi_[i].x || x.y > hi_[i].y) continue;
-      (void)here;
-      result_.steiner[i].push_back(x);
+      x = {a.x + (cy * b2 - by * c2) / d, a.y + (bx * c2 - cx * b2) / d};
+      return true;
     }
+    // t12: slots 0, 1 below (a, b), 2, 3 above (c, d); bisectors of ab and cd, relative to a.
+    const geom::Point2 a = point(g.v[t][0]), b = point(g.v[t][1]), c = point(g.v[t][2]), d = point(g.v[t][3]);
+    const double ux = b.x - a.x, uy = b.y - a.y, wx = d.x - c.x, wy = d.y - c.y;
+    const double cxa = c.x - a.x, cya = c.y - a.y, dxa = d.x - a.x, dya = d.y - a.y;
+    const double r1 = 0.5 * (ux * ux + uy * uy);
+    const double r2 = 0.5 * ((dxa * dxa + dya * dya) - (cxa * cxa + cya * cya));
+    const double det = ux * wy - uy * wx;
+    if (!(det != 0.0)) return false;
+    x = {a.x + (r1 * wy - uy * r2) / det, a.y + (ux * r2 - r1 * wx) / det};
+    return true;
   }
 
 #ifdef STRATA_DEBUG_MANIFOLD

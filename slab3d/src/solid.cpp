@@ -85,7 +85,7 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   st.nonmanifold_vertices = repair.unrepaired_vertices;
   if (options.verify && repair.unrepaired_vertices > 0) {
     st.verification.push_back("manifold repair: " + std::to_string(repair.unrepaired_vertices) +
-                              " vertices stay non-manifold (no removable repair)");
+                              " vertices stay non-manifold (no repair found)");
   }
   for (std::size_t i = 0; i < n; ++i) {
     const PlaneMesh& p = planes[i];
