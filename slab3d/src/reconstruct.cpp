@@ -70,6 +70,7 @@ Reconstruction reconstruct(const geom::ContourStack& stack, const ReconstructOpt
   // Every round is kept only if it has fewer defects (non-manifold vertices + uncovered
   // region triangles) than the best so far.
   std::vector<std::vector<geom::Point2>> steiner;
+  SlabCache cache;
   bool have_best = false;
   std::size_t best_defects = 0;
   Statistics best_planes;
@@ -77,7 +78,7 @@ Reconstruction reconstruct(const geom::ContourStack& stack, const ReconstructOpt
     const bool last = round == kSteinerRounds || !options.manifold_repair;
     Reconstruction attempt;
     attempt.stats.sections = r.stats.sections;
-    build_solid(planes, options, attempt, &meter, last ? nullptr : &steiner);
+    build_solid(planes, options, attempt, &meter, last ? nullptr : &steiner, &cache);
     if (meter.stopped()) throw Cancelled();
     const std::size_t defects = attempt.stats.nonmanifold_vertices + attempt.stats.uncovered_region_triangles;
     if (!have_best || defects < best_defects) {
@@ -92,11 +93,13 @@ Reconstruction reconstruct(const geom::ContourStack& stack, const ReconstructOpt
     if (last || defects == 0) break;
     const auto clock = std::chrono::steady_clock::now();
     std::size_t inserted = 0;
+    cache.plane_changed.assign(n, 0);
     for (std::size_t i = 0; i < steiner.size(); ++i) {
       if (steiner[i].empty()) continue;
       const std::size_t k = refined[i]->add_steiner_points(steiner[i]);
       if (k == 0) continue;
       inserted += k;
+      cache.plane_changed[i] = 1;
       planes[i] = plane_mesh_from(*refined[i], static_cast<std::uint32_t>(i));
     }
     planes_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();

@@ -42,16 +42,16 @@ SlabOutput process_slab(const PlaneMesh& lower, const PlaneMesh& upper, std::uin
 }
 
 SlabOutput finish_slab(const PlaneMesh& lower, const PlaneMesh& upper, std::uint32_t lower_offset,
-                       std::uint32_t upper_offset, SlabWork&& w, bool keep_tets, bool verify) {
+                       std::uint32_t upper_offset, const SlabWork& w, bool keep_tets, bool verify) {
   SlabOutput out;
   const SlabTets& g = w.g;
   const std::vector<std::uint8_t>& keep = w.keep;
   out.graph = w.graph;
   out.after_outside = w.after_outside;
-  out.after_non_solid = std::move(w.after_non_solid);
+  out.after_non_solid = w.after_non_solid;
   out.graph_seconds = w.graph_seconds;
   out.elimination_seconds = w.elimination_seconds;
-  out.verification = std::move(w.verification);
+  out.verification = w.verification;
   out.kept = count_kept(g, keep);
 
   auto clock = std::chrono::steady_clock::now();

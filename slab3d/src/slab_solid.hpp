@@ -46,9 +46,17 @@ struct SlabWork {
 SlabWork eliminate_slab(const PlaneMesh& lower, const PlaneMesh& upper, bool verify);
 
 /// From the kept tets of w: faces, coverage, tets (keep_tets), the outside check (verify).
-/// Moves w's counters and messages into the output.
+/// Copies w's counters and messages into the output.
 SlabOutput finish_slab(const PlaneMesh& lower, const PlaneMesh& upper, std::uint32_t lower_offset,
-                       std::uint32_t upper_offset, SlabWork&& w, bool keep_tets, bool verify);
+                       std::uint32_t upper_offset, const SlabWork& w, bool keep_tets, bool verify);
+/// The slabs of a reconstruction between rounds of Steiner points (reconstruct.cpp): a
+/// slab whose two planes did not change is not rebuilt; its kept set after (c) is saved
+/// so that each round's repair starts from it.
+struct SlabCache {
+  std::vector<SlabWork> work;
+  std::vector<std::vector<std::uint8_t>> keep_after_c;
+  std::vector<std::uint8_t> plane_changed;  ///< per plane; empty: everything is new
+};
 
 /// eliminate_slab + finish_slab (no manifold repair across slabs).
 /// Global vertex id of slab vertex x = offset of its plane + its id in the plane.

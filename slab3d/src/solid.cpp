@@ -20,7 +20,7 @@ void add(TetCounts& a, const TetCounts& b) {
 
 void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions& options,
                  Reconstruction& r, ProgressMeter* meter,
-                 std::vector<std::vector<geom::Point2>>* steiner) {
+                 std::vector<std::vector<geom::Point2>>* steiner, SlabCache* cache) {
   const std::size_t n = planes.size();
   std::vector<std::uint32_t> offset(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i)
@@ -30,10 +30,22 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   // (d) the faces of kept tets that no other kept tet shares.
   const std::size_t slab_count = n > 1 ? n - 1 : 0;
   const unsigned threads = resolve_threads(options.threads);
-  std::vector<SlabWork> work(slab_count);
+  SlabCache local;
+  SlabCache& c = cache ? *cache : local;
+  const bool reuse = c.work.size() == slab_count && c.plane_changed.size() == n;
+  if (!reuse) {
+    c.work.assign(slab_count, SlabWork{});
+    c.keep_after_c.assign(slab_count, {});
+  }
+  std::vector<SlabWork>& work = c.work;
   parallel_for(slab_count, threads, [&](std::size_t i) {
     if (meter && meter->stopped()) return;
+    if (reuse && !c.plane_changed[i] && !c.plane_changed[i + 1]) {
+      work[i].keep = c.keep_after_c[i];
+      return;
+    }
     work[i] = eliminate_slab(planes[i], planes[i + 1], options.verify);
+    c.keep_after_c[i] = work[i].keep;
   });
   if (meter && meter->stopped()) return;
   // Across slabs, sequentially (deterministic): removals that make the boundary a
@@ -49,7 +61,7 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   std::vector<SlabOutput> slabs(slab_count);
   parallel_for(slab_count, threads, [&](std::size_t i) {
     if (meter && meter->stopped()) return;
-    slabs[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], std::move(work[i]),
+    slabs[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], work[i],
                            options.keep_tets, options.verify);
     if (meter) meter->step("slabs");
   });

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "plane_mesh.hpp"
+#include "slab_solid.hpp"
 #include "strata/slab3d/reconstruct.hpp"
 
 namespace strata::slab3d {
@@ -19,10 +20,12 @@ class ProgressMeter;  // parallel.hpp
 /// statistics (seconds.graph / elimination / surface).
 /// `meter` (optional) is stepped once per slab; when it is stopped the remaining slabs
 /// are skipped and build_solid() returns early (the caller throws Cancelled).
+/// `cache` (optional): reuses the slabs of a previous call whose planes did not change
+/// (cache->plane_changed), and is updated for the next call.
 /// `steiner` (optional): filled per plane with the points that the manifold repair
 /// proposes to insert (see manifold.hpp) when it leaves vertices non-manifold.
 void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions& options,
                  Reconstruction& r, ProgressMeter* meter = nullptr,
-                 std::vector<std::vector<geom::Point2>>* steiner = nullptr);
+                 std::vector<std::vector<geom::Point2>>* steiner = nullptr, SlabCache* cache = nullptr);
 
 }  // namespace strata::slab3d
