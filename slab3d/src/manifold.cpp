@@ -117,8 +117,20 @@ class Repairer {
     }
     for (std::uint8_t f : failed_) result_.unrepaired_vertices += f;
     result_.steiner.assign(planes_.size(), {});
-    for (std::uint32_t v = 0; v < failed_.size(); ++v)
-      if (failed_[v]) propose_steiner(v);
+    result_.copy_above.assign(planes_.size(), 0);
+    result_.copy_below.assign(planes_.size(), 0);
+    for (std::uint32_t v = 0; v < failed_.size(); ++v) {
+      if (!failed_[v]) continue;
+      propose_steiner(v);  // gathers v
+      const std::uint32_t i = plane_of(v);
+      bool below = false, above = false;
+      for (const Node& node : nodes_) {
+        if (!node.kept) continue;
+        (node.slab == i ? above : below) = true;
+      }
+      if (above && !below && i + 1 < planes_.size()) result_.copy_above[i] = 1;
+      if (below && !above && i >= 1) result_.copy_below[i] = 1;
+    }
 #ifdef STRATA_DEBUG_MANIFOLD
     for (std::uint32_t v = 0; v < failed_.size(); ++v)
         if (failed_[v]) dump(v);

@@ -49,6 +49,9 @@ struct ManifoldRepair {
   /// unrepaired vertex (an exterior notch of the other plane touching the vertex only):
   /// the circumcentres of the notch triangles, projected. Placement only.
   std::vector<std::vector<geom::Point2>> steiner;
+  /// Per plane: an unrepaired vertex there has kept tets on one side only (the plane is a
+  /// cap there): a copy of the plane on that side would put solid on both sides of it.
+  std::vector<std::uint8_t> copy_above, copy_below;
 };
 
 /// slabs[s] is the slab between planes[s] and planes[s + 1]. Updates slabs[s].keep.

@@ -20,7 +20,7 @@ void add(TetCounts& a, const TetCounts& b) {
 
 void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions& options,
                  Reconstruction& r, ProgressMeter* meter,
-                 std::vector<std::vector<geom::Point2>>* steiner, SlabCache* cache) {
+                 RepairProposals* proposals, SlabCache* cache) {
   const std::size_t n = planes.size();
   std::vector<std::uint32_t> offset(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i)
@@ -52,9 +52,15 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   // 2-manifold at every vertex (manifold.hpp).
   const auto repair_clock = std::chrono::steady_clock::now();
   ManifoldRepair repair = options.manifold_repair ? repair_manifold(planes, work) : ManifoldRepair{};
-  if (steiner) {
-    steiner->clear();
-    if (repair.unrepaired_vertices > 0) *steiner = std::move(repair.steiner);
+  if (proposals) {
+    *proposals = RepairProposals{};
+    proposals->copy_above.assign(n, 0);
+    proposals->copy_below.assign(n, 0);
+    if (repair.unrepaired_vertices > 0) {
+      proposals->steiner = std::move(repair.steiner);
+      proposals->copy_above = std::move(repair.copy_above);
+      proposals->copy_below = std::move(repair.copy_below);
+    }
   }
   const double repair_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - repair_clock).count();
@@ -113,6 +119,8 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
         faces.push_back({o + c[0], o + c[1], o + c[2]});  // solid below: faces up
       } else if (!above && !below) {
         ++st.uncovered_region_triangles;
+        if (proposals && i + 1 < n) proposals->copy_above[i] = 1;
+        else if (proposals && i > 0) proposals->copy_below[i] = 1;
         continue;
       } else {
         continue;

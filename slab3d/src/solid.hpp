@@ -22,10 +22,17 @@ class ProgressMeter;  // parallel.hpp
 /// are skipped and build_solid() returns early (the caller throws Cancelled).
 /// `cache` (optional): reuses the slabs of a previous call whose planes did not change
 /// (cache->plane_changed), and is updated for the next call.
-/// `steiner` (optional): filled per plane with the points that the manifold repair
-/// proposes to insert (see manifold.hpp) when it leaves vertices non-manifold.
+/// What the manifold repair proposes where it leaves defects (see manifold.hpp).
+struct RepairProposals {
+  std::vector<std::vector<geom::Point2>> steiner;   ///< per plane: points to insert
+  /// Per plane: insert a copy of the section just above / below it (an unrepaired vertex
+  /// of a cap, or a region triangle covered from neither side).
+  std::vector<std::uint8_t> copy_above, copy_below;
+};
+
+/// `proposals` (optional): filled when the result has defects.
 void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions& options,
-                 Reconstruction& r, ProgressMeter* meter = nullptr,
-                 std::vector<std::vector<geom::Point2>>* steiner = nullptr, SlabCache* cache = nullptr);
+                 Reconstruction& r, ProgressMeter* meter = nullptr, RepairProposals* proposals = nullptr,
+                 SlabCache* cache = nullptr);
 
 }  // namespace strata::slab3d

@@ -104,6 +104,12 @@ struct Statistics {
   /// vertex gets a point below it (in or beside the region: slices are unchanged), and
   /// both slabs of that plane are rebuilt. At most kSteinerRounds rounds.
   std::size_t added_steiner = 0;
+  /// Copies of sections inserted halfway to a neighbour where defects remained at a cap
+  /// (a vertex with solid on one side only) or a region was covered from neither side (a
+  /// contour with no partner above or below: it becomes a slab half a spacing thick).
+  /// Their points are surface / tet vertices too; TetMesh::slabs counts them as sections.
+  /// sections, contours and points stay the input's.
+  std::size_t inserted_sections = 0;
   std::size_t slabs = 0;                ///< pairs of adjacent non-empty sections
   TetCounts tets_graph;                 ///< graph G, before elimination
   TetCounts tets_after_outside;         ///< after elimination (b)
