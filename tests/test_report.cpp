@@ -139,6 +139,9 @@ io::ReconstructionReport pelvis() {
   r.surface_triangles = 5518;
   r.stage_seconds = {{"read", 0.01}, {"triangulate", 2.5}, {"slabs", 3.99}};
   r.total_seconds = 6.5;
+  r.repair.removed_tets = 3;
+  r.repair.added_tets = 2;
+  r.repair.inserted_sections = 1;
   r.checks.closed = true;
   r.checks.manifold = true;
   r.checks.oriented = false;
@@ -158,7 +161,7 @@ STRATA_TEST(report_json_has_the_keys_and_values) {
   REQUIRE(ok);
   REQUIRE(v.kind == Value::Object);
   const char* keys[] = {"sections", "contours", "points", "added_points", "tets", "surface_triangles",
-                        "seconds", "checks", "volume", "area"};
+                        "repair", "seconds", "checks", "volume", "area"};
   REQUIRE(v.members.size() == std::size(keys));
   for (std::size_t k = 0; k < std::size(keys); ++k) CHECK_EQ(v.members[k].first, std::string(keys[k]));
   CHECK_EQ(number(v.get("sections")), 23.0);
@@ -177,6 +180,14 @@ STRATA_TEST(report_json_has_the_keys_and_values) {
   CHECK_EQ(number(tets->get("t12")), 9000.0);
   CHECK_EQ(number(tets->get("kept")), 12000.0);
   CHECK_EQ(number(v.get("surface_triangles")), 5518.0);
+  const Value* repair = v.get("repair");
+  REQUIRE(repair && repair->members.size() == 5u);
+  CHECK_EQ(number(repair->get("removed_tets")), 3.0);
+  CHECK_EQ(number(repair->get("added_tets")), 2.0);
+  CHECK_EQ(number(repair->get("inserted_sections")), 1.0);
+  CHECK_EQ(number(repair->get("nonmanifold_vertices")), 0.0);
+  CHECK_EQ(number(repair->get("uncovered_region_triangles")), 0.0);
+  CHECK_EQ(number(added->get("steiner")), 0.0);
   const Value* sec = v.get("seconds");
   REQUIRE(sec && sec->members.size() == 4u);
   CHECK_EQ(sec->members[0].first, std::string("read"));

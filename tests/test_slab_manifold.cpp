@@ -8,6 +8,7 @@
 // with more defects (non-manifold vertices + uncovered region triangles) than it started
 // with, and every vertex it leaves non-manifold is counted in
 // Statistics::nonmanifold_vertices (no silent defect).
+#include <cmath>
 #include <cstdio>
 #include <set>
 #include <string>
@@ -110,6 +111,38 @@ STRATA_TEST(pixel_phantoms) {
                    std::string(m.second) + "/" + std::to_string(seed) + "/" + std::to_string(size));
       }
     }
+  }
+}
+
+// A contour with no partner above or below (B on the middle section) is covered from
+// neither side after elimination; the repair inserts a copy of its section halfway to
+// the next one, so B becomes a slab half a spacing thick. Square A runs through all
+// three sections: a 4 x 4 x 2 box. Volume 4*4*2 + 4*4*0.5 = 40.
+STRATA_TEST(lone_contour_becomes_a_half_spacing_slab) {
+  geom::ContourStack stack;
+  const geom::Contour a{{{0, 0}, {0, 4}, {4, 4}, {4, 0}}}, b{{{10, 0}, {10, 4}, {14, 4}, {14, 0}}};
+  for (int k = 0; k < 3; ++k) {
+    geom::Section s;
+    s.z = k;
+    s.contours.push_back(a);
+    if (k == 1) s.contours.push_back(b);
+    stack.sections.push_back(s);
+  }
+  for (int skeleton = 0; skeleton < 2; ++skeleton) {
+    const slab3d::Reconstruction r = run(stack, skeleton != 0, true);
+    for (const std::string& p : slab3d::check_reconstruction(r)) std::fprintf(stderr, "  %s\n", p.c_str());
+    CHECK(slab3d::check_reconstruction(r).empty());
+    const geom::SurfaceCheck sc = geom::check_surface(r.surface);
+    CHECK(sc.passes());
+    CHECK_EQ(r.stats.inserted_sections, std::size_t{1});
+    CHECK_EQ(r.stats.uncovered_region_triangles, std::size_t{0});
+    CHECK_EQ(r.stats.sections, std::size_t{3});
+    CHECK_EQ(r.stats.points, std::size_t{16});  // the input's, not the copy's
+    CHECK(std::fabs(sc.volume - 40.0) < 1e-9);
+    // Without the repair B is flat: uncovered, and not part of the surface.
+    const slab3d::Reconstruction off = run(stack, skeleton != 0, false);
+    CHECK(off.stats.uncovered_region_triangles > 0);
+    CHECK(std::fabs(geom::check_surface(off.surface).volume - 32.0) < 1e-9);
   }
 }
 

@@ -195,6 +195,12 @@ void reconstruct_one(const std::string& name, const geom::ContourStack& stack,
                  name.c_str(), check.closed(), check.manifold(), check.oriented(),
                  check.outward(), check.self_intersecting());
   }
+  if (r.stats.uncovered_region_triangles > 0 && !args.quiet) {
+    std::fprintf(stderr,
+                 "strata reconstruct: warning: %s: %zu region triangles lie in no tetrahedron "
+                 "(the solid is flat there, as for a stack of a single section)\n",
+                 name.c_str(), r.stats.uncovered_region_triangles);
+  }
 }
 
 int run_reconstruct(const std::vector<std::string>& argv) {

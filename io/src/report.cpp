@@ -28,6 +28,11 @@ ReconstructionReport make_report(const std::string& name, const slab3d::Statisti
   r.tets.t12 = stats.tets_graph.t12;
   r.tets.kept = stats.tets_kept.total();
   r.surface_triangles = stats.surface_triangles;
+  r.repair.removed_tets = stats.manifold_removed_tets;
+  r.repair.added_tets = stats.manifold_added_tets;
+  r.repair.inserted_sections = stats.inserted_sections;
+  r.repair.nonmanifold_vertices = stats.nonmanifold_vertices;
+  r.repair.uncovered_region_triangles = stats.uncovered_region_triangles;
   r.stage_seconds = {{"planes", stats.seconds.planes},
                      {"graph", stats.seconds.graph},
                      {"elimination", stats.seconds.elimination},
@@ -69,6 +74,13 @@ std::string report_json(const ReconstructionReport& r) {
   w.key("kept").value(r.tets.kept);
   w.end_object();
   w.key("surface_triangles").value(r.surface_triangles);
+  w.key("repair").begin_object();
+  w.key("removed_tets").value(r.repair.removed_tets);
+  w.key("added_tets").value(r.repair.added_tets);
+  w.key("inserted_sections").value(r.repair.inserted_sections);
+  w.key("nonmanifold_vertices").value(r.repair.nonmanifold_vertices);
+  w.key("uncovered_region_triangles").value(r.repair.uncovered_region_triangles);
+  w.end_object();
   w.key("seconds").begin_object();
   for (const auto& [name, s] : r.stage_seconds) w.key(name).value(s);
   w.key("total").value(r.total_seconds);

@@ -36,6 +36,13 @@ struct ReconstructionReport {
 
   std::uint64_t surface_triangles = 0;
 
+  /// What the manifold repair did after elimination, and the defects it left (both 0
+  /// when every promise holds).
+  struct Repair {
+    std::uint64_t removed_tets = 0, added_tets = 0, inserted_sections = 0;
+    std::uint64_t nonmanifold_vertices = 0, uncovered_region_triangles = 0;
+  } repair;
+
   /// Wall-clock seconds per stage, in pipeline order (e.g. {"read", 0.01},
   /// {"triangulate", 0.2}, ...), and the total (which may exceed the sum of the stages).
   std::vector<std::pair<std::string, double>> stage_seconds;
@@ -64,7 +71,8 @@ ReconstructionReport make_report(const std::string& name, const slab3d::Statisti
 
 /// The report as a JSON object (pretty-printed, keys in a fixed order, ending with a
 /// newline): sections, contours, points, added_points{containment, obtuse, skeleton, steiner,
-/// total}, tets{t1, t2, t12, kept}, surface_triangles, seconds{<stage>..., total},
+/// total}, tets{t1, t2, t12, kept}, surface_triangles, repair{removed_tets, added_tets,
+/// inserted_sections, nonmanifold_vertices, uncovered_region_triangles}, seconds{<stage>..., total},
 /// checks{closed, manifold, oriented, slice_consistent}, volume, area. Non-finite numbers
 /// are written as null. Throws std::invalid_argument if a stage is named "total" or two
 /// stages share a name.
