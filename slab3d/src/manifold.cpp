@@ -121,7 +121,10 @@ class Repairer {
     result_.copy_below.assign(planes_.size(), 0);
     for (std::uint32_t v = 0; v < failed_.size(); ++v) {
       if (!failed_[v]) continue;
-      propose_steiner(v);  // gathers v
+      // A vertex with kept tets on one side only (a cap there): a Steiner point would
+      // only move the defect to the new point; a copy of the plane on the kept side
+      // puts solid on both sides of it. Else: Steiner points under its notches.
+      gather(v);
       const std::uint32_t i = plane_of(v);
       bool below = false, above = false;
       for (const Node& node : nodes_) {
@@ -129,7 +132,8 @@ class Repairer {
         (node.slab == i ? above : below) = true;
       }
       if (above && !below && i + 1 < planes_.size()) result_.copy_above[i] = 1;
-      if (below && !above && i >= 1) result_.copy_below[i] = 1;
+      else if (below && !above && i >= 1) result_.copy_below[i] = 1;
+      else propose_steiner(v);
     }
 #ifdef STRATA_DEBUG_MANIFOLD
     for (std::uint32_t v = 0; v < failed_.size(); ++v)

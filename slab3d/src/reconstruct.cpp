@@ -13,6 +13,9 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#ifdef STRATA_DEBUG_MANIFOLD
+#include <cstdio>
+#endif
 
 #include "parallel.hpp"
 #include "planes.hpp"
@@ -23,6 +26,8 @@ namespace {
 
 /// Rounds of Steiner points (see Statistics::added_steiner).
 constexpr int kSteinerRounds = 4;
+/// Passes of section copies (see reconstruct()).
+constexpr int kCopyRounds = 3;
 
 /// Checks what the later stages rely on and cannot report themselves: z strictly
 /// increasing and exactly representable in the predicates' range; coordinates in range.
@@ -115,33 +120,38 @@ Reconstruction reconstruct_stack(const geom::ContourStack& stack, const Reconstr
 }
 
 /// The stack with a copy of section i inserted halfway to its neighbour above (below)
-/// wherever proposals.copy_above[i] (copy_below[i]) is set and the halfway z is strictly
-/// between and exactly representable in the predicates' range.
+/// wherever proposals.copy_above[i] (copy_below[i]) is set; when both sections of a gap
+/// ask for a copy, they go at one and two thirds of it. A copy is skipped if its z is not
+/// strictly between its neighbours' or not in the predicates' exact range.
 geom::ContourStack with_copies(const geom::ContourStack& stack, const RepairProposals& proposals,
                                std::size_t& inserted) {
   geom::ContourStack out;
   inserted = 0;
   const auto& s = stack.sections;
-  auto halfway = [](double a, double b, double& z) {
-    z = a + 0.5 * (b - a);
-    return a < z && z < b && geom::in_exact_range(z);
+  auto flag = [](const std::vector<std::uint8_t>& f, std::size_t i) { return i < f.size() && f[i] != 0; };
+  auto add_copy = [&](const geom::Section& from, double z) {
+    const double below = out.sections.back().z;
+    if (!(below < z) || !geom::in_exact_range(z)) return;
+    out.sections.push_back(from);
+    out.sections.back().z = z;
+    ++inserted;
   };
   for (std::size_t i = 0; i < s.size(); ++i) {
-    double z = 0;
-    const bool below = i < proposals.copy_below.size() && proposals.copy_below[i] && i > 0 &&
-                       !(proposals.copy_above.size() > i - 1 && proposals.copy_above[i - 1]) &&
-                       halfway(s[i - 1].z, s[i].z, z);
-    if (below) {
-      out.sections.push_back(s[i]);
-      out.sections.back().z = z;
-      ++inserted;
-    }
     out.sections.push_back(s[i]);
-    if (i < proposals.copy_above.size() && proposals.copy_above[i] && i + 1 < s.size() &&
-        halfway(s[i].z, s[i + 1].z, z)) {
-      out.sections.push_back(s[i]);
-      out.sections.back().z = z;
-      ++inserted;
+    if (i + 1 == s.size()) break;
+    const bool up = flag(proposals.copy_above, i), down = flag(proposals.copy_below, i + 1);
+    const double a = s[i].z, gap = s[i + 1].z - s[i].z;
+    if (up && down) {
+      add_copy(s[i], a + gap / 3);
+      add_copy(s[i + 1], a + 2 * (gap / 3));
+    } else if (up) {
+      add_copy(s[i], a + 0.5 * gap);
+    } else if (down) {
+      add_copy(s[i + 1], a + 0.5 * gap);
+    }
+    if (inserted > 0 && !(out.sections.back().z < s[i + 1].z)) {  // rounding: drop it
+      out.sections.pop_back();
+      --inserted;
     }
   }
   return out;
@@ -166,24 +176,35 @@ Reconstruction reconstruct(const geom::ContourStack& stack, const ReconstructOpt
   // its neighbour makes a thin prism there, so the section has solid on both sides (or,
   // for a lone contour, a slab of half the spacing). The pass is kept only if it has
   // fewer defects.
-  if (options.manifold_repair && defects(r.stats) > 0 && n > 1) {
+  // Up to kCopyRounds passes, each on the stack of the previous kept pass.
+  geom::ContourStack current;
+  const geom::ContourStack* base = &stack;
+  std::size_t inserted_total = 0;
+  const Statistics input = r.stats;
+  for (int round = 0; round < kCopyRounds && options.manifold_repair && defects(r.stats) > 0 && n > 1; ++round) {
     std::size_t inserted = 0;
-    const geom::ContourStack thick = with_copies(stack, proposals, inserted);
-    if (inserted > 0) {
-      Reconstruction t = reconstruct_stack(thick, options, meter, nullptr);
-      if (defects(t.stats) < defects(r.stats)) {
-        const Statistics& input = r.stats;
-        t.stats.sections = input.sections;
-        t.stats.contours = input.contours;
-        t.stats.points = input.points;
-        t.stats.inserted_sections = inserted;
-        t.stats.seconds.planes += r.stats.seconds.planes;
-        t.stats.seconds.graph += r.stats.seconds.graph;
-        t.stats.seconds.elimination += r.stats.seconds.elimination;
-        t.stats.seconds.surface += r.stats.seconds.surface;
-        r = std::move(t);
-      }
-    }
+    geom::ContourStack thick = with_copies(*base, proposals, inserted);
+    if (inserted == 0) break;
+    RepairProposals next;
+    Reconstruction t = reconstruct_stack(thick, options, meter, &next);
+#ifdef STRATA_DEBUG_MANIFOLD
+    std::fprintf(stderr, "copy pass: %zu sections inserted, defects %zu -> %zu\n", inserted, defects(r.stats),
+                 defects(t.stats));
+#endif
+    if (defects(t.stats) >= defects(r.stats)) break;
+    inserted_total += inserted;
+    t.stats.sections = input.sections;
+    t.stats.contours = input.contours;
+    t.stats.points = input.points;
+    t.stats.inserted_sections = inserted_total;
+    t.stats.seconds.planes += r.stats.seconds.planes;
+    t.stats.seconds.graph += r.stats.seconds.graph;
+    t.stats.seconds.elimination += r.stats.seconds.elimination;
+    t.stats.seconds.surface += r.stats.seconds.surface;
+    r = std::move(t);
+    current = std::move(thick);
+    base = &current;
+    proposals = std::move(next);
   }
   meter.step("surface");
   if (meter.stopped()) throw Cancelled();
