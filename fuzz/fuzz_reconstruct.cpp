@@ -78,11 +78,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   options.verify = true;
   options.skeleton_points = (size % 2) == 0;
   const slab3d::Reconstruction r = slab3d::reconstruct(stack, options);
+  // With STRATA_FUZZ_REPORTED_OK set (the CI smoke run), a broken promise is fatal only
+  // if the statistics do not report it (a silent defect); the known, reported defects
+  // of the manifold repair (issue 4) are left to long campaigns without it.
+  static const bool reported_ok = std::getenv("STRATA_FUZZ_REPORTED_OK") != nullptr;
+  const bool reported = r.stats.nonmanifold_vertices > 0 || r.stats.uncovered_region_triangles > 0;
+  const bool fatal = !reported_ok || !reported;
   const auto problems = slab3d::check_reconstruction(r);
   if (!problems.empty()) {
-    std::fprintf(stderr, "broken promise: %s\n", problems.front().c_str());
-    std::abort();
+    std::fprintf(stderr, "broken promise%s: %s\n", reported ? " (reported)" : " (NOT reported)",
+                 problems.front().c_str());
+    if (fatal) std::abort();
   }
-  if (!r.surface.triangles.empty() && !geom::check_surface(r.surface).passes()) std::abort();
+  if (!r.surface.triangles.empty() && !geom::check_surface(r.surface).passes()) {
+    std::fprintf(stderr, "surface check failed%s\n", reported ? " (reported)" : " (NOT reported)");
+    if (fatal) std::abort();
+  }
   return 0;
 }

@@ -25,7 +25,7 @@ namespace strata::slab3d {
 namespace {
 
 /// Rounds of Steiner points (see Statistics::added_steiner).
-constexpr int kSteinerRounds = 4;
+constexpr int kSteinerRounds = 2;
 /// Passes of section copies (see reconstruct()).
 constexpr int kCopyRounds = 3;
 
