@@ -29,8 +29,7 @@ namespace {
 // "name/skeleton" of the cases still failing after the repair (issue 4, open).
 // rtutils_rt.dcm/ROI-1 is a single section: a region with no neighbour section bounds no
 // solid (it is reported as uncovered region triangles).
-const std::set<std::string> kKnownDefects = {"dummy_ROI-4.cnt/1", "rtutils_dummy_rt.dcm/ROI-4/1",
-                                             "rtutils_rt.dcm/ROI-1/0", "rtutils_rt.dcm/ROI-1/1"};
+const std::set<std::string> kKnownDefects = {"rtutils_rt.dcm/ROI-1/0", "rtutils_rt.dcm/ROI-1/1"};
 
 slab3d::Reconstruction run(const geom::ContourStack& stack, bool skeleton, bool repair) {
   slab3d::ReconstructOptions o;

@@ -14,6 +14,8 @@ namespace {
 
 constexpr std::int32_t kVoid = -1;
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+/// A move that leaves more than this many vertices non-manifold is not followed by fixes.
+constexpr std::size_t kDeepVertices = 6;
 
 struct Node {
   std::uint32_t slab = 0;
@@ -89,31 +91,58 @@ class Repairer {
     failed_.assign(total, 0);
     queue_.resize(total);
     std::iota(queue_.begin(), queue_.end(), 0u);
-    for (;;) {
-      while (!queue_.empty()) {
-        const std::uint32_t v = queue_.front();
-        queue_.pop_front();
-        queued_[v] = 0;
-        gather(v);
-        if (manifold()) {
-          failed_[v] = 0;
-          continue;
-        }
-        const std::vector<Move> moves = vertex_moves();
-        bool done = false;
-        for (const Move& m : moves)
-          if (try_move(m)) {
-            done = true;
-            break;
+    // Phase 1: single moves, to a fixed point. Phase 2 (deep_): the vertices still failing
+    // may also take a move followed by fixes at the vertices it breaks (try_move). The
+    // phases keep phase 1's result where phase 2 finds nothing better.
+    std::vector<std::vector<std::uint8_t>> saved_keep;
+    std::vector<std::uint8_t> saved_failed;
+    ManifoldRepair saved_result;
+    for (int phase = 0; phase < 2; ++phase) {
+      deep_ = phase == 1;
+      if (deep_) {
+        if (std::find(failed_.begin(), failed_.end(), 1) == failed_.end() && uncovered_count() == 0) break;
+        for (const SlabWork& w : slabs_) saved_keep.push_back(w.keep);
+        saved_failed = failed_;
+        saved_result = result_;
+        for (std::uint32_t v = 0; v < total; ++v)
+          if (failed_[v] && !queued_[v]) {
+            queued_[v] = 1;
+            queue_.push_back(v);
           }
-        failed_[v] = done ? 0 : 1;
-        if (done && !queued_[v]) {  // look again: one repair may leave a second defect at v
-          queued_[v] = 1;
-          queue_.push_back(v);
-        }
       }
-      cover_pass();
-      if (queue_.empty()) break;
+      for (;;) {
+        while (!queue_.empty()) {
+          const std::uint32_t v = queue_.front();
+          queue_.pop_front();
+          queued_[v] = 0;
+          gather(v);
+          if (manifold()) {
+            failed_[v] = 0;
+            continue;
+          }
+          const std::vector<Move> moves = vertex_moves();
+          bool done = false;
+          for (const Move& m : moves)
+            if (try_move(m)) {
+              done = true;
+              break;
+            }
+          failed_[v] = done ? 0 : 1;
+          if (done && !queued_[v]) {  // look again: one repair may leave a second defect at v
+            queued_[v] = 1;
+            queue_.push_back(v);
+          }
+        }
+        cover_pass();
+        if (queue_.empty()) break;
+      }
+      // Phase 2 is kept only if it leaves no defect: otherwise phase 1's result stands
+      // (its defects are the ones the Steiner points and section copies are made for).
+      if (deep_ && (std::find(failed_.begin(), failed_.end(), 1) != failed_.end() || uncovered_count() > 0)) {
+        for (std::size_t k = 0; k < slabs_.size(); ++k) slabs_[k].keep = std::move(saved_keep[k]);
+        failed_ = std::move(saved_failed);
+        result_ = saved_result;
+      }
     }
     for (std::uint8_t f : failed_) result_.unrepaired_vertices += f;
     result_.steiner.assign(planes_.size(), {});
@@ -280,50 +309,102 @@ class Repairer {
     return true;
   }
 
-  // Applies m if it strictly lowers (non-manifold vertices + uncovered region triangles)
-  // over everything it can change: the vertices of its tets and their facet triangles.
-  bool try_move(const Move& m) {
-    if (m.empty()) return false;
-    touched_.clear();
-    tris_.clear();
-    for (const Toggle& t : m) {
-      for (std::uint32_t y : slabs_[t.slab].g.v[t.tet]) touched_.push_back(global(t.slab, y));
-      if (is_facet_tet(t.slab, t.tet)) tris_.push_back(facet_triangle(t.slab, t.tet));
-    }
-    std::sort(touched_.begin(), touched_.end());
-    touched_.erase(std::unique(touched_.begin(), touched_.end()), touched_.end());
-    std::sort(tris_.begin(), tris_.end());
-    tris_.erase(std::unique(tris_.begin(), tris_.end()), tris_.end());
-    auto cost = [&] {
-      std::size_t c = 0;
-      for (std::uint32_t u : touched_) c += bad(u) ? 1 : 0;
-      for (const auto& tr : tris_) c += planes_[tr.first].inside[tr.second] && !covered(tr.first, tr.second) ? 1 : 0;
-      return c;
-    };
-    const std::size_t before = cost();
-    undo_.clear();
+  // A tentative change: the previous value of every tet it set, and the state before it
+  // of every vertex and facet triangle those tets touch (recorded at the first touch, so
+  // it is the state before the whole transaction).
+  struct Transaction {
+    std::vector<Toggle> undo;
+    std::vector<std::pair<std::uint32_t, std::uint8_t>> vertices;  // vertex, was bad
+    std::vector<std::pair<std::pair<std::uint32_t, std::uint32_t>, std::uint8_t>> triangles;  // was uncovered
+  };
+
+  std::size_t uncovered_count() const {
+    std::size_t c = 0;
+    for (std::uint32_t i = 0; i < planes_.size(); ++i)
+      for (std::uint32_t t = 0; t < planes_[i].triangle_count(); ++t) c += uncovered({i, t}) ? 1 : 0;
+    return c;
+  }
+
+  bool uncovered(const std::pair<std::uint32_t, std::uint32_t>& tr) const {
+    return planes_[tr.first].inside[tr.second] && !covered(tr.first, tr.second);
+  }
+
+  void apply(Transaction& x, const Move& m) {
     for (const Toggle& t : m) {
       std::uint8_t& k = slabs_[t.slab].keep[t.tet];
       if (k == t.keep) continue;
-      undo_.push_back({t.slab, t.tet, k});
+      for (std::uint32_t y : slabs_[t.slab].g.v[t.tet]) {
+        const std::uint32_t u = global(t.slab, y);
+        bool seen = false;
+        for (const auto& e : x.vertices) seen = seen || e.first == u;
+        if (!seen) x.vertices.push_back({u, static_cast<std::uint8_t>(bad(u) ? 1 : 0)});
+      }
+      if (is_facet_tet(t.slab, t.tet)) {
+        const auto tr = facet_triangle(t.slab, t.tet);
+        bool seen = false;
+        for (const auto& e : x.triangles) seen = seen || e.first == tr;
+        if (!seen) x.triangles.push_back({tr, static_cast<std::uint8_t>(uncovered(tr) ? 1 : 0)});
+      }
+      x.undo.push_back({t.slab, t.tet, k});
       k = t.keep;
     }
-    if (undo_.empty()) return false;
-#ifdef STRATA_DEBUG_MANIFOLD
-    {
-      std::fprintf(stderr, "move:");
-      for (const Toggle& t : m) std::fprintf(stderr, " s%u/t%u=%d", t.slab, t.tet, t.keep);
-      std::fprintf(stderr, "\n  before %zu, bad after:", before);
-      for (std::uint32_t u : touched_) if (bad(u)) std::fprintf(stderr, " %u", u);
-      std::fprintf(stderr, "\n");
+  }
+
+  void rollback(Transaction& x, std::size_t to = 0) {
+    while (x.undo.size() > to) {
+      const Toggle& t = x.undo.back();
+      slabs_[t.slab].keep[t.tet] = t.keep;
+      x.undo.pop_back();
     }
+  }
+
+  // (defects after) - (defects before) over everything the transaction touched.
+  long delta(const Transaction& x) {
+    long d = 0;
+    for (const auto& e : x.vertices) d += (bad(e.first) ? 1 : 0) - e.second;
+    for (const auto& e : x.triangles) d += (uncovered(e.first) ? 1 : 0) - e.second;
+    return d;
+  }
+
+  // Applies m if it strictly lowers (non-manifold vertices + uncovered region triangles)
+  // over everything it changes (the vertices of its tets, their facets). If it does not,
+  // one level deeper: at each vertex the move left non-manifold, the first of that
+  // vertex's own moves that makes it manifold is added, and the whole is judged again.
+  bool try_move(const Move& m) {
+    if (m.empty()) return false;
+    Transaction x;
+    apply(x, m);
+    if (x.undo.empty()) return false;
+    long d = delta(x);
+    if (d >= 0 && deep_) {
+      std::vector<std::uint32_t> now_bad;
+      for (const auto& e : x.vertices)
+        if (bad(e.first)) now_bad.push_back(e.first);
+      if (now_bad.size() <= kDeepVertices) {
+        for (std::uint32_t u : now_bad) {
+          gather(u);
+          if (manifold()) continue;  // fixed by an earlier fix
+          const std::vector<Move> fixes = vertex_moves();
+          for (const Move& f : fixes) {
+            const std::size_t mark = x.undo.size();
+            apply(x, f);
+            if (!bad(u)) break;
+            rollback(x, mark);
+          }
+        }
+        d = delta(x);
+      }
+    }
+#ifdef STRATA_DEBUG_MANIFOLD
+    std::fprintf(stderr, "move of %zu tets (%zu with fixes): delta %ld\n", m.size(), x.undo.size(), d);
 #endif
-    if (cost() >= before) {
-      for (auto it = undo_.rbegin(); it != undo_.rend(); ++it) slabs_[it->slab].keep[it->tet] = it->keep;
+    if (d >= 0) {
+      rollback(x);
       return false;
     }
-    for (const Toggle& t : undo_) (t.keep ? result_.removed_tets : result_.added_tets) += 1;
-    for (std::uint32_t u : touched_) {
+    for (const Toggle& t : x.undo) (t.keep ? result_.removed_tets : result_.added_tets) += 1;
+    for (const auto& e : x.vertices) {
+      const std::uint32_t u = e.first;
       failed_[u] = 0;
       if (!queued_[u]) {
         queued_[u] = 1;
@@ -681,6 +762,26 @@ class Repairer {
     const std::uint32_t i = plane_of(v);
     const PlaneMesh& p = planes_[i];
     const std::uint32_t x = v - offset_[i];
+    {
+      const std::uint32_t n = static_cast<std::uint32_t>(nodes_.size());
+      UnionFind cu(n + 1), ku(n);
+      for (std::uint32_t j = 0; j < n; ++j)
+        for (std::int32_t nb : nodes_[j].nb) {
+          if (nodes_[j].kept) { if (kept(nb)) ku.unite(j, static_cast<std::uint32_t>(nb)); continue; }
+          if (nb == kVoid) cu.unite(j, n);
+          else if (!nodes_[static_cast<std::size_t>(nb)].kept) cu.unite(j, static_cast<std::uint32_t>(nb));
+        }
+      std::vector<std::uint32_t> kc, cc;
+      int below = 0, above = 0;
+      for (std::uint32_t j = 0; j < n; ++j) {
+        if (nodes_[j].kept) { kc.push_back(ku.find(j)); (nodes_[j].slab == i ? above : below)++; }
+        else cc.push_back(cu.find(j));
+      }
+      std::sort(kc.begin(), kc.end()); kc.erase(std::unique(kc.begin(), kc.end()), kc.end());
+      std::sort(cc.begin(), cc.end()); cc.erase(std::unique(cc.begin(), cc.end()), cc.end());
+      std::fprintf(stderr, "SUMMARY v%u plane %u kind %s: kept comps %zu, complement comps %zu, pinch %d, kept below %d above %d\n",
+                   v, i, x < planes_[i].points.size() ? "?" : "?", kc.size(), cc.size(), pinch_ == kNone ? 0 : 1, below, above);
+    }
     std::fprintf(stderr, "vertex %u plane %u (%g %g) pinch %d nodes %zu\n", v, i, p.points[x].x, p.points[x].y,
                  pinch_ == kNone ? -1 : (int)pinch_, nodes_.size());
     for (std::size_t j = 0; j < nodes_.size(); ++j) {
@@ -704,11 +805,9 @@ class Repairer {
   std::vector<std::array<std::uint32_t, 2>> boundary_;
   std::vector<std::uint32_t> ends_;
   std::uint32_t pinch_ = kNone;
+  bool deep_ = false;  // phase 2 of run()
   std::vector<std::uint8_t> queued_, failed_;
   std::deque<std::uint32_t> queue_;
-  std::vector<std::uint32_t> touched_;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> tris_;
-  std::vector<Toggle> undo_;
   ManifoldRepair result_;
 };
 

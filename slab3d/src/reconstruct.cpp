@@ -25,7 +25,7 @@ namespace strata::slab3d {
 namespace {
 
 /// Rounds of Steiner points (see Statistics::added_steiner).
-constexpr int kSteinerRounds = 2;
+constexpr int kSteinerRounds = 4;
 /// Passes of section copies (see reconstruct()).
 constexpr int kCopyRounds = 3;
 
@@ -84,6 +84,10 @@ Reconstruction reconstruct_stack(const geom::ContourStack& stack, const Reconstr
     build_solid(planes, options, attempt, &meter, &round_proposals, &cache);
     if (meter.stopped()) throw Cancelled();
     const std::size_t found = defects(attempt.stats);
+#ifdef STRATA_DEBUG_MANIFOLD
+    std::fprintf(stderr, "round %d: %zu defects (%zu non-manifold, %zu uncovered)\n", round, found,
+                 attempt.stats.nonmanifold_vertices, attempt.stats.uncovered_region_triangles);
+#endif
     if (!have_best || found < best_defects) {
       have_best = true;
       best_defects = found;
