@@ -1,5 +1,6 @@
 // strata check MESH: the promise checks of a surface mesh, printed as JSON.
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -7,6 +8,8 @@
 #include "json.hpp"
 #include "strata/geom/mesh_checks.hpp"
 #include "strata/io/mesh_io.hpp"
+#include "strata/io/slice_check.hpp"
+#include "strata/io/validate.hpp"
 
 namespace strata::cli {
 namespace {
@@ -28,13 +31,70 @@ constexpr const char* kUsage =
     "Exit status: 0 if the mesh passes every check, 2 if it fails one or cannot be read\n"
     "(or on bad usage), 1 on internal failure.\n"
     "\n"
-    "  --contours IN.cnt   slice consistency against the input contours: not available yet\n"
-    "                      (it comes with the reconstruction); exits with status 2.\n";
+    "  --contours IN.cnt   also slice consistency (DESIGN.md promise 2): the solid meets each\n"
+    "                      plane z = z_i of IN.cnt exactly in the region of its contours (even-odd),\n"
+    "                      the contours as refined by points inserted on their segments. Adds\n"
+    "                      slice_consistent and details.slices (per section: consistent, problem,\n"
+    "                      message, the first offending contour/segment/point/edge/triangle).\n"
+    "                      Exact: presence of the solid on each side of every mesh edge lying in\n"
+    "                      a plane (orient3d/orient2d on the file's coordinates), contour vertices\n"
+    "                      matched by identical coordinates, order along segments. Not exact: a\n"
+    "                      boundary vertex that is not a contour vertex (a refinement point, rounded\n"
+    "                      when strata placed it) is accepted within 2^-40 x the segment's largest\n"
+    "                      coordinate of its segment's line. Not handled: a triangle crossing a\n"
+    "                      plane with corners strictly on both sides (reported as not consistent);\n"
+    "                      the mesh must be closed (else not consistent, message on stderr).\n"
+    "                      Vertices with identical coordinates count as one.\n";
 
 constexpr std::size_t kMaxPairsShown = 16;
 
+// details.slices: the verdict of check_slices, one entry per section.
+void write_slices(io::detail::JsonWriter& w, const std::string& contours_path, const io::SliceCheck& r) {
+  w.key("slices").begin_object();
+  w.key("contours_file").value(contours_path);
+  w.key("mesh_problem").value(io::slice_problem_name(r.mesh_problem));
+  if (r.mesh_problem != io::SliceProblem::None) w.key("mesh_message").value(r.mesh_message);
+  w.key("first_problem");
+  if (r.consistent()) w.null();
+  else w.value(r.first_problem());
+  w.key("sections").begin_array();
+  for (const io::SectionSlice& s : r.sections) {
+    w.begin_object();
+    w.key("section").value(s.section);
+    w.key("z").value(s.z);
+    w.key("consistent").value(s.consistent());
+    w.key("plane_vertices").value(s.plane_vertices);
+    w.key("boundary_edges").value(s.boundary_edges);
+    w.key("refinement_points").value(s.refinement_points);
+    w.key("rounded_points").value(s.rounded_points);
+    if (!s.consistent()) {
+      w.key("problem").value(io::slice_problem_name(s.problem));
+      w.key("message").value(s.message);
+      if (s.contour != io::SectionSlice::kNone) w.key("contour").value(s.contour);
+      if (s.segment != io::SectionSlice::kNone) w.key("segment").value(s.segment);
+      if (s.triangle != io::SectionSlice::kNone) w.key("triangle").value(s.triangle);
+      if (s.has_point) {
+        w.key("point").begin_array();
+        w.value(s.point.x);
+        w.value(s.point.y);
+        w.end_array();
+      }
+      if (s.edge[0] != io::SectionSlice::kNoVertex) {
+        w.key("edge").begin_array();
+        w.value(s.edge[0]);
+        if (s.edge[1] != io::SectionSlice::kNoVertex) w.value(s.edge[1]);
+        w.end_array();
+      }
+    }
+    w.end_object();
+  }
+  w.end_array();
+  w.end_object();
+}
+
 int run_check(const std::vector<std::string>& args) {
   std::string mesh_path;
+  std::string contours_path;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--help" || a == "-h") {
@@ -42,8 +102,12 @@ int run_check(const std::vector<std::string>& args) {
       return kExitOk;
     }
     if (a == "--contours") {
-      std::fputs("strata check: --contours (slice consistency) is not available yet\n", stderr);
-      return kExitInvalid;
+      if (i + 1 >= args.size()) {
+        std::fprintf(stderr, "strata check: --contours needs a file\n%s", kUsage);
+        return kExitInvalid;
+      }
+      contours_path = args[++i];
+      continue;
     }
     if (!a.empty() && a[0] == '-') {
       std::fprintf(stderr, "strata check: unknown option '%s'\n%s", a.c_str(), kUsage);
@@ -62,16 +126,26 @@ int run_check(const std::vector<std::string>& args) {
 
   geom::SurfaceMesh mesh;
   geom::SurfaceCheck check;
+  std::optional<io::SliceCheck> slices;
   try {
     mesh = io::read_surface(mesh_path);
     check = geom::check_surface(mesh, kMaxPairsShown);
+    if (!contours_path.empty()) slices = io::check_slices(mesh, io::load_cnt(contours_path).stack);
   } catch (const io::MeshIoError& e) {
     std::fprintf(stderr, "strata check: %s\n", e.what());
     return kExitInvalid;
   } catch (const geom::MeshCheckError& e) {
     std::fprintf(stderr, "strata check: %s: %s\n", mesh_path.c_str(), e.what());
     return kExitInvalid;
+  } catch (const io::InputError& e) {
+    std::fprintf(stderr, "strata check: %s\n", e.what());
+    return kExitInvalid;
+  } catch (const io::SliceCheckError& e) {
+    std::fprintf(stderr, "strata check: %s: %s\n", mesh_path.c_str(), e.what());
+    return kExitInvalid;
   }
+  const bool slices_ok = !slices || slices->consistent();
+  const bool passed = check.passes() && slices_ok;
 
   const geom::MeshTopology& t = check.topology;
   io::detail::JsonWriter w;
@@ -84,6 +158,9 @@ int run_check(const std::vector<std::string>& args) {
   w.key("oriented").value(check.oriented());
   w.key("outward").value(check.outward());
   w.key("self_intersecting").value(check.self_intersecting());
+  w.key("slice_consistent");
+  if (slices) w.value(slices->consistent());
+  else w.null();
   w.key("degenerate_triangles").value(check.degenerate_triangles);
   w.key("components").value(t.components.size());
   w.key("genus");
@@ -106,11 +183,15 @@ int run_check(const std::vector<std::string>& args) {
     w.end_array();
   }
   w.end_array();
+  if (slices) write_slices(w, contours_path, *slices);
   w.end_object();
-  w.key("passed").value(check.passes());
+  w.key("passed").value(passed);
   w.end_object();
   std::fputs(w.str().c_str(), stdout);
-  return check.passes() ? kExitOk : kExitInvalid;
+  if (!slices_ok)
+    std::fprintf(stderr, "strata check: %s is not slice consistent with %s: %s\n", mesh_path.c_str(),
+                 contours_path.c_str(), slices->first_problem().c_str());
+  return passed ? kExitOk : kExitInvalid;
 }
 
 const Command kCheck{"check", "check a surface mesh: closed, manifold, oriented, outward, no self-intersection",
