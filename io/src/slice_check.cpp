@@ -101,10 +101,11 @@ class Checker {
   std::vector<std::vector<std::pair<VertexId, VertexId>>> ridges_;
   std::vector<std::uint8_t> covered_;  // per vertex: endpoint of an in-plane edge with presence
   std::vector<std::uint8_t> used_;     // per vertex: corner of a kept triangle
+  std::vector<SectionSweep> sweeps_;   // per section: nesting of its contours
 
   const Point3& P(VertexId v) const { return mesh_.vertices[v]; }
 
-  void validate_arguments() const {
+  void validate_arguments() {
     const std::size_t n = mesh_.vertices.size();
     if (n >= kNoVertex) throw SliceCheckError("check_slices: too many vertices");
     for (std::size_t v = 0; v < n; ++v)
@@ -132,6 +133,11 @@ class Checker {
                                   std::to_string(c) + ", vertex " + std::to_string(k) +
                                   ": out of range or repeated");
       }
+      sweeps_.push_back(sweep_section(s));
+      if (!sweeps_.back().simple)
+        throw SliceCheckError("check_slices: section " + std::to_string(i) + ": contours " +
+                              std::to_string(sweeps_.back().first.contour) + " and " +
+                              std::to_string(sweeps_.back().second.contour) + " cross or touch");
     }
   }
 
@@ -436,11 +442,7 @@ class Checker {
       return std::binary_search(contour_vertices.begin(), contour_vertices.end(), v);
     };
     // Walk each contour with its region on the left.
-    const SectionSweep sweep = sweep_section(sec);
-    if (!sweep.simple)
-      throw SliceCheckError("check_slices: section " + std::to_string(i) + ": contours " +
-                            std::to_string(sweep.first.contour) + " and " + std::to_string(sweep.second.contour) +
-                            " cross or touch");
+    const SectionSweep& sweep = sweeps_[i];
     std::vector<std::uint8_t> taken(bnd.size(), 0);
     for (std::size_t c = 0; c < sec.contours.size(); ++c) {
       const auto& pts = sec.contours[c].points;
@@ -481,6 +483,19 @@ class Checker {
             s.point = xy(P(p));
             const std::string where = "contour " + std::to_string(c) + ", segment " + std::to_string(segment) + " " +
                                       pt(pts[segment]) + "-" + pt(pts[(segment + 1) % m]) + ": ";
+            // The solid on the wrong side: the boundary runs backwards along the segment.
+            for (const auto& [q, r] : bnd) {
+              if (r != p) continue;
+              const Point2 Q = xy(P(q));
+              if (q == vb || (!is_contour_vertex(q) && dot_sign(xy(P(p)), Q, A, B) > 0 && dot_sign(Q, B, A, B) > 0 &&
+                              (geom::orient2d(A, B, Q) == 0 || near_line(A, B, Q)))) {
+                s.edge = {q, p};
+                return finish(SliceProblem::BoundaryOffContour,
+                              where + "the solid is on the wrong side of the segment (the slice boundary runs "
+                                      "along it backwards, into " +
+                                  pt(s.point) + ")");
+              }
+            }
             if (any == kNone)
               return finish(SliceProblem::BoundaryOffContour,
                             where + "the slice boundary stops at " + pt(s.point) +

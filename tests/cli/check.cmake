@@ -52,8 +52,39 @@ strata_check_cli_test(bad_index 2 ARGS check ${strata_meshes}/bad_index.obj
 strata_check_cli_test(missing_file 2 ARGS check ${strata_meshes}/no_such_mesh.obj
   STDERR "no_such_mesh.obj: cannot open file")
 strata_check_cli_test(unknown_format 2 ARGS check ${strata_meshes}/cube.xyz STDERR "unknown surface format")
-strata_check_cli_test(contours_not_yet 2 ARGS check ${strata_meshes}/cube.obj --contours in.cnt
-  STDERR "not available yet")
+# --contours: slice consistency of the unit cube against small stacks (tests/data/slices).
+set(strata_slices ${CMAKE_CURRENT_SOURCE_DIR}/data/slices)
+strata_check_cli_test(slices_cube_consistent 0 ARGS check ${strata_meshes}/cube.obj --contours ${strata_slices}/cube.cnt
+  STDOUT "\"slice_consistent\": true,.*\"boundary_edges\": 4,.*\"passed\": true")
+strata_check_cli_test(slices_mid_plane_crossed 2
+  ARGS check ${strata_meshes}/cube.obj --contours ${strata_slices}/cube_mid_plane.cnt
+  STDOUT "\"slice_consistent\": false,.*\"problem\": \"crossing_triangle\",.*\"passed\": false"
+  STDERR "section 1 \\(z=0.5\\): triangle [0-9]+ crosses the plane")
+strata_check_cli_test(slices_one_ulp 2 ARGS check ${strata_meshes}/cube.obj --contours ${strata_slices}/cube_one_ulp.cnt
+  STDOUT "\"problem\": \"missing_contour_vertex\",.*\"contour\": 0,.*\"segment\": 1,"
+  STDERR "section 0 \\(z=0\\): contour 0, vertex 1 \\(1.0000000000000002, 0\\) is not a mesh vertex")
+strata_check_cli_test(slices_extra_section 2
+  ARGS check ${strata_meshes}/cube.obj --contours ${strata_slices}/cube_extra_section.cnt
+  STDERR "section 2 \\(z=2\\): no mesh vertex lies on this plane")
+strata_check_cli_test(slices_hole_missing 2
+  ARGS check ${strata_meshes}/cube.obj --contours ${strata_slices}/cube_with_hole.cnt
+  STDOUT "\"problem\": \"missing_contour_vertex\"" STDERR "contour 1, vertex 0 \\(0.25, 0.25\\)")
+strata_check_cli_test(slices_top_not_in_stack 2
+  ARGS check ${strata_meshes}/cube.obj --contours ${strata_slices}/cube_no_top.cnt
+  STDOUT "\"problem\": \"extra_boundary\"" STDERR "section 1 \\(z=1\\): the slice boundary edge")
+strata_check_cli_test(slices_inside_out 2
+  ARGS check ${strata_meshes}/cube_inside_out.obj --contours ${strata_slices}/cube.cnt
+  STDERR "contour 0, segment 0 [^:]*: the slice boundary stops at \\(0, 0\\)")
+strata_check_cli_test(slices_open_mesh 2 ARGS check ${strata_meshes}/cube_open.obj --contours ${strata_slices}/cube.cnt
+  STDOUT "\"mesh_problem\": \"not_closed\"" STDERR "the mesh is not closed: edge")
+strata_check_cli_test(slices_missing_cnt 2 ARGS check ${strata_meshes}/cube.obj --contours ${strata_slices}/nothing.cnt
+  STDERR "nothing.cnt")
+strata_check_cli_test(slices_bad_cnt 2
+  ARGS check ${strata_meshes}/cube.obj --contours ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/contours_cross.cnt
+  STDERR "contours_cross.cnt:[0-9]+: section")
+strata_check_cli_test(slices_no_file 2 ARGS check ${strata_meshes}/cube.obj --contours STDERR "--contours needs a file")
+strata_check_cli_test(slices_null_without_contours 0 ARGS check ${strata_meshes}/cube.obj
+  STDOUT "\"slice_consistent\": null,")
 strata_check_cli_test(help 0 ARGS check --help STDOUT "usage: strata check MESH")
 strata_check_cli_test(no_mesh 2 ARGS check STDERR "no mesh given")
 strata_check_cli_test(two_meshes 2 ARGS check a.obj b.obj STDERR "more than one mesh")
