@@ -97,7 +97,9 @@ struct SectionSlice {
   std::size_t contour = kNone;   ///< contour index in the section
   std::size_t segment = kNone;   ///< segment from vertex `segment` to the next of `contour`
   std::size_t triangle = kNone;  ///< mesh triangle index
-  std::array<std::uint32_t, 2> edge{kNoVertex, kNoVertex};  ///< mesh vertex indices
+  /// Mesh vertex indices (after merging equal coordinates: the smallest index of each);
+  /// edge[1] is kNoVertex when the item is one vertex.
+  std::array<std::uint32_t, 2> edge{kNoVertex, kNoVertex};
   bool has_point = false;
   geom::Point2 point;            ///< (x, y) in the plane
   // Counts, when the section was examined:
