@@ -18,6 +18,7 @@
 #include "mesh_builders.hpp"
 #include "phantoms/phantoms.hpp"
 #include "strata/geom/mesh_checks.hpp"
+#include "strata/geom/predicates.hpp"
 #include "strata/io/cnt.hpp"
 #include "strata/io/mesh_io.hpp"
 #include "strata/io/slice_check.hpp"
@@ -103,6 +104,103 @@ g::ContourStack stack_of(const std::vector<g::Point2>& poly, const std::vector<d
 }
 
 const std::vector<g::Point2> kSquare = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+
+// ---- an independent oracle: the slice at random points, by vertical ray parity ---------
+//
+// For a point X = (x, y) of plane z and a mesh no triangle of which crosses the plane, the
+// solid is present just above X iff the vertical ray up from X crosses an odd number of
+// triangles that have a corner above z (a triangle's points at height z are on one of its
+// edges, which a generic X misses), just below likewise, and X is in the slice iff it is
+// present above or below or lies in a cap triangle of the plane. Exact (orient2d on the
+// projections); a sample on a projected edge is skipped. O(triangles) per point.
+struct Oracle {
+  const g::SurfaceMesh& m;
+  // +1 strictly inside the projection of triangle t, 0 on its boundary, -1 outside.
+  int in_projection(std::size_t t, const g::Point2& x) const {
+    const auto& tr = m.triangles[t];
+    g::Point2 p[3];
+    for (int k = 0; k < 3; ++k) p[k] = {m.vertices[tr[k]].x, m.vertices[tr[k]].y};
+    if ((x.x < p[0].x && x.x < p[1].x && x.x < p[2].x) || (x.x > p[0].x && x.x > p[1].x && x.x > p[2].x) ||
+        (x.y < p[0].y && x.y < p[1].y && x.y < p[2].y) || (x.y > p[0].y && x.y > p[1].y && x.y > p[2].y))
+      return -1;  // outside the bounding box (exact comparisons)
+    const int o = g::orient2d(p[0], p[1], p[2]);
+    if (o == 0) return -1;  // vertical: no interior in projection
+    int zero = 0;
+    for (int k = 0; k < 3; ++k) {
+      const int s = g::orient2d(p[k], p[(k + 1) % 3], x) * o;
+      if (s < 0) return -1;
+      zero += s == 0;
+    }
+    return zero ? 0 : 1;
+  }
+  // 1 in the slice, 0 not, -1 undecided (on a projected edge).
+  int in_slice(const g::Point2& x, double z) const {
+    bool above = false, below = false, cap = false;
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+      const auto& tr = m.triangles[t];
+      bool up = false, down = false, all_on = true;
+      for (const auto v : tr) {
+        up = up || m.vertices[v].z > z;
+        down = down || m.vertices[v].z < z;
+        all_on = all_on && m.vertices[v].z == z;
+      }
+      if (!up && !down && !all_on) continue;
+      const int in = in_projection(t, x);
+      if (in == 0) return -1;
+      if (in < 0) continue;
+      if (all_on) cap = true;
+      if (up) above = !above;
+      if (down) below = !below;
+    }
+    return above || below || cap;
+  }
+};
+
+// Even-odd membership of x in the contours of a section: 1, 0, or -1 on a contour.
+int in_region(const g::Section& s, const g::Point2& x) {
+  bool in = false;
+  for (const auto& c : s.contours)
+    for (std::size_t k = 0; k < c.points.size(); ++k) {
+      const g::Point2 &p = c.points[k], &q = c.points[(k + 1) % c.points.size()];
+      const int o = g::orient2d(p, q, x);
+      if (o == 0 && std::min(p.x, q.x) <= x.x && x.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= x.y &&
+          x.y <= std::max(p.y, q.y))
+        return -1;
+      if ((p.y > x.y) != (q.y > x.y) && (o > 0) == (q.y > p.y)) in = !in;
+    }
+  return in;
+}
+
+// Number of random sample points per section (in the contours' bounding box, enlarged)
+// where the oracle's slice and the region differ; -1 if a section cannot be sampled.
+std::vector<int> oracle_disagreements(const g::SurfaceMesh& m, const g::ContourStack& stack, int samples) {
+  std::uint64_t seed = 0x2545F4914F6CDD1Dull;
+  const auto rnd = [&] {
+    seed ^= seed << 13;
+    seed ^= seed >> 7;
+    seed ^= seed << 17;
+    return static_cast<double>(seed >> 11) * 0x1p-53;
+  };
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const auto& sec : stack.sections)
+    for (const auto& c : sec.contours)
+      for (const auto& p : c.points) {
+        x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+      }
+  const double mx = 0.1 * (x1 - x0), my = 0.1 * (y1 - y0);
+  const Oracle oracle{m};
+  std::vector<int> out;
+  for (const auto& sec : stack.sections) {
+    int bad = 0;
+    for (int k = 0; k < samples; ++k) {
+      const g::Point2 x{x0 - mx + rnd() * (x1 - x0 + 2 * mx), y0 - my + rnd() * (y1 - y0 + 2 * my)};
+      const int r = in_region(sec, x), o = oracle.in_slice(x, sec.z);
+      if (r >= 0 && o >= 0 && r != o) ++bad;
+    }
+    out.push_back(bad);
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -264,6 +362,34 @@ STRATA_TEST(an_inside_out_mesh_fails) {
   CHECK_EQ(first_bad(r), 0);
   CHECK(r.sections[0].problem == SliceProblem::BoundaryOffContour);
   CHECK(r.sections[0].message.find("wrong side") != std::string::npos);
+}
+
+STRATA_TEST(agrees_with_a_ray_parity_oracle) {
+  // Consistent by check_slices => no sample disagrees; a sample disagreeing => the section
+  // is reported. On the broken variants the oracle does find the moved region.
+  for (const char* name : {"torus", "nested_spheres", "merging_spheres", "trouser"}) {
+    const g::ContourStack stack = example(name);
+    const g::SurfaceMesh m = reconstruct(stack);
+    const io::SliceCheck r = io::check_slices(m, stack);
+    CHECK(r.consistent());
+    for (const int bad : oracle_disagreements(m, stack, 100)) CHECK_EQ(bad, 0);
+    // The same mesh against the stack with one contour moved by one unit, one removed.
+    const std::size_t i = section_with_contours(stack, 1);
+    for (int variant = 0; variant < 2; ++variant) {
+      g::ContourStack other = stack;
+      auto& cs = other.sections[i].contours;
+      if (variant == 0)
+        for (auto& p : cs[0].points) p.x += 1.0;
+      else
+        cs.erase(cs.begin());
+      const io::SliceCheck v = io::check_slices(m, other);
+      const std::vector<int> bad = oracle_disagreements(m, other, 200);
+      for (std::size_t k = 0; k < bad.size(); ++k)
+        if (bad[k] > 0) CHECK(!v.sections[k].consistent());
+      CHECK(bad[i] > 0);  // the oracle sees it too
+      CHECK(!v.sections[i].consistent());
+    }
+  }
 }
 
 // ---- hand-built meshes: slices known by construction ---------------------------------

@@ -44,7 +44,8 @@ constexpr const char* kUsage =
     "                      coordinate of its segment's line. Not handled: a triangle crossing a\n"
     "                      plane with corners strictly on both sides (reported as not consistent);\n"
     "                      the mesh must be closed (else not consistent, message on stderr).\n"
-    "                      Vertices with identical coordinates count as one.\n";
+    "                      Vertices with identical coordinates count as one. STL stores floats:\n"
+    "                      check an .obj, .off or .ply, which keep the coordinates exactly.\n";
 
 constexpr std::size_t kMaxPairsShown = 16;
 

@@ -129,9 +129,11 @@ struct SliceCheck {
 
 /// Decides whether the solid bounded by `mesh` is slice consistent with `stack` (see the
 /// top of this file). Mesh vertices with identical coordinates are treated as one vertex.
-/// Triangles with a repeated vertex are ignored. Sections with no contour must not be met
-/// by the solid other than in nothing (no boundary, no touching vertex). Mesh vertices
-/// on no plane of the stack are allowed (the solid between planes is not constrained).
+/// Triangles with a repeated vertex are ignored. The plane of a section with no contour
+/// must not be met by the solid at all. Mesh vertices on no plane of the stack are allowed
+/// (the solid between planes is not constrained). A section whose region strata leaves
+/// flat (no partner above or below: no tets, Statistics::uncovered_region_triangles) is
+/// reported as not consistent: the surface does not represent it.
 /// Preconditions: `stack` valid as after validate() (z strictly increasing, contours
 /// simple, not touching each other, no repeated consecutive vertex). Reports every
 /// problem of the mesh by the result. O((V + T) log(V + T)) for V vertices and T
