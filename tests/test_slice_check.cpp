@@ -451,6 +451,29 @@ STRATA_TEST(prism_with_points_on_its_contour_segments) {
   }
 }
 
+STRATA_TEST(a_part_sticking_out_or_a_doubled_sheet_fails) {
+  // A second, small box standing on plane 0 beside the prism: its bottom is slice outside
+  // the region (a closed mesh, a cap outside R_0).
+  g::SurfaceMesh m = prism(kSquare, 0, 2);
+  strata::test::append(m, strata::test::cube(10, 0, 0, 1));
+  const io::SliceCheck r = io::check_slices(m, stack_of(kSquare, {0, 2}));
+  CHECK(r.sections[0].problem == SliceProblem::ExtraBoundary);
+  CHECK(r.sections[0].has_point && r.sections[0].point.x >= 10);
+  CHECK(r.sections[1].consistent());
+  // A triangle and its reverse in plane 2 outside the square: closed as a cycle, but a
+  // sheet of no thickness (two caps on one side of each of its edges).
+  g::SurfaceMesh sheet = prism(kSquare, 0, 2);
+  const auto n = static_cast<std::uint32_t>(sheet.vertices.size());
+  sheet.vertices.insert(sheet.vertices.end(), {{10, 0, 2}, {11, 0, 2}, {10, 1, 2}});
+  sheet.triangles.push_back({n, n + 1, n + 2});
+  sheet.triangles.push_back({n, n + 2, n + 1});
+  const io::SliceCheck d = io::check_slices(sheet, stack_of(kSquare, {0, 2}));
+  CHECK(d.mesh_problem == SliceProblem::None);
+  CHECK(d.sections[0].consistent());
+  CHECK(d.sections[1].problem == SliceProblem::DegenerateEdge);
+  CHECK(d.sections[1].message.find("overlap") != std::string::npos);
+}
+
 STRATA_TEST(a_vertex_touching_an_empty_plane_fails) {
   // A tetrahedron: base triangle at z = 1 (a cap), apex at z = 0. Section 0 is empty, so
   // the apex touches the plane outside the (empty) region; with the apex's plane absent

@@ -17,7 +17,8 @@ namespace {
 constexpr const char* kUsage =
     "usage: strata check MESH.(obj|off|ply|stl) [--contours IN.cnt]\n"
     "\n"
-    "Checks a triangulated surface exactly (no tolerances) and prints a JSON object:\n"
+    "Checks a triangulated surface exactly (no tolerances; but see --contours) and prints a\n"
+    "JSON object:\n"
     "  closed              every edge in exactly two triangles\n"
     "  manifold            no edge in three triangles or more, every vertex link one cycle\n"
     "  oriented            neighbouring triangles traverse their common edge oppositely\n"
@@ -33,19 +34,20 @@ constexpr const char* kUsage =
     "\n"
     "  --contours IN.cnt   also slice consistency (DESIGN.md promise 2): the solid meets each\n"
     "                      plane z = z_i of IN.cnt exactly in the region of its contours (even-odd),\n"
-    "                      the contours as refined by points inserted on their segments. Adds\n"
-    "                      slice_consistent and details.slices (per section: consistent, problem,\n"
-    "                      message, the first offending contour/segment/point/edge/triangle).\n"
-    "                      Exact: presence of the solid on each side of every mesh edge lying in\n"
-    "                      a plane (orient3d/orient2d on the file's coordinates), contour vertices\n"
-    "                      matched by identical coordinates, order along segments. Not exact: a\n"
-    "                      boundary vertex that is not a contour vertex (a refinement point, rounded\n"
-    "                      when strata placed it) is accepted within 2^-40 x the segment's largest\n"
-    "                      coordinate of its segment's line. Not handled: a triangle crossing a\n"
-    "                      plane with corners strictly on both sides (reported as not consistent);\n"
-    "                      the mesh must be closed (else not consistent, message on stderr).\n"
-    "                      Vertices with identical coordinates count as one. STL stores floats:\n"
-    "                      check an .obj, .off or .ply, which keep the coordinates exactly.\n";
+    "                      the contours as refined by points inserted on their segments. Sets\n"
+    "                      slice_consistent (null without --contours) and details.slices: per\n"
+    "                      section consistent, problem, message, and the first offending contour,\n"
+    "                      segment, point, edge (vertex indices) or triangle.\n"
+    "                      Exact: which side of every mesh edge lying in a plane the solid is on\n"
+    "                      (orient3d, orient2d on the file's coordinates), contour vertices matched\n"
+    "                      by identical coordinates (one ulp off fails), order along segments.\n"
+    "                      The one tolerance: a boundary vertex that is not a contour vertex (a\n"
+    "                      point strata inserted on a segment, rounded) may lie off the segment's\n"
+    "                      line by 2^-40 x the largest coordinate of the segment's ends.\n"
+    "                      Not handled: a triangle with corners strictly on both sides of a plane\n"
+    "                      (reported: not consistent). The mesh must be closed (every edge used\n"
+    "                      as often in each direction), else not consistent. Vertices with equal\n"
+    "                      coordinates count as one. STL stores floats: check .obj, .off or .ply.\n";
 
 constexpr std::size_t kMaxPairsShown = 16;
 
