@@ -266,7 +266,7 @@ STRATA_TEST(a_contour_moved_by_one_ulp_or_one_unit_fails) {
     const io::SectionSlice& s = r.sections[i];
     CHECK(s.problem == SliceProblem::MissingContourVertex);
     CHECK_EQ(s.contour, 0u);
-    CHECK(s.has_point && s.point == stack.sections[i].contours[0].points[s.segment]);
+    CHECK(s.has_point && s.point == stack.sections[i].contours[0].points[s.vertex]);
     for (std::size_t k = 0; k < r.sections.size(); ++k)
       if (k != i) CHECK(r.sections[k].consistent());
   }

@@ -74,6 +74,7 @@ void write_slices(io::detail::JsonWriter& w, const std::string& contours_path, c
       w.key("problem").value(io::slice_problem_name(s.problem));
       w.key("message").value(s.message);
       if (s.contour != io::SectionSlice::kNone) w.key("contour").value(s.contour);
+      if (s.vertex != io::SectionSlice::kNone) w.key("vertex").value(s.vertex);
       if (s.segment != io::SectionSlice::kNone) w.key("segment").value(s.segment);
       if (s.triangle != io::SectionSlice::kNone) w.key("triangle").value(s.triangle);
       if (s.has_point) {

@@ -426,7 +426,7 @@ class Checker {
         const VertexId v = vertex_at(pts[k]);
         if (v == kNoVertex) {
           s.contour = c;
-          s.segment = k;
+          s.vertex = k;
           s.has_point = true;
           s.point = pts[k];
           return finish(SliceProblem::MissingContourVertex,

@@ -61,7 +61,7 @@ strata_check_cli_test(slices_mid_plane_crossed 2
   STDOUT "\"slice_consistent\": false,.*\"problem\": \"crossing_triangle\",.*\"passed\": false"
   STDERR "section 1 \\(z=0.5\\): triangle [0-9]+ crosses the plane")
 strata_check_cli_test(slices_one_ulp 2 ARGS check ${strata_meshes}/cube.obj --contours ${strata_slices}/cube_one_ulp.cnt
-  STDOUT "\"problem\": \"missing_contour_vertex\",.*\"contour\": 0,.*\"segment\": 1,"
+  STDOUT "\"problem\": \"missing_contour_vertex\",.*\"contour\": 0,.*\"vertex\": 1,"
   STDERR "section 0 \\(z=0\\): contour 0, vertex 1 \\(1.0000000000000002, 0\\) is not a mesh vertex")
 strata_check_cli_test(slices_extra_section 2
   ARGS check ${strata_meshes}/cube.obj --contours ${strata_slices}/cube_extra_section.cnt

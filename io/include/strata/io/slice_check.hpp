@@ -95,6 +95,7 @@ struct SectionSlice {
   std::string message;  ///< what is wrong and where (empty when consistent)
   // The first offending item, when the problem has one (else kNone / kNoVertex / false):
   std::size_t contour = kNone;   ///< contour index in the section
+  std::size_t vertex = kNone;    ///< vertex of `contour` (a missing contour vertex)
   std::size_t segment = kNone;   ///< segment from vertex `segment` to the next of `contour`
   std::size_t triangle = kNone;  ///< mesh triangle index
   /// Mesh vertex indices (after merging equal coordinates: the smallest index of each);
