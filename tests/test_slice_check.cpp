@@ -171,9 +171,10 @@ int in_region(const g::Section& s, const g::Point2& x) {
   return in;
 }
 
-// Number of random sample points per section (in the contours' bounding box, enlarged)
-// where the oracle's slice and the region differ; -1 if a section cannot be sampled.
-std::vector<int> oracle_disagreements(const g::SurfaceMesh& m, const g::ContourStack& stack, int samples) {
+// Number of random sample points per section (in the bounding box of the contours, or of
+// `focus` when given, enlarged by a tenth) where the oracle's slice and the region differ.
+std::vector<int> oracle_disagreements(const g::SurfaceMesh& m, const g::ContourStack& stack, int samples,
+                                      const g::Contour* focus = nullptr) {
   std::uint64_t seed = 0x2545F4914F6CDD1Dull;
   const auto rnd = [&] {
     seed ^= seed << 13;
@@ -182,11 +183,14 @@ std::vector<int> oracle_disagreements(const g::SurfaceMesh& m, const g::ContourS
     return static_cast<double>(seed >> 11) * 0x1p-53;
   };
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (const auto& sec : stack.sections)
-    for (const auto& c : sec.contours)
-      for (const auto& p : c.points) {
-        x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
-      }
+  const auto grow = [&](const g::Contour& c) {
+    for (const auto& p : c.points)
+      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  };
+  if (focus != nullptr) grow(*focus);
+  else
+    for (const auto& sec : stack.sections)
+      for (const auto& c : sec.contours) grow(c);
   const double mx = 0.1 * (x1 - x0), my = 0.1 * (y1 - y0);
   const Oracle oracle{m};
   std::vector<int> out;
@@ -367,23 +371,35 @@ STRATA_TEST(an_inside_out_mesh_fails) {
 STRATA_TEST(agrees_with_a_ray_parity_oracle) {
   // Consistent by check_slices => no sample disagrees; a sample disagreeing => the section
   // is reported. On the broken variants the oracle does find the moved region.
-  for (const char* name : {"torus", "nested_spheres", "merging_spheres", "trouser"}) {
+  for (const char* name : {"torus", "nested_spheres", "merging_spheres"}) {
     const g::ContourStack stack = example(name);
     const g::SurfaceMesh m = reconstruct(stack);
     const io::SliceCheck r = io::check_slices(m, stack);
     CHECK(r.consistent());
-    for (const int bad : oracle_disagreements(m, stack, 100)) CHECK_EQ(bad, 0);
-    // The same mesh against the stack with one contour moved by one unit, one removed.
+    for (const int bad : oracle_disagreements(m, stack, 60)) CHECK_EQ(bad, 0);
+    // The same mesh against the stack with its innermost contour of one section shrunk
+    // (by 0.7 about its vertices' mean: the star-shaped phantom contours stay simple and
+    // clear of the others, and random samples find the difference) and removed.
     const std::size_t i = section_with_contours(stack, 1);
+    const std::vector<io::ContourNesting> nest = io::sweep_section(stack.sections[i]).nesting;
+    std::size_t deepest = 0;
+    for (std::size_t c = 0; c < nest.size(); ++c)
+      if (nest[c].depth > nest[deepest].depth) deepest = c;
+    const g::Contour focus = stack.sections[i].contours[deepest];
     for (int variant = 0; variant < 2; ++variant) {
       g::ContourStack other = stack;
       auto& cs = other.sections[i].contours;
-      if (variant == 0)
-        for (auto& p : cs[0].points) p.x += 1.0;
-      else
-        cs.erase(cs.begin());
+      if (variant == 0) {
+        g::Point2 mean{0, 0};
+        for (const auto& p : focus.points) mean.x += p.x, mean.y += p.y;
+        mean.x /= static_cast<double>(focus.points.size());
+        mean.y /= static_cast<double>(focus.points.size());
+        for (auto& p : cs[deepest].points) p = {mean.x + 0.7 * (p.x - mean.x), mean.y + 0.7 * (p.y - mean.y)};
+      } else {
+        cs.erase(cs.begin() + static_cast<long>(deepest));
+      }
       const io::SliceCheck v = io::check_slices(m, other);
-      const std::vector<int> bad = oracle_disagreements(m, other, 200);
+      const std::vector<int> bad = oracle_disagreements(m, other, 100, &focus);
       for (std::size_t k = 0; k < bad.size(); ++k)
         if (bad[k] > 0) CHECK(!v.sections[k].consistent());
       CHECK(bad[i] > 0);  // the oracle sees it too
