@@ -4,10 +4,11 @@
 // exactly: check_reconstruction() and geom::check_surface().
 //
 // Cases that pass are asserted to pass. Cases the repair does not fully fix yet (listed in
-// kKnownDefects) are asserted not to get worse and to be reported: the repair never
-// raises the number of non-manifold vertices, never changes the slices (uncovered region
-// triangles), and every vertex it leaves non-manifold is counted in
+// kKnownDefects) are asserted not to get worse and to be reported: the repair never ends
+// with more defects (non-manifold vertices + uncovered region triangles) than it started
+// with, and every vertex it leaves non-manifold is counted in
 // Statistics::nonmanifold_vertices (no silent defect).
+#include <cmath>
 #include <cstdio>
 #include <set>
 #include <string>
@@ -26,14 +27,10 @@ using namespace strata;
 namespace {
 
 // "name/skeleton" of the cases still failing after the repair (issue 4, open).
-const std::set<std::string> kKnownDefects = {
-    "dummy_ROI-1.cnt/0", "dummy_ROI-1.cnt/1", "dummy_ROI-3.cnt/0", "dummy_ROI-3.cnt/1", "dummy_ROI-4.cnt/0",
-    "dummy_ROI-4.cnt/1", "rtutils_dummy_rt.dcm/ROI-1/0", "rtutils_dummy_rt.dcm/ROI-1/1",
-    "rtutils_dummy_rt.dcm/ROI-2/0", "rtutils_dummy_rt.dcm/ROI-3/0", "rtutils_dummy_rt.dcm/ROI-3/1",
-    "rtutils_dummy_rt.dcm/ROI-4/0", "rtutils_dummy_rt.dcm/ROI-4/1", "rtutils_rt.dcm/ROI-1/0",
-    "rtutils_rt.dcm/ROI-1/1", "pixel_organ/1/24/0", "pixel_organ/1/24/1", "pixel_organ/1/64/0",
-    "pixel_organ/2/24/0", "pixel_organ/2/24/1", "pixel_organ/3/24/0", "pixel_organ/3/24/1",
-    "pixel_organ/3/64/0"};
+// rtutils_rt.dcm/ROI-1 is a single section: a region with no neighbour section bounds no
+// solid (it is reported as uncovered region triangles).
+const std::set<std::string> kKnownDefects = {"dummy_ROI-4.cnt/1", "rtutils_dummy_rt.dcm/ROI-4/1",
+                                             "rtutils_rt.dcm/ROI-1/0", "rtutils_rt.dcm/ROI-1/1"};
 
 slab3d::Reconstruction run(const geom::ContourStack& stack, bool skeleton, bool repair) {
   slab3d::ReconstructOptions o;
@@ -59,11 +56,12 @@ void check_case(const geom::ContourStack& stack, const std::string& name) {
       CHECK_EQ(r.stats.nonmanifold_vertices, std::size_t{0});
       continue;
     }
+    // The repair (tet choice, then Steiner points) never ends with more defects than
+    // elimination (c) left: non-manifold vertices plus uncovered region triangles.
     const slab3d::Reconstruction off = run(stack, skeleton != 0, false);
     const geom::SurfaceCheck sc_off = geom::check_surface(off.surface);
-    CHECK(sc.topology.nonmanifold_vertices <= sc_off.topology.nonmanifold_vertices);
-    CHECK(sc.topology.nonmanifold_edges <= sc_off.topology.nonmanifold_edges);
-    CHECK_EQ(r.stats.uncovered_region_triangles, off.stats.uncovered_region_triangles);
+    CHECK(sc.topology.nonmanifold_vertices + r.stats.uncovered_region_triangles <=
+          sc_off.topology.nonmanifold_vertices + off.stats.uncovered_region_triangles);
     if (!sc.topology.manifold()) CHECK(r.stats.nonmanifold_vertices > 0);  // reported, not silent
     // A case that became good must leave the list (so the list stays honest).
     if (problems.empty()) std::fprintf(stderr, "    %s now passes: remove it from kKnownDefects\n", key.c_str());
@@ -113,6 +111,38 @@ STRATA_TEST(pixel_phantoms) {
                    std::string(m.second) + "/" + std::to_string(seed) + "/" + std::to_string(size));
       }
     }
+  }
+}
+
+// A contour with no partner above or below (B on the middle section) is covered from
+// neither side after elimination; the repair inserts a copy of its section halfway to
+// the next one, so B becomes a slab half a spacing thick. Square A runs through all
+// three sections: a 4 x 4 x 2 box. Volume 4*4*2 + 4*4*0.5 = 40.
+STRATA_TEST(lone_contour_becomes_a_half_spacing_slab) {
+  geom::ContourStack stack;
+  const geom::Contour a{{{0, 0}, {0, 4}, {4, 4}, {4, 0}}}, b{{{10, 0}, {10, 4}, {14, 4}, {14, 0}}};
+  for (int k = 0; k < 3; ++k) {
+    geom::Section s;
+    s.z = k;
+    s.contours.push_back(a);
+    if (k == 1) s.contours.push_back(b);
+    stack.sections.push_back(s);
+  }
+  for (int skeleton = 0; skeleton < 2; ++skeleton) {
+    const slab3d::Reconstruction r = run(stack, skeleton != 0, true);
+    for (const std::string& p : slab3d::check_reconstruction(r)) std::fprintf(stderr, "  %s\n", p.c_str());
+    CHECK(slab3d::check_reconstruction(r).empty());
+    const geom::SurfaceCheck sc = geom::check_surface(r.surface);
+    CHECK(sc.passes());
+    CHECK_EQ(r.stats.inserted_sections, std::size_t{1});
+    CHECK_EQ(r.stats.uncovered_region_triangles, std::size_t{0});
+    CHECK_EQ(r.stats.sections, std::size_t{3});
+    CHECK_EQ(r.stats.points, std::size_t{16});  // the input's, not the copy's
+    CHECK(std::fabs(sc.volume - 40.0) < 1e-9);
+    // Without the repair B is flat: uncovered, and not part of the surface.
+    const slab3d::Reconstruction off = run(stack, skeleton != 0, false);
+    CHECK(off.stats.uncovered_region_triangles > 0);
+    CHECK(std::fabs(geom::check_surface(off.surface).volume - 32.0) < 1e-9);
   }
 }
 

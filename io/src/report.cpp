@@ -22,11 +22,17 @@ ReconstructionReport make_report(const std::string& name, const slab3d::Statisti
   r.added_points.containment = stats.added_containment;
   r.added_points.obtuse = stats.added_obtuse;
   r.added_points.skeleton = stats.added_skeleton;
+  r.added_points.steiner = stats.added_steiner;
   r.tets.t1 = stats.tets_graph.t1;
   r.tets.t2 = stats.tets_graph.t2;
   r.tets.t12 = stats.tets_graph.t12;
   r.tets.kept = stats.tets_kept.total();
   r.surface_triangles = stats.surface_triangles;
+  r.repair.removed_tets = stats.manifold_removed_tets;
+  r.repair.added_tets = stats.manifold_added_tets;
+  r.repair.inserted_sections = stats.inserted_sections;
+  r.repair.nonmanifold_vertices = stats.nonmanifold_vertices;
+  r.repair.uncovered_region_triangles = stats.uncovered_region_triangles;
   r.stage_seconds = {{"planes", stats.seconds.planes},
                      {"graph", stats.seconds.graph},
                      {"elimination", stats.seconds.elimination},
@@ -58,6 +64,7 @@ std::string report_json(const ReconstructionReport& r) {
   w.key("containment").value(r.added_points.containment);
   w.key("obtuse").value(r.added_points.obtuse);
   w.key("skeleton").value(r.added_points.skeleton);
+  w.key("steiner").value(r.added_points.steiner);
   w.key("total").value(r.added_points.total());
   w.end_object();
   w.key("tets").begin_object();
@@ -67,6 +74,13 @@ std::string report_json(const ReconstructionReport& r) {
   w.key("kept").value(r.tets.kept);
   w.end_object();
   w.key("surface_triangles").value(r.surface_triangles);
+  w.key("repair").begin_object();
+  w.key("removed_tets").value(r.repair.removed_tets);
+  w.key("added_tets").value(r.repair.added_tets);
+  w.key("inserted_sections").value(r.repair.inserted_sections);
+  w.key("nonmanifold_vertices").value(r.repair.nonmanifold_vertices);
+  w.key("uncovered_region_triangles").value(r.repair.uncovered_region_triangles);
+  w.end_object();
   w.key("seconds").begin_object();
   for (const auto& [name, s] : r.stage_seconds) w.key(name).value(s);
   w.key("total").value(r.total_seconds);

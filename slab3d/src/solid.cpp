@@ -19,7 +19,8 @@ void add(TetCounts& a, const TetCounts& b) {
 }  // namespace
 
 void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions& options,
-                 Reconstruction& r, ProgressMeter* meter) {
+                 Reconstruction& r, ProgressMeter* meter,
+                 RepairProposals* proposals, SlabCache* cache) {
   const std::size_t n = planes.size();
   std::vector<std::uint32_t> offset(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i)
@@ -29,22 +30,44 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   // (d) the faces of kept tets that no other kept tet shares.
   const std::size_t slab_count = n > 1 ? n - 1 : 0;
   const unsigned threads = resolve_threads(options.threads);
-  std::vector<SlabWork> work(slab_count);
+  SlabCache local;
+  SlabCache& c = cache ? *cache : local;
+  const bool reuse = c.work.size() == slab_count && c.plane_changed.size() == n;
+  if (!reuse) {
+    c.work.assign(slab_count, SlabWork{});
+    c.keep_after_c.assign(slab_count, {});
+  }
+  std::vector<SlabWork>& work = c.work;
   parallel_for(slab_count, threads, [&](std::size_t i) {
     if (meter && meter->stopped()) return;
+    if (reuse && !c.plane_changed[i] && !c.plane_changed[i + 1]) {
+      work[i].keep = c.keep_after_c[i];
+      return;
+    }
     work[i] = eliminate_slab(planes[i], planes[i + 1], options.verify);
+    c.keep_after_c[i] = work[i].keep;
   });
   if (meter && meter->stopped()) return;
   // Across slabs, sequentially (deterministic): removals that make the boundary a
   // 2-manifold at every vertex (manifold.hpp).
   const auto repair_clock = std::chrono::steady_clock::now();
-  const ManifoldRepair repair = options.manifold_repair ? repair_manifold(planes, work) : ManifoldRepair{};
+  ManifoldRepair repair = options.manifold_repair ? repair_manifold(planes, work) : ManifoldRepair{};
+  if (proposals) {
+    *proposals = RepairProposals{};
+    proposals->copy_above.assign(n, 0);
+    proposals->copy_below.assign(n, 0);
+    if (repair.unrepaired_vertices > 0) {
+      proposals->steiner = std::move(repair.steiner);
+      proposals->copy_above = std::move(repair.copy_above);
+      proposals->copy_below = std::move(repair.copy_below);
+    }
+  }
   const double repair_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - repair_clock).count();
   std::vector<SlabOutput> slabs(slab_count);
   parallel_for(slab_count, threads, [&](std::size_t i) {
     if (meter && meter->stopped()) return;
-    slabs[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], std::move(work[i]),
+    slabs[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], work[i],
                            options.keep_tets, options.verify);
     if (meter) meter->step("slabs");
   });
@@ -76,10 +99,11 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   }
   st.seconds.elimination += repair_seconds;
   st.manifold_removed_tets = repair.removed_tets;
+  st.manifold_added_tets = repair.added_tets;
   st.nonmanifold_vertices = repair.unrepaired_vertices;
   if (options.verify && repair.unrepaired_vertices > 0) {
     st.verification.push_back("manifold repair: " + std::to_string(repair.unrepaired_vertices) +
-                              " vertices stay non-manifold (no removable repair)");
+                              " vertices stay non-manifold (no repair found)");
   }
   for (std::size_t i = 0; i < n; ++i) {
     const PlaneMesh& p = planes[i];
@@ -95,6 +119,8 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
         faces.push_back({o + c[0], o + c[1], o + c[2]});  // solid below: faces up
       } else if (!above && !below) {
         ++st.uncovered_region_triangles;
+        if (proposals && i + 1 < n) proposals->copy_above[i] = 1;
+        else if (proposals && i > 0) proposals->copy_below[i] = 1;
         continue;
       } else {
         continue;
