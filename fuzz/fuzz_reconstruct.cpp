@@ -1,7 +1,8 @@
 // Fuzz target: the whole reconstruction on valid contour stacks generated from the bytes,
 // checked against every promise of DESIGN.md (slab3d::check_reconstruction with the exact
 // internal checks on: tiling of every slab, slice consistency, closed and manifold
-// outward surface, conforming tets) and against geom::check_surface.
+// outward surface, conforming tets), against geom::check_surface, and slice consistency
+// once more from the surface alone (io::check_slices).
 //
 // Generation: 2 to 4 sections and a 3 x 3 grid of 10 x 10 cells; each used cell holds a
 // tube of star-shaped contours (vertices on the half-integer grid: the degenerate case
@@ -16,6 +17,7 @@
 
 #include "strata/geom/mesh_checks.hpp"
 #include "strata/io/input_error.hpp"
+#include "strata/io/slice_check.hpp"
 #include "strata/io/validate.hpp"
 #include "strata/slab3d/checks.hpp"
 #include "strata/slab3d/reconstruct.hpp"
@@ -84,5 +86,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::abort();
   }
   if (!r.surface.triangles.empty() && !geom::check_surface(r.surface).passes()) std::abort();
+  // Slice consistency again, from the surface alone (what `strata check --contours` does).
+  const io::SliceCheck slices = io::check_slices(r.surface, stack);
+  if (!slices.consistent()) {
+    std::fprintf(stderr, "not slice consistent: %s\n", slices.first_problem().c_str());
+    std::abort();
+  }
   return 0;
 }
