@@ -490,6 +490,33 @@ STRATA_TEST(a_part_sticking_out_or_a_doubled_sheet_fails) {
   CHECK(d.sections[1].message.find("overlap") != std::string::npos);
 }
 
+STRATA_TEST(two_boxes_sharing_an_edge_in_a_plane) {
+  // Box A = [0,1]^2 x [0,1] and box B = [1,2] x [0,1] x [-1,0] (appended: their common
+  // vertices are duplicated, and merged by coordinates). At z = 0 the fan of the common
+  // edge x = 1 has four triangles (a non-manifold edge): A's cap and wall, B's cap and
+  // wall. The slice there is the rectangle [0,2] x [0,1], its boundary passing (1,0) and
+  // (1,1), points exactly on the rectangle's segments.
+  g::SurfaceMesh m = strata::test::cube(0, 0, 0, 1);
+  strata::test::append(m, strata::test::cube(1, 0, -1, 1));
+  g::ContourStack s;
+  s.sections.push_back({-1, {g::Contour{{{1, 0}, {2, 0}, {2, 1}, {1, 1}}}}});
+  s.sections.push_back({0, {g::Contour{{{0, 0}, {2, 0}, {2, 1}, {0, 1}}}}});
+  s.sections.push_back({1, {g::Contour{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}}});
+  const io::SliceCheck r = io::check_slices(m, s);
+  if (!r.consistent()) std::fprintf(stderr, "%s\n", r.first_problem().c_str());
+  CHECK(r.consistent());
+  CHECK_EQ(r.sections[1].boundary_edges, 6u);
+  CHECK_EQ(r.sections[1].refinement_points, 2u);
+  CHECK_EQ(r.sections[1].rounded_points, 0u);
+  // Against A's square alone at z = 0: B's cap is slice outside the region.
+  s.sections[1].contours[0] = s.sections[2].contours[0];
+  const io::SliceCheck bad = io::check_slices(m, s);
+  CHECK(bad.sections[1].problem == SliceProblem::BoundaryOffContour);
+  CHECK(bad.sections[1].point == (g::Point2{1, 0}));  // where the boundary goes on to (2, 0)
+  CHECK(bad.sections[1].message.find("towards (2, 0)") != std::string::npos);
+  CHECK(bad.sections[0].consistent() && bad.sections[2].consistent());
+}
+
 STRATA_TEST(a_vertex_touching_an_empty_plane_fails) {
   // A tetrahedron: base triangle at z = 1 (a cap), apex at z = 0. Section 0 is empty, so
   // the apex touches the plane outside the (empty) region; with the apex's plane absent
