@@ -15,17 +15,19 @@
 // its coordinates; walking each contour with its region on the left, the boundary
 // leaves each vertex a along its segment ab through refinement points to b, each point
 // strictly further along ab than the previous one (exact dot-product signs); no
-// boundary edge is left over. Every mesh vertex on the plane that no present in-plane
-// edge touches (the solid touches the plane in a point or a segment) must lie in the
-// closed region (exact point-in-polygon parity).
+// boundary edge is left over. Then the slice's boundary is the refined contours with the
+// solid on the region's side of every piece, so its area is the region. Every mesh vertex
+// on the plane that no present in-plane edge touches, and every in-plane edge present on
+// neither side (the solid touches the plane in a point or a segment), must lie in the
+// closed region (exact point-in-polygon parity, exact crossing tests).
 //
 // Exactness. Every decision is an exact predicate on the mesh's and the contours'
 // coordinates, except one: a refinement point is a rounded point (strata places it by
 // floating-point arithmetic), so it is accepted as lying on its segment ab when it is
 // exactly on it (orient2d == 0) or within kRefinementTolerance * max(|a|, |b|) (largest
 // coordinate magnitude) of the line ab; that distance is evaluated in floating point
-// (relative error below 2^-40 of the tolerance). Contour vertices must match exactly, so
-// a mesh or a contour moved by one ulp fails.
+// (only a point within about 0.1 % of the tolerance distance can be misjudged). Contour
+// vertices must match exactly, so a mesh or a contour moved by one ulp fails.
 #pragma once
 
 #include <array>
