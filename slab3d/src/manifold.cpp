@@ -163,6 +163,7 @@ class Repairer {
       if (above && !below && i + 1 < planes_.size()) result_.copy_above[i] = 1;
       else if (below && !above && i >= 1) result_.copy_below[i] = 1;
       else propose_steiner(v);
+      propose_cone_copies(v);
     }
 #ifdef STRATA_DEBUG_MANIFOLD
     for (std::uint32_t v = 0; v < failed_.size(); ++v)
@@ -683,6 +684,40 @@ class Repairer {
         for (const Move& m : moves)
           if (try_move(m)) break;
       }
+    }
+  }
+
+  // A piece of the kept link of v made only of t1 / t2 with apex v (a cone hanging from v
+  // over triangles of the next plane) that is not the whole kept link: a copy of that
+  // plane on v's side covers those triangles with a thin prism instead, so the cone can
+  // go. Sets copy_below / copy_above of the cone's plane.
+  void propose_cone_copies(std::uint32_t v) {
+    gather(v);
+    const std::uint32_t i = plane_of(v);
+    const std::uint32_t n = static_cast<std::uint32_t>(nodes_.size());
+    UnionFind ku(n);
+    for (std::uint32_t j = 0; j < n; ++j) {
+      if (!nodes_[j].kept) continue;
+      for (std::int32_t nb : nodes_[j].nb)
+        if (kept(nb)) ku.unite(j, static_cast<std::uint32_t>(nb));
+    }
+    std::vector<std::uint8_t> cone(n, 1), used(n, 0);
+    std::size_t pieces = 0;
+    for (std::uint32_t j = 0; j < n; ++j) {
+      const Node& node = nodes_[j];
+      if (!node.kept) continue;
+      const std::uint32_t r = ku.find(j);
+      if (!used[r]) ++pieces;
+      used[r] = 1;
+      const bool apex_here = is_facet_tet(node.slab, node.tet) && facet_triangle(node.slab, node.tet).first != i;
+      if (!apex_here) cone[r] = 0;
+    }
+    if (pieces < 2) return;
+    for (std::uint32_t j = 0; j < n; ++j) {
+      const Node& node = nodes_[j];
+      if (!node.kept || !cone[ku.find(j)]) continue;
+      const std::uint32_t p = facet_triangle(node.slab, node.tet).first;
+      (p > i ? result_.copy_below[p] : result_.copy_above[p]) = 1;
     }
   }
 
