@@ -360,15 +360,19 @@ class Repairer {
   }
 
   // (defects after) - (defects before) over everything the transaction touched.
+  // The change in (non-manifold vertices + uncovered region triangles) over everything
+  // the transaction touched, or a positive number if it uncovers a region triangle more
+  // than it covers: a move never trades slice consistency for manifoldness (a vertex left
+  // non-manifold can still get a section copy).
   long delta(const Transaction& x) {
-    long d = 0;
-    for (const auto& e : x.vertices) d += (bad(e.first) ? 1 : 0) - e.second;
-    for (const auto& e : x.triangles) d += (uncovered(e.first) ? 1 : 0) - e.second;
-    return d;
+    long dv = 0, du = 0;
+    for (const auto& e : x.vertices) dv += (bad(e.first) ? 1 : 0) - e.second;
+    for (const auto& e : x.triangles) du += (uncovered(e.first) ? 1 : 0) - e.second;
+    return du > 0 ? 1 : dv + du;
   }
 
-  // Applies m if it strictly lowers (non-manifold vertices + uncovered region triangles)
-  // over everything it changes (the vertices of its tets, their facets). If it does not,
+  // Applies m if it strictly lowers (non-manifold vertices + uncovered region triangles),
+  // without uncovering any, over everything it changes (the vertices of its tets, their facets). If it does not,
   // one level deeper: at each vertex the move left non-manifold, the first of that
   // vertex's own moves that makes it manifold is added, and the whole is judged again.
   bool try_move(const Move& m) {

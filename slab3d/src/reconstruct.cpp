@@ -52,26 +52,50 @@ void validate(const geom::ContourStack& stack) {
 /// Defects of a result: non-manifold vertices plus uncovered region triangles.
 std::size_t defects(const Statistics& s) { return s.nonmanifold_vertices + s.uncovered_region_triangles; }
 
-/// Steps 1 and 2 on one stack, with the rounds of Steiner points. `proposals` (optional)
-/// receives the proposals of the kept round.
-Reconstruction reconstruct_stack(const geom::ContourStack& stack, const ReconstructOptions& options,
-                                 ProgressMeter& meter, RepairProposals* proposals) {
-  const auto start = std::chrono::steady_clock::now();
-  Reconstruction r;
-  r.stats.sections = stack.sections.size();
-  const std::size_t n = stack.sections.size();
+/// The refined planes of a reconstruction: the input sections, and the copies the repair
+/// inserted (a copy has its source's triangulation, points and all, at its own z).
+struct PlaneSet {
+  RefinedPlanes refined;
+  std::vector<double> z;
+  std::vector<std::uint8_t> inserted;  ///< 1 for a copy
+  std::size_t size() const { return refined.size(); }
+};
 
-  // 1. Per plane, (a)-(d): each section triangulated once, shared by both of its slabs.
-  RefinedPlanes refined = refine_planes(stack, options, &meter);
-  if (meter.stopped()) throw Cancelled();
+PlaneMesh mesh_of(const PlaneSet& set, std::size_t i) {
+  PlaneMesh m = plane_mesh_from(*set.refined[i], static_cast<std::uint32_t>(i));
+  m.z = set.z[i];
+  return m;
+}
+
+/// Point counters of the input sections (copies not counted again).
+Statistics plane_statistics(const PlaneSet& set) {
+  Statistics st;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if (set.inserted[i]) continue;
+    const delaunay2d::PlaneStats& p = set.refined[i]->stats();
+    st.contours += p.contours;
+    st.points += p.contour_vertices;
+    st.added_containment += p.added_containment;
+    st.added_obtuse += p.added_obtuse;
+    st.added_skeleton += p.added_skeleton;
+    st.added_steiner += p.added_steiner;
+  }
+  return st;
+}
+
+/// Step 2 on refined planes, with the rounds of Steiner points: per slab, (a) graph G
+/// and (b) elimination; then the surface and caps. Where the manifold repair cannot fix
+/// a vertex by choosing tets, it proposes points to insert in that vertex's plane; the
+/// plane is refined again and its slabs rebuilt. A round is kept only if it has fewer
+/// defects than the best so far. `proposals` (optional) receives those of the kept round.
+/// The planes keep every round's points.
+Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressMeter& meter,
+                     RepairProposals* proposals, double& planes_seconds) {
+  const std::size_t n = set.size();
   const unsigned threads = resolve_threads(options.threads);
-  std::vector<PlaneMesh> planes = plane_meshes(refined, threads);
-  double planes_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  // 2. Per slab, (a) graph G and (b) elimination; then the surface and caps. Where the
-  // manifold repair cannot fix a vertex by choosing tets, it proposes points to insert
-  // in that vertex's plane; the plane is refined again and its slabs rebuilt. A round is
-  // kept only if it has fewer defects than the best so far.
+  std::vector<PlaneMesh> planes(n);
+  parallel_for(n, threads, [&](std::size_t i) { planes[i] = mesh_of(set, i); });
+  Reconstruction r;
   RepairProposals round_proposals;
   SlabCache cache;
   bool have_best = false;
@@ -80,8 +104,7 @@ Reconstruction reconstruct_stack(const geom::ContourStack& stack, const Reconstr
   for (int round = 0;; ++round) {
     const bool last = round == kSteinerRounds || !options.manifold_repair;
     Reconstruction attempt;
-    attempt.stats.sections = r.stats.sections;
-    build_solid(planes, options, attempt, &meter, &round_proposals, &cache);
+    build_solid(planes, options, attempt, &meter, &round_proposals, &cache, &set.inserted);
     if (meter.stopped()) throw Cancelled();
     const std::size_t found = defects(attempt.stats);
 #ifdef STRATA_DEBUG_MANIFOLD
@@ -94,8 +117,7 @@ Reconstruction reconstruct_stack(const geom::ContourStack& stack, const Reconstr
       r.surface = std::move(attempt.surface);
       r.tets = std::move(attempt.tets);
       r.stats = std::move(attempt.stats);
-      best_planes = Statistics{};
-      add_plane_statistics(refined, best_planes);
+      best_planes = plane_statistics(set);
       if (proposals) *proposals = round_proposals;
     }
     if (last || found == 0) break;
@@ -104,11 +126,11 @@ Reconstruction reconstruct_stack(const geom::ContourStack& stack, const Reconstr
     cache.plane_changed.assign(n, 0);
     for (std::size_t i = 0; i < round_proposals.steiner.size(); ++i) {
       if (round_proposals.steiner[i].empty()) continue;
-      const std::size_t k = refined[i]->add_steiner_points(round_proposals.steiner[i]);
+      const std::size_t k = set.refined[i]->add_steiner_points(round_proposals.steiner[i]);
       if (k == 0) continue;
       inserted += k;
       cache.plane_changed[i] = 1;
-      planes[i] = plane_mesh_from(*refined[i], static_cast<std::uint32_t>(i));
+      planes[i] = mesh_of(set, i);
     }
     planes_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
     if (inserted == 0) break;
@@ -119,43 +141,39 @@ Reconstruction reconstruct_stack(const geom::ContourStack& stack, const Reconstr
   r.stats.added_obtuse = best_planes.added_obtuse;
   r.stats.added_skeleton = best_planes.added_skeleton;
   r.stats.added_steiner = best_planes.added_steiner;
-  r.stats.seconds.planes = planes_seconds;
   return r;
 }
 
-/// The stack with a copy of section i inserted halfway to its neighbour above (below)
-/// wherever proposals.copy_above[i] (copy_below[i]) is set; when both sections of a gap
+/// The planes with a copy of plane i inserted halfway to its neighbour above (below)
+/// wherever proposals.copy_above[i] (copy_below[i]) is set; when both planes of a gap
 /// ask for a copy, they go at one and two thirds of it. A copy is skipped if its z is not
 /// strictly between its neighbours' or not in the predicates' exact range.
-geom::ContourStack with_copies(const geom::ContourStack& stack, const RepairProposals& proposals,
-                               std::size_t& inserted) {
-  geom::ContourStack out;
+PlaneSet with_copies(const PlaneSet& set, const RepairProposals& proposals, std::size_t& inserted) {
+  PlaneSet out;
   inserted = 0;
-  const auto& s = stack.sections;
   auto flag = [](const std::vector<std::uint8_t>& f, std::size_t i) { return i < f.size() && f[i] != 0; };
-  auto add_copy = [&](const geom::Section& from, double z) {
-    const double below = out.sections.back().z;
-    if (!(below < z) || !geom::in_exact_range(z)) return;
-    out.sections.push_back(from);
-    out.sections.back().z = z;
+  auto push = [&](std::size_t from, double z, bool copy) {
+    out.refined.push_back(std::make_unique<delaunay2d::PlaneTriangulation>(*set.refined[from]));
+    out.z.push_back(z);
+    out.inserted.push_back(copy ? 1 : set.inserted[from]);
+  };
+  auto add_copy = [&](std::size_t from, double z, double next) {
+    if (!(out.z.back() < z) || !(z < next) || !geom::in_exact_range(z)) return;
+    push(from, z, true);
     ++inserted;
   };
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    out.sections.push_back(s[i]);
-    if (i + 1 == s.size()) break;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    push(i, set.z[i], false);
+    if (i + 1 == set.size()) break;
     const bool up = flag(proposals.copy_above, i), down = flag(proposals.copy_below, i + 1);
-    const double a = s[i].z, gap = s[i + 1].z - s[i].z;
+    const double a = set.z[i], b = set.z[i + 1], gap = b - a;
     if (up && down) {
-      add_copy(s[i], a + gap / 3);
-      add_copy(s[i + 1], a + 2 * (gap / 3));
+      add_copy(i, a + gap / 3, b);
+      add_copy(i + 1, a + 2 * (gap / 3), b);
     } else if (up) {
-      add_copy(s[i], a + 0.5 * gap);
+      add_copy(i, a + 0.5 * gap, b);
     } else if (down) {
-      add_copy(s[i + 1], a + 0.5 * gap);
-    }
-    if (inserted > 0 && !(out.sections.back().z < s[i + 1].z)) {  // rounding: drop it
-      out.sections.pop_back();
-      --inserted;
+      add_copy(i + 1, a + 0.5 * gap, b);
     }
   }
   return out;
@@ -167,49 +185,52 @@ Reconstruction reconstruct(const geom::ContourStack& stack, const ReconstructOpt
   const auto start = std::chrono::steady_clock::now();
   validate(stack);
   const std::size_t n = stack.sections.size();
-  // Units: each plane once for (a)-(c), once more for (d), each slab, the surface. A
-  // second pass (below) reports 1.0 until it ends.
+  // Units: each plane once for (a)-(c), once more for (d), each slab, the surface. Extra
+  // passes (below) report 1.0 until they end.
   const bool skeleton_pass = options.skeleton_points && n > 1;
   ProgressMeter meter(options.progress, n * (skeleton_pass ? 2 : 1) + (n > 1 ? n - 1 : 0) + 1);
 
+  // 1. Per plane, (a)-(d): each section triangulated once, shared by both of its slabs.
+  PlaneSet set;
+  set.refined = refine_planes(stack, options, &meter);
+  if (meter.stopped()) throw Cancelled();
+  for (const geom::Section& s : stack.sections) set.z.push_back(s.z);
+  set.inserted.assign(n, 0);
+  double planes_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  // 2. Per slab: graph G, elimination, repair, surface (with Steiner rounds).
   RepairProposals proposals;
-  Reconstruction r = reconstruct_stack(stack, options, meter, options.manifold_repair ? &proposals : nullptr);
+  Reconstruction r = solve(set, options, meter, options.manifold_repair ? &proposals : nullptr, planes_seconds);
   // Defects left at caps (a vertex with solid on one side only, e.g. a hole that begins
-  // right above the last section of a part) and region triangles covered from neither
-  // side (a contour with no partner above or below): a copy of that section halfway to
-  // its neighbour makes a thin prism there, so the section has solid on both sides (or,
-  // for a lone contour, a slab of half the spacing). The pass is kept only if it has
-  // fewer defects.
-  // Up to kCopyRounds passes, each on the stack of the previous kept pass.
-  geom::ContourStack current;
-  const geom::ContourStack* base = &stack;
+  // right above the last section of a part), cones hanging from a vertex, and region
+  // triangles covered from neither side (a contour with no partner above or below): a
+  // copy of that plane halfway to its neighbour makes an exact prism there (the copy has
+  // the same triangulation), so the section has solid on both sides (or, for a lone
+  // contour, a slab of half the spacing). Up to kCopyRounds passes, each kept only if it
+  // has fewer defects.
   std::size_t inserted_total = 0;
-  const Statistics input = r.stats;
   for (int round = 0; round < kCopyRounds && options.manifold_repair && defects(r.stats) > 0 && n > 1; ++round) {
     std::size_t inserted = 0;
-    geom::ContourStack thick = with_copies(*base, proposals, inserted);
+    PlaneSet thick = with_copies(set, proposals, inserted);
     if (inserted == 0) break;
     RepairProposals next;
-    Reconstruction t = reconstruct_stack(thick, options, meter, &next);
+    Reconstruction t = solve(thick, options, meter, &next, planes_seconds);
 #ifdef STRATA_DEBUG_MANIFOLD
     std::fprintf(stderr, "copy pass: %zu sections inserted, defects %zu -> %zu\n", inserted, defects(r.stats),
                  defects(t.stats));
 #endif
     if (defects(t.stats) >= defects(r.stats)) break;
     inserted_total += inserted;
-    t.stats.sections = input.sections;
-    t.stats.contours = input.contours;
-    t.stats.points = input.points;
     t.stats.inserted_sections = inserted_total;
-    t.stats.seconds.planes += r.stats.seconds.planes;
     t.stats.seconds.graph += r.stats.seconds.graph;
     t.stats.seconds.elimination += r.stats.seconds.elimination;
     t.stats.seconds.surface += r.stats.seconds.surface;
     r = std::move(t);
-    current = std::move(thick);
-    base = &current;
+    set = std::move(thick);
     proposals = std::move(next);
   }
+  r.stats.sections = n;
+  r.stats.seconds.planes = planes_seconds;
   meter.step("surface");
   if (meter.stopped()) throw Cancelled();
   r.stats.seconds.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#ifdef STRATA_DEBUG_MANIFOLD
+#include <cstdio>
+#endif
 
 #include "manifold.hpp"
 #include "parallel.hpp"
@@ -20,7 +23,7 @@ void add(TetCounts& a, const TetCounts& b) {
 
 void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions& options,
                  Reconstruction& r, ProgressMeter* meter,
-                 RepairProposals* proposals, SlabCache* cache) {
+                 RepairProposals* proposals, SlabCache* cache, const std::vector<std::uint8_t>* inserted_planes) {
   const std::size_t n = planes.size();
   std::vector<std::uint32_t> offset(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i)
@@ -118,6 +121,23 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
       } else if (below && !above) {
         faces.push_back({o + c[0], o + c[1], o + c[2]});  // solid below: faces up
       } else if (!above && !below) {
+        if (inserted_planes && (*inserted_planes)[i]) continue;  // not an input section
+#ifdef STRATA_DEBUG_MANIFOLD
+        std::fprintf(stderr, "uncovered: plane %zu of %zu, triangle %u (%u %u %u)\n", i, n, t, c[0], c[1], c[2]);
+        for (int side = 0; side < 2; ++side) {
+          const std::size_t sl = side == 0 ? i : i - 1;
+          if ((side == 0 && i + 1 >= n) || (side == 1 && i == 0)) continue;
+          const SlabTets& g = cache ? cache->work[sl].g : SlabTets{};
+          if (g.size() == 0) continue;
+          const std::uint32_t tet = side == 0 ? t : g.t1_count + t;
+          std::fprintf(stderr, "  slab %zu tet %u v %u %u %u %u nb", sl, tet, g.v[tet][0], g.v[tet][1], g.v[tet][2], g.v[tet][3]);
+          for (int k = 0; k < 4; ++k) {
+            const std::int32_t nb = g.n[tet][k];
+            std::fprintf(stderr, " %d%s", nb, nb >= 0 && cache->work[sl].keep[nb] ? "K" : "");
+          }
+          std::fprintf(stderr, " after(c) %d\n", (int)cache->keep_after_c[sl][tet]);
+        }
+#endif
         ++st.uncovered_region_triangles;
         if (proposals && i + 1 < n) proposals->copy_above[i] = 1;
         else if (proposals && i > 0) proposals->copy_below[i] = 1;

@@ -31,8 +31,10 @@ struct RepairProposals {
 };
 
 /// `proposals` (optional): filled when the result has defects.
+/// `inserted_planes` (optional): per plane, 1 for a copy the repair inserted (not an
+/// input section): its uncovered region triangles are not counted (no promise there).
 void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions& options,
                  Reconstruction& r, ProgressMeter* meter = nullptr, RepairProposals* proposals = nullptr,
-                 SlabCache* cache = nullptr);
+                 SlabCache* cache = nullptr, const std::vector<std::uint8_t>* inserted_planes = nullptr);
 
 }  // namespace strata::slab3d
