@@ -164,6 +164,7 @@ class Repairer {
       else if (below && !above && i >= 1) result_.copy_below[i] = 1;
       else propose_steiner(v);
       propose_cone_copies(v);
+      propose_hole_copies(v);
     }
 #ifdef STRATA_DEBUG_MANIFOLD
     for (std::uint32_t v = 0; v < failed_.size(); ++v)
@@ -723,6 +724,37 @@ class Repairer {
       const std::uint32_t p = facet_triangle(node.slab, node.tet).first;
       (p > i ? result_.copy_below[p] : result_.copy_above[p]) = 1;
     }
+  }
+
+  // Holes of v's link on both sides of v's plane (exterior reaching v from below and
+  // from above, e.g. a hole in each neighbour section centred over v): no point of the
+  // plane can take one without the other; a copy of the plane puts a prism between them,
+  // so each hole ends at its own copy of v.
+  void propose_hole_copies(std::uint32_t v) {
+    gather(v);
+    const std::uint32_t i = plane_of(v);
+    const std::uint32_t n = static_cast<std::uint32_t>(nodes_.size());
+    UnionFind cu(n + 1);
+    for (std::uint32_t j = 0; j < n; ++j) {
+      if (nodes_[j].kept) continue;
+      for (std::int32_t nb : nodes_[j].nb) {
+        if (nb == kVoid) cu.unite(j, n);
+        else if (!nodes_[static_cast<std::size_t>(nb)].kept) cu.unite(j, static_cast<std::uint32_t>(nb));
+      }
+    }
+    // Per component: bit 1 = has a node below, bit 2 = above, bit 4 = reaches the void.
+    std::vector<std::uint8_t> side(n + 1, 0);
+    side[cu.find(n)] |= 4;
+    for (std::uint32_t j = 0; j < n; ++j)
+      if (!nodes_[j].kept) side[cu.find(j)] |= nodes_[j].slab == i ? 2 : 1;
+    bool below = false, above = false;
+    for (std::uint32_t r = 0; r <= n; ++r) {
+      if (side[r] == 1) below = true;
+      if (side[r] == 2) above = true;
+    }
+    if (!below || !above) return;
+    if (i + 1 < planes_.size()) result_.copy_above[i] = 1;
+    else if (i >= 1) result_.copy_below[i] = 1;
   }
 
   // The tets of the holes at v (complement components of v's link that reach neither
