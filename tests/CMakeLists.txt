@@ -1,4 +1,5 @@
-# Every tests/test_*.cpp is one test executable, registered with CTest under its name.
+# Every tests/test_*.cpp is one test executable, registered with CTest under its name;
+# test_*_slow.cpp get the label "slow" (the sanitizer job of .ci/run skips them).
 # Shared helpers (oracles, generators, the harness) live in tests/support/.
 file(GLOB strata_test_support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(strata_test_support STATIC ${strata_test_support_sources}
@@ -21,6 +22,9 @@ foreach(source ${strata_test_sources})
   add_dependencies(${name} strata_cli)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 900)
+  if(name MATCHES "_slow$")
+    set_tests_properties(${name} PROPERTIES LABELS slow)
+  endif()
 endforeach()
 
 # Shell-level tests of the command (exit codes, messages) live in tests/cli/*.cmake.

@@ -77,8 +77,8 @@ STRATA_TEST(regress_dummy_rois) {
   }
 }
 
-// dicompyler_rtss.dcm's BODY and Lt Lung (tens of thousands of points) are left out for
-// time; both still have defects (BODY: 1 problem after the repair; Lt Lung: ~22).
+// dicompyler_rtss.dcm's BODY (52k points) and Lt Lung (20k) are in
+// test_rtstruct_large_slow.cpp (for time).
 STRATA_TEST(rtstruct_structures) {
   for (const char* f : {"rtutils_dummy_rt.dcm", "rtutils_rt.dcm", "pydicom_rtstruct.dcm", "dicompyler_rtss.dcm"}) {
     const io::RtStructSet set = io::read_rtstruct(std::string(STRATA_TEST_DATA_DIR) + "/rtstruct/" + f);
