@@ -188,14 +188,21 @@ void reconstruct_one(const std::string& name, const geom::ContourStack& stack,
   if (args.verify && !args.quiet)
     for (const std::string& problem : r.stats.verification)
       std::fprintf(stderr, "strata reconstruct: verification: %s: %s\n", name.c_str(), problem.c_str());
-  if (!check.passes() && !args.quiet) {
+  std::size_t planes_with_contours = 0;
+  for (const auto& section : stack.sections) planes_with_contours += section.contours.empty() ? 0 : 1;
+  if (!check.passes() && planes_with_contours != 1 && !args.quiet) {
     std::fprintf(stderr,
                  "strata reconstruct: warning: %s: the surface fails a check (closed %d, "
                  "manifold %d, oriented %d, outward %d, self-intersecting %d)\n",
                  name.c_str(), check.closed(), check.manifold(), check.oriented(),
                  check.outward(), check.self_intersecting());
   }
-  if (r.stats.uncovered_region_triangles > 0 && !args.quiet) {
+  if (planes_with_contours == 1 && !args.quiet) {
+    std::fprintf(stderr,
+                 "strata reconstruct: warning: %s: contours on a single plane bound no solid "
+                 "(the surface is empty; a solid needs two sections)\n",
+                 name.c_str());
+  } else if (r.stats.uncovered_region_triangles > 0 && !args.quiet) {
     std::fprintf(stderr,
                  "strata reconstruct: warning: %s: %zu region triangles lie in no tetrahedron "
                  "(the solid is flat there, as for a stack of a single section)\n",

@@ -10,3 +10,12 @@ add_test(NAME cli_cnt_info_warns_on_repeats
          COMMAND strata_cli info ${CMAKE_CURRENT_SOURCE_DIR}/data/cnt/repeated_vertices.cnt)
 set_tests_properties(cli_cnt_info_warns_on_repeats PROPERTIES PASS_REGULAR_EXPRESSION
   "warning: .*repeated_vertices\\.cnt:5: section 0, contour 0: vertex \\(0, 0\\) repeats the vertex before it; removed")
+
+# A structure with contours on one plane only: reconstructed (an empty surface) with a
+# warning that says why, not a cryptic failed check.
+add_test(NAME cli_reconstruct_single_plane_warns
+         COMMAND strata_cli reconstruct ${CMAKE_CURRENT_SOURCE_DIR}/data/rtstruct/rtutils_rt.dcm
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/single_plane_out)
+set_tests_properties(cli_reconstruct_single_plane_warns PROPERTIES PASS_REGULAR_EXPRESSION
+  "warning: ROI-1: contours on a single plane bound no solid"
+  FAIL_REGULAR_EXPRESSION "fails a check")
