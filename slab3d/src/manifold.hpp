@@ -23,12 +23,18 @@
 // so slices never grow beyond the regions. After the vertices, every region triangle
 // that (c) left uncovered gets its t1 or t2 back, alone or with a bridge at its apex.
 // A move is applied only if it strictly lowers (non-manifold vertices + uncovered region
-// triangles) over everything it changes (the vertices of its tets, their facets); so the
-// repair never makes the result worse, and it terminates. Deterministic: vertices are
-// examined sequentially in a fixed order (a FIFO queue seeded in global vertex order),
-// independent of the thread count. When no move helps, the vertex stays non-manifold and
-// is counted; for the notches among those, the circumcentres of the notch triangles are
-// proposed as Steiner points for v's plane (reconstruct.cpp inserts them and rebuilds).
+// triangles) over everything it changes (the vertices of its tets, their facets) and
+// uncovers no region triangle; so the repair never makes the result worse, and it
+// terminates. A second phase lets each failing vertex take a move followed by one fix at
+// every vertex it breaks; it is kept only if it leaves no defect at all. Deterministic:
+// vertices are examined sequentially in a fixed order (a FIFO queue seeded in global
+// vertex order), independent of the thread count. When no move helps, the vertex stays
+// non-manifold and is counted, and the repair proposes (reconstruct.cpp acts on them):
+//   - Steiner points under the notches of a vertex with solid on both sides (the
+//     projected sphere centres of the tets of each hole);
+//   - a copy of its plane on the solid side for a vertex of a cap (solid on one side);
+//   - a copy of the next plane for a cone of t1 / t2 hanging from the vertex;
+//   - a copy of its plane for holes reaching the vertex from both sides.
 #pragma once
 
 #include <cstddef>
@@ -45,12 +51,11 @@ struct ManifoldRepair {
   std::size_t removed_tets = 0;         ///< tets removed by the repair
   std::size_t added_tets = 0;           ///< tets put back by the repair
   std::size_t unrepaired_vertices = 0;  ///< vertices still non-manifold at the end
-  /// Per plane: points whose insertion would move the apex of an outside t1 / t2 off an
-  /// unrepaired vertex (an exterior notch of the other plane touching the vertex only):
-  /// the circumcentres of the notch triangles, projected. Placement only.
+  /// Per plane: points whose insertion would move the tets of a hole off an unrepaired
+  /// vertex (an exterior notch of the other plane touching the vertex only): the
+  /// projected centres of their spheres. Placement only.
   std::vector<std::vector<geom::Point2>> steiner;
-  /// Per plane: an unrepaired vertex there has kept tets on one side only (the plane is a
-  /// cap there): a copy of the plane on that side would put solid on both sides of it.
+  /// Per plane: insert a copy of the plane just above / below it (see the list above).
   std::vector<std::uint8_t> copy_above, copy_below;
 };
 

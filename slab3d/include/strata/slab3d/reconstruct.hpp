@@ -104,11 +104,14 @@ struct Statistics {
   /// vertex gets a point below it (in or beside the region: slices are unchanged), and
   /// both slabs of that plane are rebuilt. At most kSteinerRounds rounds.
   std::size_t added_steiner = 0;
-  /// Copies of sections inserted halfway to a neighbour where defects remained at a cap
-  /// (a vertex with solid on one side only) or a region was covered from neither side (a
-  /// contour with no partner above or below: it becomes a slab half a spacing thick).
-  /// Their points are surface / tet vertices too; TetMesh::slabs counts them as sections.
-  /// sections, contours and points stay the input's.
+  /// Copies of refined planes inserted halfway (or at thirds) to a neighbour where
+  /// defects remained: at a cap (a vertex with solid on one side only), under a cone of
+  /// tets hanging from a vertex, between holes reaching a vertex from both sides, or
+  /// where a region was covered from neither side (a contour with no partner above or
+  /// below: it becomes a slab half a spacing thick). A copy has its source's
+  /// triangulation, so the slab between them is an exact prism. Their points are surface
+  /// / tet vertices too; TetMesh::slabs counts them as sections. sections, contours and
+  /// points stay the input's; no promise is made about the slices at the copies.
   std::size_t inserted_sections = 0;
   std::size_t slabs = 0;                ///< pairs of adjacent non-empty sections
   TetCounts tets_graph;                 ///< graph G, before elimination
