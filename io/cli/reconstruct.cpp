@@ -5,6 +5,7 @@
 
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -43,6 +44,8 @@ constexpr const char* kUsage =
     "                      internal (solid) and external (dashed) Voronoi skeletons, and\n"
     "                      the inserted points by kind (for a .cnt input)\n"
     "  --roi NAME          with a .dcm input: reconstruct this structure (repeatable)\n"
+    "  --min-area MM2      with a .dcm input: drop contours enclosing less than this area\n"
+    "                      (default 0.1 mm^2), with a warning\n"
     "  --threads N         worker threads (default: all cores); the output is the same\n"
     "  --no-skeleton       skip the points on the neighbours' external skeletons (step d)\n"
     "  --verify            also run the exact internal checks (tiling of every slab, slice\n"
@@ -58,6 +61,7 @@ struct Arguments {
   std::string tets;
   std::string report;
   std::vector<std::string> rois;
+  io::PrepareOptions prepare;
   unsigned threads = 0;
   bool skeleton = true;
   bool quiet = false;
@@ -111,6 +115,17 @@ int parse(const std::vector<std::string>& args, Arguments& out) {
         return kExitInvalid;
       }
       out.threads = static_cast<unsigned>(n);
+    } else if (a == "--min-area") {
+      const std::string* v = value("--min-area");
+      if (!v) return kExitInvalid;
+      char* end = nullptr;
+      const double area = std::strtod(v->c_str(), &end);
+      if (v->empty() || *end != '\0' || !std::isfinite(area) || area < 0) {
+        std::fprintf(stderr, "strata reconstruct: --min-area takes a number of mm^2 >= 0, not '%s'\n",
+                     v->c_str());
+        return kExitInvalid;
+      }
+      out.prepare.min_area_mm2 = area;
     } else if (a == "--no-skeleton") {
       out.skeleton = false;
     } else if (a == "--verify") {
@@ -230,7 +245,7 @@ int run_reconstruct(const std::vector<std::string>& argv) {
       for (const io::RtRoi& roi : set.rois) {
         if (!wanted.empty() && !wanted.count(roi.name)) continue;
         found.insert(roi.name);
-        const io::PreparedRoi prepared = io::prepare_roi(roi);
+        const io::PreparedRoi prepared = io::prepare_roi(roi, args.prepare);
         if (!args.quiet)
           for (const std::string& w : prepared.warnings)
             std::fprintf(stderr, "strata reconstruct: warning: %s\n", w.c_str());

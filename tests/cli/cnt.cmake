@@ -19,3 +19,14 @@ add_test(NAME cli_reconstruct_single_plane_warns
 set_tests_properties(cli_reconstruct_single_plane_warns PROPERTIES PASS_REGULAR_EXPRESSION
   "warning: ROI-1: contours on a single plane bound no solid"
   FAIL_REGULAR_EXPRESSION "fails a check")
+
+# --min-area sets the area below which RT contours are dropped (default 0.1 mm^2).
+add_test(NAME cli_reconstruct_min_area
+         COMMAND strata_cli reconstruct ${CMAKE_CURRENT_SOURCE_DIR}/data/rtstruct/dicompyler_rtss.dcm
+                 --roi "Lt Lung" --min-area 0.01 -o ${CMAKE_CURRENT_BINARY_DIR}/min_area_out)
+set_tests_properties(cli_reconstruct_min_area PROPERTIES
+  PASS_REGULAR_EXPRESSION "contour 12 \\(item at byte [0-9]+\\) of area 0\\.0018 mm\\^2 is below 0\\.01 mm\\^2; dropped"
+  FAIL_REGULAR_EXPRESSION "of area 0\\.0104 mm")
+add_test(NAME cli_reconstruct_min_area_bad
+         COMMAND strata_cli reconstruct x.dcm -o out --min-area -1)
+set_tests_properties(cli_reconstruct_min_area_bad PROPERTIES WILL_FAIL TRUE)
