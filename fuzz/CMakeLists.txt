@@ -24,6 +24,13 @@ foreach(source ${strata_fuzz_sources})
   target_include_directories(replay_${name} PRIVATE ${PROJECT_SOURCE_DIR}/geom/src
     ${PROJECT_SOURCE_DIR}/delaunay2d/src ${PROJECT_SOURCE_DIR}/slab3d/src ${PROJECT_SOURCE_DIR}/io/src)
   add_test(NAME replay_${name} COMMAND replay_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  if(name STREQUAL "reconstruct")
+    # Inputs where the manifold repair still leaves a defect (issue 4): they must not
+    # crash, and the defect must be reported by the statistics (never silent).
+    add_test(NAME replay_reconstruct_open
+             COMMAND replay_${name} ${PROJECT_SOURCE_DIR}/tests/data/regress/reconstruct_open)
+    set_tests_properties(replay_reconstruct_open PROPERTIES ENVIRONMENT STRATA_FUZZ_REPORTED_OK=1)
+  endif()
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     add_executable(fuzz_${name} ${source})
     target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
