@@ -115,11 +115,12 @@ class Repairer {
           const std::uint32_t v = queue_.front();
           queue_.pop_front();
           queued_[v] = 0;
-          gather(v);
-          if (manifold()) {
+          if (quick_manifold(v)) {
             failed_[v] = 0;
             continue;
           }
+          gather(v);
+          manifold();  // sets pinch_ for vertex_moves()
           const std::vector<Move> moves = vertex_moves();
           bool done = false;
           for (const Move& m : moves)
@@ -269,22 +270,54 @@ class Repairer {
     }
   }
 
-  bool bad(std::uint32_t u) {
-    gather(u);
-    return !manifold();
+  bool bad(std::uint32_t u) { return !quick_manifold(u); }
+
+  // manifold() for vertex v without building its link: the boundary edges of the kept
+  // link straight from the tets' neighbour arrays (a face containing v separates two
+  // tets around v, or lies on the hull or in a plane: then the twin across the plane).
+  // The same answer as gather(v) + manifold(), at a fraction of the cost.
+  bool quick_manifold(std::uint32_t v) {
+    const std::uint32_t i = plane_of(v);
+    const std::uint32_t x = v - offset_[i];
+    boundary_.clear();
+    for (int side = 0; side < 2; ++side) {
+      if (side == 0 && i == 0) continue;
+      const std::uint32_t s = side == 0 ? i - 1 : i;
+      if (!has(s)) continue;
+      const SlabTets& g = slabs_[s].g;
+      const std::vector<std::uint8_t>& keep = slabs_[s].keep;
+      const std::uint32_t me = side == 0 ? g.lower_vertices + x : x;
+      for (std::uint32_t k = start_[s][me]; k < start_[s][me + 1]; ++k) {
+        const std::uint32_t t = list_[s][k];
+        if (!keep[t]) continue;
+        const auto& tv = g.v[t];
+        int kv = 0;
+        while (tv[kv] != me) ++kv;
+        for (int f = 0; f < 4; ++f) {
+          if (f == kv) continue;
+          const std::int32_t nb = g.n[t][f];
+          bool other = false;
+          if (nb >= 0) {
+            other = keep[static_cast<std::uint32_t>(nb)] != 0;
+          } else if (nb == kPlaneFace) {
+            const auto w = twin(s, t);
+            other = w.first != kNone && slabs_[w.first].keep[w.second] != 0;
+          }
+          if (other) continue;
+          std::uint32_t a[2];
+          int m = 0;
+          for (int q = 0; q < 4; ++q)
+            if (q != f && q != kv) a[m++] = global(s, tv[q]);
+          boundary_.push_back({a[0], a[1]});
+        }
+      }
+    }
+    return boundary_is_one_cycle();
   }
 
-  bool kept(std::int32_t j) const { return j != kVoid && nodes_[static_cast<std::size_t>(j)].kept; }
-
-  // Whether the boundary edges of the kept link form one simple cycle (or none). Sets
-  // pinch_ to a link vertex with more than two boundary edges, if any.
-  bool manifold() {
-    boundary_.clear();
-    for (const Node& n : nodes_) {
-      if (!n.kept) continue;
-      for (int e = 0; e < 3; ++e)
-        if (!kept(n.nb[e])) boundary_.push_back({n.edge[e][0], n.edge[e][1]});
-    }
+  // Whether boundary_ (edges of the link) is empty or one simple cycle; sets pinch_ to a
+  // link vertex with more than two boundary edges, if any.
+  bool boundary_is_one_cycle() {
     pinch_ = kNone;
     if (boundary_.empty()) return true;
     ends_.clear();
@@ -309,6 +342,20 @@ class Repairer {
     for (std::uint32_t k = 0; k < ends_.size(); ++k)
       if (uf.find(k) != 0) return false;  // several cycles
     return true;
+  }
+
+  bool kept(std::int32_t j) const { return j != kVoid && nodes_[static_cast<std::size_t>(j)].kept; }
+
+  // Whether the boundary edges of the kept link form one simple cycle (or none). Sets
+  // pinch_ to a link vertex with more than two boundary edges, if any.
+  bool manifold() {
+    boundary_.clear();
+    for (const Node& n : nodes_) {
+      if (!n.kept) continue;
+      for (int e = 0; e < 3; ++e)
+        if (!kept(n.nb[e])) boundary_.push_back({n.edge[e][0], n.edge[e][1]});
+    }
+    return boundary_is_one_cycle();
   }
 
   // A tentative change: the previous value of every tet it set, and the state before it
