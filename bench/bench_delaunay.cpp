@@ -10,6 +10,12 @@
 //            --max-random vertices, 2e5 by default).
 // Reported: processor-time microseconds per input vertex for (a) and for (a)-(c), mean walk steps per
 // located point, points added by (b) and (c) in % of the input.
+//
+// For instruction counts (the machine is shared, wall times drift), one size, one order and
+// step (a) only, e.g.
+//   valgrind --tool=callgrind build/bin/strata-bench delaunay --min 1e5 --max 1e5
+//       --orders contour --a-only
+// and divide the instructions of PlaneTriangulation::build by n.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -77,7 +83,7 @@ struct Run {
   double obtuse_pct = -1;
 };
 
-Run run_plane(const std::vector<Contour>& contours, std::size_t n, bool spatial) {
+Run run_plane(const std::vector<Contour>& contours, std::size_t n, bool spatial, bool a_only_run) {
   Run r;
   r.n = n;
   r.order = spatial ? "sorted" : "contour";
@@ -91,6 +97,7 @@ Run run_plane(const std::vector<Contour>& contours, std::size_t n, bool spatial)
     r.us_a = seconds_since(t0) * 1e6 / double(n);
     r.walk = double(p.stats().walk_steps) / double(std::max<std::uint64_t>(1, p.stats().insertions));
   }
+  if (a_only_run) return r;
   PlaneOptions all;
   all.spatial_order = spatial;
   t0 = std::clock();
@@ -135,28 +142,43 @@ int run(const std::vector<std::string>& args) {
   bool json = false;
   std::size_t max_n = 1000000;
   std::size_t max_random = 200000;
+  std::size_t min_n = 1000;
+  std::string orders = "contour,sorted,random";
+  bool a_only = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--json") {
       json = true;
     } else if (args[i] == "--max" && i + 1 < args.size()) {
       max_n = static_cast<std::size_t>(std::atof(args[++i].c_str()));
+    } else if (args[i] == "--min" && i + 1 < args.size()) {
+      min_n = static_cast<std::size_t>(std::atof(args[++i].c_str()));
+    } else if (args[i] == "--orders" && i + 1 < args.size()) {
+      orders = args[++i];
+    } else if (args[i] == "--a-only") {
+      a_only = true;
     } else if (args[i] == "--max-random" && i + 1 < args.size()) {
       max_random = static_cast<std::size_t>(std::atof(args[++i].c_str()));
     } else {
       std::fprintf(stderr,
-                   "usage: strata-bench delaunay [--json] [--max N] [--max-random N]\n"
-                   "  sizes 1e3, 1e4, ... up to N (default 1e6; 1e7 takes ~1 min)\n");
+                   "usage: strata-bench delaunay [--json] [--min N] [--max N] [--max-random N]\n"
+                   "                             [--orders contour,sorted,random] [--a-only]\n"
+                   "  sizes N0, 10 N0, ... from --min (default 1e3) up to --max (default 1e6;\n"
+                   "  1e7 takes ~1 min); --a-only skips (a)-(c)\n");
       return 2;
     }
   }
+  const auto wanted = [&](const char* order) {
+    return ("," + orders + ",").find(std::string(",") + order + ",") != std::string::npos;
+  };
   std::vector<Run> runs;
-  for (std::size_t n = 1000; n <= max_n; n *= 10) {
+  for (std::size_t n = std::max<std::size_t>(1, min_n); n <= max_n; n *= 10) {
     const std::vector<Contour> contours = make_contours(n);
-    runs.push_back(run_plane(contours, n, false));
-    runs.push_back(run_plane(contours, n, true));
-    if (n <= max_random) runs.push_back(run_random(contours, n));
+    const std::size_t before = runs.size();
+    if (wanted("contour")) runs.push_back(run_plane(contours, n, false, a_only));
+    if (wanted("sorted")) runs.push_back(run_plane(contours, n, true, a_only));
+    if (wanted("random") && n <= max_random) runs.push_back(run_random(contours, n));
     if (!json) {
-      for (std::size_t k = runs.size() - (n <= max_random ? 3 : 2); k < runs.size(); ++k) {
+      for (std::size_t k = before; k < runs.size(); ++k) {
         const Run& r = runs[k];
         std::printf("n=%-9zu %-8s (a) %7.3f us/vertex  (a)-(c) %7s us/vertex  walk %6.2f  "
                     "added: containment %s%%, obtuse %s%%\n",

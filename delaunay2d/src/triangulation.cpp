@@ -13,6 +13,7 @@
 #include "hilbert.hpp"
 #include "strata/delaunay2d/triangulation.hpp"
 #include "strata/geom/predicates.hpp"
+#include "predicates_inline.hpp"  // geom::fast: the same predicates with the filter inlined
 
 namespace strata::delaunay2d {
 
@@ -20,6 +21,17 @@ namespace {
 
 constexpr int kNext[3] = {1, 2, 0};
 constexpr int kPrev[3] = {2, 0, 1};
+
+// kInfiniteVertex is the largest id: one comparison tells infinite triangles apart.
+inline bool has_infinite_vertex(const Triangle& tr) {
+  return std::max(tr.v[0], std::max(tr.v[1], tr.v[2])) == kInfiniteVertex;
+}
+
+// Index of neighbour u in tr.n (precondition: u is a neighbour of tr). Without branches:
+// which neighbour matches is as good as random, so a branch would often be mispredicted.
+inline int neighbour_index(const Triangle& tr, TriangleId u) {
+  return static_cast<int>(tr.n[1] == u) | (static_cast<int>(tr.n[2] == u) << 1);
+}
 
 bool lex_less(const geom::Point2& a, const geom::Point2& b) {
   return a.x < b.x || (a.x == b.x && a.y < b.y);
@@ -44,22 +56,22 @@ void check_range(const geom::Point2& p) {
 // ---- predicates by vertex id ----------------------------------------------------------
 
 int Triangulation::orient(VertexId a, VertexId b, VertexId c) const {
-  return geom::orient2d(points_[a], points_[b], points_[c]);
+  return geom::fast::orient2d(points_[a], points_[b], points_[c]);
 }
 
 bool Triangulation::conflict(TriangleId t, VertexId p) const {
   const Triangle& tr = triangles_[t];
-  for (int i = 0; i < 3; ++i) {
-    if (tr.v[i] == kInfiniteVertex) {
-      const VertexId a = tr.v[kNext[i]];
-      const VertexId b = tr.v[kPrev[i]];
-      const int o = orient(a, b, p);
-      if (o != 0) return o > 0;
-      return strictly_between(points_[a], points_[b], points_[p]);
-    }
+  const VertexId v0 = tr.v[0], v1 = tr.v[1], v2 = tr.v[2];
+  if (has_infinite_vertex(tr)) {
+    const int i = v0 == kInfiniteVertex ? 0 : v1 == kInfiniteVertex ? 1 : 2;
+    const VertexId a = tr.v[kNext[i]];
+    const VertexId b = tr.v[kPrev[i]];
+    const int o = orient(a, b, p);
+    if (o != 0) return o > 0;
+    return strictly_between(points_[a], points_[b], points_[p]);
   }
-  return geom::incircle_sos(points_[tr.v[0]], tr.v[0], points_[tr.v[1]], tr.v[1],
-                            points_[tr.v[2]], tr.v[2], points_[p], p) > 0;
+  const geom::Point2* pts = points_.data();
+  return geom::fast::incircle_sos(pts[v0], v0, pts[v1], v1, pts[v2], v2, pts[p], p) > 0;
 }
 
 // ---- point location ---------------------------------------------------------------------
@@ -82,14 +94,11 @@ Location Triangulation::locate(const geom::Point2& p, TriangleId start) const {
   for (;;) {
     ++steps;
     const Triangle& tr = triangles_[t];
-    const int inf = tr.v[0] == kInfiniteVertex   ? 0
-                    : tr.v[1] == kInfiniteVertex ? 1
-                    : tr.v[2] == kInfiniteVertex ? 2
-                                                 : -1;
-    if (inf >= 0) {
+    if (has_infinite_vertex(tr)) {
+      const int inf = tr.v[0] == kInfiniteVertex ? 0 : tr.v[1] == kInfiniteVertex ? 1 : 2;
       const VertexId a = tr.v[kNext[inf]];
       const VertexId b = tr.v[kPrev[inf]];
-      const int o = geom::orient2d(points_[a], points_[b], p);
+      const int o = geom::fast::orient2d(points_[a], points_[b], p);
       if (o > 0) {
         loc.kind = Location::Kind::Outside;
         loc.triangle = t;
@@ -108,7 +117,7 @@ Location Triangulation::locate(const geom::Point2& p, TriangleId start) const {
           const Triangle& ut = triangles_[u];
           loc.kind = Location::Kind::Edge;
           loc.triangle = u;
-          loc.index = ut.n[0] == t ? 0 : ut.n[1] == t ? 1 : 2;
+          loc.index = neighbour_index(ut, t);
           break;
         }
       }
@@ -129,10 +138,9 @@ Location Triangulation::locate(const geom::Point2& p, TriangleId start) const {
     int zeros = 0;
     int zero_edges[3];
     bool moved = false;
-    for (int k = 0; k < 3; ++k) {
-      const int e = (first + k) % 3;
+    for (int k = 0, e = first; k < 3; ++k, e = kNext[e]) {
       if (tr.n[e] == previous) continue;  // p is strictly on this side of that edge
-      const int o = geom::orient2d(points_[tr.v[kNext[e]]], points_[tr.v[kPrev[e]]], p);
+      const int o = geom::fast::orient2d(points_[tr.v[kNext[e]]], points_[tr.v[kPrev[e]]], p);
       if (o < 0) {
         previous = t;
         t = tr.n[e];
@@ -161,36 +169,34 @@ Location Triangulation::locate(const geom::Point2& p, TriangleId start) const {
 // ---- topology updates -------------------------------------------------------------------
 
 namespace {
-// Replaces the neighbour `from` of triangle t by `to`.
-inline void relink(std::vector<Triangle>& tris, TriangleId t, TriangleId from, TriangleId to) {
+// Replaces the neighbour `from` of triangle t by `to` (precondition: t has neighbour `from`).
+inline void relink(Triangle* tris, TriangleId t, TriangleId from, TriangleId to) {
   Triangle& tr = tris[t];
-  for (int i = 0; i < 3; ++i) {
-    if (tr.n[i] == from) {
-      tr.n[i] = to;
-      return;
-    }
-  }
+  tr.n[neighbour_index(tr, from)] = to;
 }
 }  // namespace
 
 // (v0, v1, v2) -> (v0, v1, p), (v1, v2, p), (v2, v0, p), each with p at index 2.
 void Triangulation::split_face(TriangleId t, VertexId p) {
-  const Triangle old = triangles_[t];
-  log_touched(old.v[0], old.v[1], old.v[2], p);
+  const Triangle& old = triangles_[t];
+  const VertexId v0 = old.v[0], v1 = old.v[1], v2 = old.v[2];
+  const TriangleId n0 = old.n[0], n1 = old.n[1], n2 = old.n[2];
+  log_touched(v0, v1, v2, p);
   const TriangleId t1 = static_cast<TriangleId>(triangles_.size());
   const TriangleId t2 = t1 + 1;
-  triangles_.push_back({{old.v[1], old.v[2], p}, {t2, t, old.n[0]}});
-  triangles_.push_back({{old.v[2], old.v[0], p}, {t, t1, old.n[1]}});
-  triangles_[t] = {{old.v[0], old.v[1], p}, {t1, t2, old.n[2]}};
-  relink(triangles_, old.n[0], t, t1);
-  relink(triangles_, old.n[1], t, t2);
-  set_vertex_triangle(old.v[0], t);
-  set_vertex_triangle(old.v[1], t);
-  set_vertex_triangle(old.v[2], t1);
+  triangles_.push_back({{v1, v2, p}, {t2, t, n0}});
+  triangles_.push_back({{v2, v0, p}, {t, t1, n1}});
+  Triangle* const tris = triangles_.data();
+  tris[t] = {{v0, v1, p}, {t1, t2, n2}};
+  relink(tris, n0, t, t1);
+  relink(tris, n1, t, t2);
+  set_vertex_triangle(v0, t);
+  set_vertex_triangle(v1, t);
+  set_vertex_triangle(v2, t1);
   vertex_triangle_[p] = t;
-  flip_stack_.push_back(t * 3 + 2);
-  flip_stack_.push_back(t1 * 3 + 2);
-  flip_stack_.push_back(t2 * 3 + 2);
+  push_edge(t, 2);
+  push_edge(t1, 2);
+  push_edge(t2, 2);
 }
 
 // p on edge e = (a, b) of finite t = (c, a, b); u = (w, b, a) across. Four triangles:
@@ -209,7 +215,7 @@ void Triangulation::split_edge(TriangleId t, int e, VertexId p) {
   const TriangleId tn_b = told.n[kPrev[e]];  // across (c, a)
   const TriangleId u = told.n[e];
   const Triangle uold = triangles_[u];
-  const int f = uold.n[0] == t ? 0 : uold.n[1] == t ? 1 : 2;
+  const int f = neighbour_index(uold, t);
   const VertexId w = uold.v[f];
   // In u = (w, b, a): index of b is f+1, of a is f+2.
   const TriangleId un_b = uold.n[kNext[f]];  // across (a, w)
@@ -222,58 +228,64 @@ void Triangulation::split_edge(TriangleId t, int e, VertexId p) {
   triangles_.push_back({{c, p, b}, {u, tn_a, t}});
   triangles_[u] = {{w, b, p}, {t1, u1, un_a}};
   triangles_.push_back({{w, p, a}, {t, un_b, u}});
-  relink(triangles_, tn_a, t, t1);
-  relink(triangles_, un_b, u, u1);
+  relink(triangles_.data(), tn_a, t, t1);
+  relink(triangles_.data(), un_b, u, u1);
   set_vertex_triangle(c, t);
   set_vertex_triangle(a, t);
   set_vertex_triangle(b, t1);
   set_vertex_triangle(w, u);
   vertex_triangle_[p] = t;
-  flip_stack_.push_back(t * 3 + 2);
-  flip_stack_.push_back(t1 * 3 + 1);
-  flip_stack_.push_back(u * 3 + 2);
-  flip_stack_.push_back(u1 * 3 + 1);
+  push_edge(t, 2);
+  push_edge(t1, 1);
+  push_edge(u, 2);
+  push_edge(u1, 1);
 }
 
 // t = (p, a, b) up to rotation with p = v[i]; u = (d, b, a) across ab. Afterwards
 // t = (p, a, d), u = (p, d, b): the diagonal ab becomes pd.
 void Triangulation::flip(TriangleId t, int i) {
-  const Triangle told = triangles_[t];
-  const VertexId p = told.v[i];
-  const VertexId a = told.v[kNext[i]];
-  const VertexId b = told.v[kPrev[i]];
-  const TriangleId tn_a = told.n[kNext[i]];  // across (b, p)
-  const TriangleId tn_b = told.n[kPrev[i]];  // across (p, a)
-  const TriangleId u = told.n[i];
-  const Triangle uold = triangles_[u];
-  const int j = uold.n[0] == t ? 0 : uold.n[1] == t ? 1 : 2;
-  const VertexId d = uold.v[j];
-  const TriangleId un_b = uold.n[kNext[j]];  // across (a, d)
-  const TriangleId un_a = uold.n[kPrev[j]];  // across (d, b)
+  Triangle* const tris = triangles_.data();
+  // Scalars first (read through the array: a local copy of a Triangle indexed by i would
+  // go through the stack), then the writes.
+  const Triangle& tt = tris[t];
+  const int i_next = kNext[i];
+  const int i_prev = kPrev[i];
+  const VertexId p = tt.v[i];
+  const VertexId a = tt.v[i_next];
+  const VertexId b = tt.v[i_prev];
+  const TriangleId tn_a = tt.n[i_next];  // across (b, p)
+  const TriangleId tn_b = tt.n[i_prev];  // across (p, a)
+  const TriangleId u = tt.n[i];
+  const Triangle& ut = tris[u];
+  const int j = neighbour_index(ut, t);
+  const VertexId d = ut.v[j];
+  const TriangleId un_b = ut.n[kNext[j]];  // across (a, d)
+  const TriangleId un_a = ut.n[kPrev[j]];  // across (d, b)
   log_touched(p, a, b, d);
-  triangles_[t] = {{p, a, d}, {un_b, u, tn_b}};
-  triangles_[u] = {{p, d, b}, {un_a, tn_a, t}};
-  relink(triangles_, un_b, u, t);
-  relink(triangles_, tn_a, t, u);
+  tris[t] = {{p, a, d}, {un_b, u, tn_b}};
+  tris[u] = {{p, d, b}, {un_a, tn_a, t}};
+  relink(tris, un_b, u, t);
+  relink(tris, tn_a, t, u);
   set_vertex_triangle(p, t);
   set_vertex_triangle(a, t);
   set_vertex_triangle(d, t);
   set_vertex_triangle(b, u);
   ++stats_.flips;
-  flip_stack_.push_back(t * 3 + 0);
-  flip_stack_.push_back(u * 3 + 0);
+  push_edge(t, 0);
+  push_edge(u, 0);
 }
 
 // Lawson: every queued entry names a triangle with p at that index; flip the edge
 // opposite p while p conflicts with the triangle across it.
 void Triangulation::legalize(VertexId p) {
   while (!flip_stack_.empty()) {
-    const std::uint32_t entry = flip_stack_.back();
+    const std::uint64_t entry = flip_stack_.back();
     flip_stack_.pop_back();
-    const TriangleId t = entry / 3;
-    const int i = static_cast<int>(entry % 3);
-    if (triangles_[t].v[i] != p) continue;
-    if (conflict(triangles_[t].n[i], p)) flip(t, i);
+    const TriangleId t = static_cast<TriangleId>(entry >> 2);
+    const int i = static_cast<int>(entry & 3);
+    const Triangle& tr = triangles_[t];
+    if (tr.v[i] != p) continue;
+    if (conflict(tr.n[i], p)) flip(t, i);
   }
 }
 

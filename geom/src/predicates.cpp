@@ -32,21 +32,14 @@ namespace {
 
 using exact::Expansion;
 
-constexpr double kU = 0x1p-53;
-constexpr double kOrient2dBound = 4.0 * kU;
+// kU, kOrient2dBound, kIncircleBound and decide() are in predicates_inline.hpp, with the
+// 2D filters (inlined into the triangulation).
+using detail::decide;
+using detail::kU;
 constexpr double kCrossBound = 4.0 * kU;
 constexpr double kOrient3dBound = 8.0 * kU;
-constexpr double kIncircleBound = 11.0 * kU;
 constexpr double kLiftedDifferenceBound = 11.0 * kU;
 constexpr double kInsphereBound = 16.0 * kU;
-
-
-// Decides when |det| exceeds the bound; 0 means "ask the exact path".
-inline int decide(double det, double bound) {
-  if (det > bound) return 1;
-  if (-det > bound) return -1;
-  return 0;
-}
 
 // ---- exact building blocks on raw (untranslated) coordinates ----------------------
 
@@ -198,12 +191,7 @@ PerturbedPoint<Fn> perturbed(Rank rank, Fn fn) {
 
 namespace detail {
 
-int orient2d_filter(const Point2& a, const Point2& b, const Point2& c) {
-  const double left = (a.x - c.x) * (b.y - c.y);
-  const double right = (a.y - c.y) * (b.x - c.x);
-  const double det = left - right;
-  return decide(det, kOrient2dBound * (std::fabs(left) + std::fabs(right)));
-}
+// orient2d_filter and incircle_filter: inline, in predicates_inline.hpp.
 
 int orient2d_exact(const Point2& a, const Point2& b, const Point2& c) {
   require_exact_range("orient2d", a, b, c);
@@ -227,24 +215,6 @@ int cross_exact(const Point2& a, const Point2& b, const Point2& c, const Point2&
   if (diff.exact) return cross_of(x1, y1, x2, y2).sign();
   // (b - a) x (d - c) = b x d - b x c - a x d + a x c
   return ((cross2(b, d) - cross2(b, c)) + (cross2(a, c) - cross2(a, d))).sign();
-}
-
-int incircle_filter(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
-  const double adx = a.x - d.x, ady = a.y - d.y;
-  const double bdx = b.x - d.x, bdy = b.y - d.y;
-  const double cdx = c.x - d.x, cdy = c.y - d.y;
-  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
-  const double cdxady = cdx * ady, adxcdy = adx * cdy;
-  const double adxbdy = adx * bdy, bdxady = bdx * ady;
-  const double alift = adx * adx + ady * ady;
-  const double blift = bdx * bdx + bdy * bdy;
-  const double clift = cdx * cdx + cdy * cdy;
-  const double det =
-      alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
-  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
-                           (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
-                           (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
-  return decide(det, kIncircleBound * permanent);
 }
 
 // Double-double numbers (hi + lo, |lo| <= ulp(hi)/2) for the first-order stage below.
@@ -512,10 +482,7 @@ int crossing_determinant_exact(const Point2& a, const Point2& b, const Point2& c
 
 // ---- public predicates --------------------------------------------------------------
 
-int orient2d(const Point2& a, const Point2& b, const Point2& c) {
-  const int s = detail::orient2d_filter(a, b, c);
-  return s != 0 ? s : detail::orient2d_exact(a, b, c);
-}
+int orient2d(const Point2& a, const Point2& b, const Point2& c) { return fast::orient2d(a, b, c); }
 
 int cross_of_differences(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
   const int s = detail::cross_filter(a, b, c, d);
@@ -542,7 +509,13 @@ int insphere(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
 // (-1)^(row + 3) times the orientation of the other three rows.
 int incircle_sos(const Point2& a, Rank ra, const Point2& b, Rank rb, const Point2& c, Rank rc,
                  const Point2& d, Rank rd) {
-  const int s = incircle(a, b, c, d);
+  return fast::incircle_sos(a, ra, b, rb, c, rc, d, rd);
+}
+
+// The filter of incircle() could not decide (or was not asked: the result is the same).
+int detail::incircle_sos_exact(const Point2& a, Rank ra, const Point2& b, Rank rb,
+                               const Point2& c, Rank rc, const Point2& d, Rank rd) {
+  const int s = detail::incircle_exact(a, b, c, d);
   if (s != 0) return s;
   if (ra == rb || ra == rc || ra == rd || rb == rc || rb == rd || rc == rd) return 0;  // equal rows
   return first_nonzero_in_rank_order(

@@ -3,13 +3,11 @@
 // cannot decide) and the exact evaluation (always the exact sign).
 #pragma once
 
+#include "predicates_inline.hpp"  // orient2d_filter, incircle_filter (inline), orient2d_exact
 #include "strata/geom/point.hpp"
 
 namespace strata::geom::detail {
 
-int orient2d_filter(const Point2& a, const Point2& b, const Point2& c);
-int orient2d_exact(const Point2& a, const Point2& b, const Point2& c);
-int incircle_filter(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
 int incircle_exact(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
 int orient3d_filter(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
 int orient3d_exact(const Point3& a, const Point3& b, const Point3& c, const Point3& d);

@@ -209,7 +209,10 @@ class Triangulation {
   VertexId last_ = kInfiniteVertex;
   int dimension_ = -1;
   TriangulationStats stats_;
-  std::vector<std::uint32_t> flip_stack_;
+  std::vector<std::uint64_t> flip_stack_;  // (triangle << 2) | index of the new vertex
+  void push_edge(TriangleId t, int i) {
+    flip_stack_.push_back((static_cast<std::uint64_t>(t) << 2) | static_cast<std::uint64_t>(i));
+  }
   std::vector<VertexId>* touched_ = nullptr;  // see log_touched
 };
 

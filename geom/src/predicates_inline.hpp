@@ -1,0 +1,91 @@
+// The floating-point filters of the 2D predicates, inline, and fast entry points that
+// inline them: the filter decides almost every call made by the triangulation, so its
+// cost is the cost of the predicate, and a call into predicates.cpp (plus the layers
+// incircle_sos -> incircle -> filter) doubled it. The exact stages stay out of line.
+//
+// Internal to the strata library (a src/ header, not a public one): the filters' error
+// bounds assume that every +, -, x rounds once, which the library's build guarantees with
+// -ffp-contract=off (a fused multiply-add would change the roundings the bounds count).
+// A public inline version would be compiled with the consumer's flags instead. So the
+// public functions of predicates.hpp stay out of line and call the same filters; code
+// inside the library (delaunay2d) may call geom::fast:: directly.
+//
+// Results are exactly those of the public functions of the same name: the same filter
+// (the same expression, evaluated in the same order), then the same exact stage.
+#pragma once
+
+#include <cmath>
+
+#include "strata/geom/point.hpp"
+
+namespace strata::geom {
+
+namespace detail {
+
+// Error bounds: (k + 1) u times the permanent, k the rounding depth of each filter, as
+// derived in the comment at the top of predicates.cpp (orient2d: k = 3, incircle: k = 10).
+constexpr double kU = 0x1p-53;
+constexpr double kOrient2dBound = 4.0 * kU;
+constexpr double kIncircleBound = 11.0 * kU;
+
+// Decides when |det| exceeds the bound; 0 means "ask the exact path". Without branches:
+// the sign is as good as random in a triangulation, so a branch on it would be
+// mispredicted about half the time (and the caller branches on the result anyway).
+inline int decide(double det, double bound) {
+  return static_cast<int>(det > bound) - static_cast<int>(-det > bound);
+}
+
+// +1 / -1 when the filter proves the sign of orient2d, 0 when it cannot decide.
+inline int orient2d_filter(const Point2& a, const Point2& b, const Point2& c) {
+  const double left = (a.x - c.x) * (b.y - c.y);
+  const double right = (a.y - c.y) * (b.x - c.x);
+  const double det = left - right;
+  return decide(det, kOrient2dBound * (std::fabs(left) + std::fabs(right)));
+}
+
+// +1 / -1 when the filter proves the sign of incircle, 0 when it cannot decide.
+inline int incircle_filter(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  const double adx = a.x - d.x, ady = a.y - d.y;
+  const double bdx = b.x - d.x, bdy = b.y - d.y;
+  const double cdx = c.x - d.x, cdy = c.y - d.y;
+  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+  const double cdxady = cdx * ady, adxcdy = adx * cdy;
+  const double adxbdy = adx * bdy, bdxady = bdx * ady;
+  const double alift = adx * adx + ady * ady;
+  const double blift = bdx * bdx + bdy * bdy;
+  const double clift = cdx * cdx + cdy * cdy;
+  const double det =
+      alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
+  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
+                           (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
+                           (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
+  return decide(det, kIncircleBound * permanent);
+}
+
+// Out of line (predicates.cpp): the exact stages.
+int orient2d_exact(const Point2& a, const Point2& b, const Point2& c);
+/// incircle_sos() after its filter could not decide: the exact sign, then the
+/// perturbation. Same result as incircle_sos().
+int incircle_sos_exact(const Point2& a, Rank ra, const Point2& b, Rank rb, const Point2& c,
+                       Rank rc, const Point2& d, Rank rd);
+
+}  // namespace detail
+
+namespace fast {
+
+/// = geom::orient2d(a, b, c), with the filter inlined.
+inline int orient2d(const Point2& a, const Point2& b, const Point2& c) {
+  const int s = detail::orient2d_filter(a, b, c);
+  return s != 0 ? s : detail::orient2d_exact(a, b, c);
+}
+
+/// = geom::incircle_sos(a, ra, ..., d, rd), with the filter inlined.
+inline int incircle_sos(const Point2& a, Rank ra, const Point2& b, Rank rb, const Point2& c,
+                        Rank rc, const Point2& d, Rank rd) {
+  const int s = detail::incircle_filter(a, b, c, d);
+  return s != 0 ? s : detail::incircle_sos_exact(a, ra, b, rb, c, rc, d, rd);
+}
+
+}  // namespace fast
+
+}  // namespace strata::geom
