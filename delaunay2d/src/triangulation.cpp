@@ -242,8 +242,9 @@ void Triangulation::split_edge(TriangleId t, int e, VertexId p) {
 }
 
 // t = (p, a, b) up to rotation with p = v[i]; u = (d, b, a) across ab. Afterwards
-// t = (p, a, d), u = (p, d, b): the diagonal ab becomes pd.
-void Triangulation::flip(TriangleId t, int i) {
+// t = (p, a, d), u = (p, d, b): the diagonal ab becomes pd. Returns u. (Inline: its only
+// caller is legalize.)
+inline TriangleId Triangulation::flip(TriangleId t, int i) {
   Triangle* const tris = triangles_.data();
   // Scalars first (read through the array: a local copy of a Triangle indexed by i would
   // go through the stack), then the writes.
@@ -271,22 +272,41 @@ void Triangulation::flip(TriangleId t, int i) {
   set_vertex_triangle(d, t);
   set_vertex_triangle(b, u);
   ++stats_.flips;
-  push_edge(t, 0);
-  push_edge(u, 0);
+  return u;
 }
 
 // Lawson: every queued entry names a triangle with p at that index; flip the edge
-// opposite p while p conflicts with the triangle across it.
+// opposite p while p conflicts with the triangle across it. The stack is LIFO; on entry
+// it holds the entries of the split (below flip_top_).
 void Triangulation::legalize(VertexId p) {
-  while (!flip_stack_.empty()) {
-    const std::uint64_t entry = flip_stack_.back();
-    flip_stack_.pop_back();
+  const geom::Point2* const pts = points_.data();
+  const geom::Point2 pp = pts[p];
+  std::size_t top = flip_top_;
+  std::uint64_t* stack = flip_stack_.data();
+  while (top > 0) {
+    const std::uint64_t entry = stack[--top];
     const TriangleId t = static_cast<TriangleId>(entry >> 2);
     const int i = static_cast<int>(entry & 3);
     const Triangle& tr = triangles_[t];
     if (tr.v[i] != p) continue;
-    if (conflict(tr.n[i], p)) flip(t, i);
+    const TriangleId u = tr.n[i];
+    const Triangle& ut = triangles_[u];
+    const VertexId u0 = ut.v[0], u1 = ut.v[1], u2 = ut.v[2];
+    // conflict(u, p), with p's point in registers for the common (finite) case.
+    const bool in_conflict =
+        has_infinite_vertex(ut)
+            ? conflict(u, p)
+            : geom::fast::incircle_sos(pts[u0], u0, pts[u1], u1, pts[u2], u2, pp, p) > 0;
+    if (!in_conflict) continue;
+    flip(t, i);
+    if (top + 2 > flip_stack_.size()) {
+      flip_stack_.resize(2 * top + 2);
+      stack = flip_stack_.data();
+    }
+    stack[top++] = static_cast<std::uint64_t>(t) << 2;  // (t, 0): t = (p, a, d)
+    stack[top++] = static_cast<std::uint64_t>(u) << 2;  // (u, 0): u = (p, d, b)
   }
+  flip_top_ = 0;
 }
 
 // ---- the collinear start ----------------------------------------------------------------

@@ -185,7 +185,7 @@ class Triangulation {
   void split_face(TriangleId t, VertexId p);
   void split_edge(TriangleId t, int e, VertexId p);
   void legalize(VertexId p);
-  void flip(TriangleId t, int i);
+  TriangleId flip(TriangleId t, int i);
   bool conflict(TriangleId t, VertexId p) const;
   int orient(VertexId a, VertexId b, VertexId c) const;
   TriangleId start_triangle(TriangleId start) const;
@@ -209,9 +209,13 @@ class Triangulation {
   VertexId last_ = kInfiniteVertex;
   int dimension_ = -1;
   TriangulationStats stats_;
-  std::vector<std::uint64_t> flip_stack_;  // (triangle << 2) | index of the new vertex
+  // Edges to check after a split: (triangle << 2) | index of the new vertex, the entries
+  // below flip_top_ (the vector's size is only room; see legalize).
+  std::vector<std::uint64_t> flip_stack_ = std::vector<std::uint64_t>(16);
+  std::size_t flip_top_ = 0;
   void push_edge(TriangleId t, int i) {
-    flip_stack_.push_back((static_cast<std::uint64_t>(t) << 2) | static_cast<std::uint64_t>(i));
+    if (flip_top_ == flip_stack_.size()) flip_stack_.resize(2 * flip_top_ + 16);
+    flip_stack_[flip_top_++] = (static_cast<std::uint64_t>(t) << 2) | static_cast<std::uint64_t>(i);
   }
   std::vector<VertexId>* touched_ = nullptr;  // see log_touched
 };
