@@ -150,10 +150,10 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
   for (std::uint32_t c = 0; c < count; ++c) {
     const std::size_t base = first[c];
     const std::size_t m = first[c + 1] - base;
-    for (std::size_t j = 0; j < m; ++j) {
+    for (std::size_t j = 0; j < m; ++j) {  // (no % m: a division per vertex costs)
       contour_[base + j] = c;
-      next_[base + j] = static_cast<VertexId>(base + (j + 1) % m);
-      prev_[base + j] = static_cast<VertexId>(base + (j + m - 1) % m);
+      next_[base + j] = static_cast<VertexId>(base + (j + 1 == m ? 0 : j + 1));
+      prev_[base + j] = static_cast<VertexId>(base + (j == 0 ? m - 1 : j - 1));
     }
   }
   // Two contour vertices at the same point: name both by contour and input index.
@@ -203,7 +203,8 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
       TriangleId t = first;
       do {
         const Triangle& tr = tri_.triangles_[t];
-        const int i = tr.v[0] == h1 ? 0 : tr.v[1] == h1 ? 1 : 2;
+        // Position of h1 without branches (it is as good as random).
+        const int i = static_cast<int>(tr.v[1] == h1) | (static_cast<int>(tr.v[2] == h1) << 1);
         if (tr.v[kNext[i]] == h2 || tr.v[kPrev[i]] == h2) return t;
         t = tr.n[kNext[i]];
       } while (t != first);
