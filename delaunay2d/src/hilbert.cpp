@@ -7,29 +7,59 @@ namespace strata::delaunay2d {
 
 namespace {
 
-constexpr int kBits = 21;
+constexpr int kBits = kHilbertBits;
 
-// Position of cell (x, y) along the Hilbert curve of a 2^kBits square: at each scale,
-// add the quadrant's offset, then rotate/reflect so the sub-square is in standard position.
-std::uint64_t hilbert_key(std::uint32_t x, std::uint32_t y) {
-  constexpr std::uint32_t side = 1u << kBits;
-  std::uint64_t key = 0;
-  for (std::uint32_t s = side / 2; s > 0; s /= 2) {
-    const std::uint32_t rx = (x & s) ? 1u : 0u;
-    const std::uint32_t ry = (y & s) ? 1u : 0u;
-    key += static_cast<std::uint64_t>(s) * s * ((3u * rx) ^ ry);
-    if (ry == 0) {
-      if (rx == 1) {
-        x = side - 1 - x;
-        y = side - 1 - y;
+// Position of cell (x, y) along the Hilbert curve of a 2^kBits square, two bits of key per
+// level from the top. Definition: at each scale, with (rx, ry) the cell's bits there, the
+// key digit is (3 rx) ^ ry; then, if ry == 0, the remaining bits are reflected (when
+// rx == 1: x -> ~x, y -> ~y) and swapped, so the sub-square is in standard position.
+// These transforms (swap, complement both) commute and form a group of four, so the
+// transform accumulated so far is a 2-bit state (bit 0 swap, bit 1 complement) and each
+// level is one lookup in 16-entry tables: no branches on the coordinates' bits (the
+// direct form mispredicted about 12 branches per point).
+struct HilbertTables {
+  std::uint8_t digit[16];  // [state * 4 + (bx << 1 | by)], bits of the untransformed cell
+  std::uint8_t next[16];   // state for the next level
+};
+
+constexpr HilbertTables make_hilbert_tables() {
+  HilbertTables t{};
+  for (int state = 0; state < 4; ++state) {
+    for (int b = 0; b < 4; ++b) {
+      int rx = b >> 1;
+      int ry = b & 1;
+      if (state & 1) {
+        const int tmp = rx;
+        rx = ry;
+        ry = tmp;
       }
-      std::swap(x, y);
+      if (state & 2) {
+        rx ^= 1;
+        ry ^= 1;
+      }
+      const int local = ry == 0 ? (rx == 1 ? 3 : 1) : 0;  // reflect and swap / swap / none
+      t.digit[state * 4 + b] = static_cast<std::uint8_t>((3 * rx) ^ ry);
+      t.next[state * 4 + b] = static_cast<std::uint8_t>(state ^ local);
     }
+  }
+  return t;
+}
+
+constexpr HilbertTables kHilbert = make_hilbert_tables();
+
+}  // namespace
+
+std::uint64_t hilbert_key(std::uint32_t x, std::uint32_t y) {
+  std::uint64_t key = 0;
+  unsigned state = 0;
+  for (int level = kBits - 1; level >= 0; --level) {
+    const unsigned cell = (((x >> level) & 1u) << 1) | ((y >> level) & 1u);
+    const unsigned index = state * 4 + cell;
+    key = key * 4 + kHilbert.digit[index];
+    state = kHilbert.next[index];
   }
   return key;
 }
-
-}  // namespace
 
 std::vector<std::uint32_t> hilbert_order(const std::vector<geom::Point2>& points) {
   const std::size_t n = points.size();

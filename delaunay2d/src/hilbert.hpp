@@ -9,6 +9,13 @@
 
 namespace strata::delaunay2d {
 
+/// Bits per coordinate of the Hilbert grid (2^21 cells a side).
+inline constexpr int kHilbertBits = 21;
+
+/// Position of cell (x, y) (precondition: x, y < 2^kHilbertBits) along the Hilbert curve
+/// that hilbert_order follows. Exposed for tests.
+std::uint64_t hilbert_key(std::uint32_t x, std::uint32_t y);
+
 /// Indices 0..n-1 of points sorted along a Hilbert curve over their bounding box (ties
 /// by index, so the order is deterministic). Coordinates only place points on the curve;
 /// no geometric decision depends on it.
