@@ -9,7 +9,10 @@
 //            from the previous vertex has no locality: O(sqrt n) steps; only up to
 //            --max-random vertices, 2e5 by default).
 // Reported: processor-time microseconds per input vertex for (a) and for (a)-(c), mean walk steps per
-// located point, points added by (b) and (c) in % of the input.
+// located point, points added by (b) and (c) in % of the input. The processor time of (a)
+// includes the kernel's: the page faults of the first touch of fresh memory (about 87 bytes
+// per vertex, 21 faults per 1000 vertices), each ~10 us on the development VM (the
+// hypervisor backs the page), so their count is shown too.
 //
 // For instruction counts (the machine is shared, wall times drift), one size, one order and
 // step (a) only, e.g.
@@ -23,6 +26,10 @@
 #include <ctime>
 #include <string>
 #include <vector>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <sys/resource.h>
+#endif
 
 #include "bench.hpp"
 #include "strata/delaunay2d/plane.hpp"
@@ -73,10 +80,20 @@ std::vector<Contour> make_contours(std::size_t n) {
 // Processor time, not wall time: the machine is shared, and the work is single-threaded.
 double seconds_since(std::clock_t t0) { return double(std::clock() - t0) / CLOCKS_PER_SEC; }
 
+// Minor page faults of this process so far, or -1 where unknown.
+double page_faults() {
+#if defined(__unix__) || defined(__APPLE__)
+  rusage u{};
+  if (getrusage(RUSAGE_SELF, &u) == 0) return double(u.ru_minflt);
+#endif
+  return -1;
+}
+
 struct Run {
   std::size_t n = 0;
   const char* order = "";
   double us_a = 0;
+  double faults_a = -1;  // page faults of (a) per 1000 vertices (< 0: unknown)
   double us_abc = -1;  // < 0: not measured
   double walk = 0;
   double containment_pct = -1;
@@ -91,10 +108,13 @@ Run run_plane(const std::vector<Contour>& contours, std::size_t n, bool spatial,
   a_only.containment = false;
   a_only.obtuse = false;
   a_only.spatial_order = spatial;
+  const double faults0 = page_faults();
   auto t0 = std::clock();
   {
     const PlaneTriangulation p(contours, 0.0, a_only);
     r.us_a = seconds_since(t0) * 1e6 / double(n);
+    const double faults1 = page_faults();
+    if (faults0 >= 0 && faults1 >= 0) r.faults_a = (faults1 - faults0) * 1e3 / double(n);
     r.walk = double(p.stats().walk_steps) / double(std::max<std::uint64_t>(1, p.stats().insertions));
   }
   if (a_only_run) return r;
@@ -122,13 +142,31 @@ Run run_random(const std::vector<Contour>& contours, std::size_t n) {
   Run r;
   r.n = n;
   r.order = "random";
+  const double faults0 = page_faults();
   const auto t0 = std::clock();
   Triangulation t;
   t.reserve(n);
   for (const Point2& p : pts) t.insert(p);
   r.us_a = seconds_since(t0) * 1e6 / double(n);
+  const double faults1 = page_faults();
+  if (faults0 >= 0 && faults1 >= 0) r.faults_a = (faults1 - faults0) * 1e3 / double(n);
   r.walk = double(t.stats().walk_steps) / double(n);
   return r;
+}
+
+// The best (least processor time) of k runs, field by field; faults go with the best (a).
+template <class F>
+Run best_of(int k, F&& once) {
+  Run best = once();
+  for (int i = 1; i < k; ++i) {
+    const Run r = once();
+    if (r.us_a < best.us_a) {
+      best.us_a = r.us_a;
+      best.faults_a = r.faults_a;
+    }
+    if (r.us_abc >= 0 && r.us_abc < best.us_abc) best.us_abc = r.us_abc;
+  }
+  return best;
 }
 
 std::string number(double v) {
@@ -145,6 +183,7 @@ int run(const std::vector<std::string>& args) {
   std::size_t min_n = 1000;
   std::string orders = "contour,sorted,random";
   bool a_only = false;
+  int repeat = 1;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--json") {
       json = true;
@@ -154,6 +193,8 @@ int run(const std::vector<std::string>& args) {
       min_n = static_cast<std::size_t>(std::atof(args[++i].c_str()));
     } else if (args[i] == "--orders" && i + 1 < args.size()) {
       orders = args[++i];
+    } else if (args[i] == "--repeat" && i + 1 < args.size()) {
+      repeat = std::max(1, std::atoi(args[++i].c_str()));
     } else if (args[i] == "--a-only") {
       a_only = true;
     } else if (args[i] == "--max-random" && i + 1 < args.size()) {
@@ -162,8 +203,10 @@ int run(const std::vector<std::string>& args) {
       std::fprintf(stderr,
                    "usage: strata-bench delaunay [--json] [--min N] [--max N] [--max-random N]\n"
                    "                             [--orders contour,sorted,random] [--a-only]\n"
+                   "                             [--repeat K]\n"
                    "  sizes N0, 10 N0, ... from --min (default 1e3) up to --max (default 1e6;\n"
-                   "  1e7 takes ~1 min); --a-only skips (a)-(c)\n");
+                   "  1e7 takes ~1 min); --a-only skips (a)-(c); --repeat: best of K runs (the\n"
+                   "  later ones may reuse memory the first one faulted in)\n");
       return 2;
     }
   }
@@ -174,15 +217,18 @@ int run(const std::vector<std::string>& args) {
   for (std::size_t n = std::max<std::size_t>(1, min_n); n <= max_n; n *= 10) {
     const std::vector<Contour> contours = make_contours(n);
     const std::size_t before = runs.size();
-    if (wanted("contour")) runs.push_back(run_plane(contours, n, false, a_only));
-    if (wanted("sorted")) runs.push_back(run_plane(contours, n, true, a_only));
-    if (wanted("random") && n <= max_random) runs.push_back(run_random(contours, n));
+    if (wanted("contour"))
+      runs.push_back(best_of(repeat, [&] { return run_plane(contours, n, false, a_only); }));
+    if (wanted("sorted"))
+      runs.push_back(best_of(repeat, [&] { return run_plane(contours, n, true, a_only); }));
+    if (wanted("random") && n <= max_random)
+      runs.push_back(best_of(repeat, [&] { return run_random(contours, n); }));
     if (!json) {
       for (std::size_t k = before; k < runs.size(); ++k) {
         const Run& r = runs[k];
-        std::printf("n=%-9zu %-8s (a) %7.3f us/vertex  (a)-(c) %7s us/vertex  walk %6.2f  "
-                    "added: containment %s%%, obtuse %s%%\n",
-                    r.n, r.order, r.us_a, number(r.us_abc).c_str(), r.walk,
+        std::printf("n=%-9zu %-8s (a) %7.3f us/vertex (%4s faults/1000)  (a)-(c) %7s us/vertex  "
+                    "walk %6.2f  added: containment %s%%, obtuse %s%%\n",
+                    r.n, r.order, r.us_a, number(r.faults_a).c_str(), number(r.us_abc).c_str(), r.walk,
                     number(r.containment_pct).c_str(), number(r.obtuse_pct).c_str());
       }
       std::fflush(stdout);
@@ -193,9 +239,10 @@ int run(const std::vector<std::string>& args) {
     for (std::size_t k = 0; k < runs.size(); ++k) {
       const Run& r = runs[k];
       std::printf("%s\n  {\"n\": %zu, \"order\": \"%s\", \"us_per_vertex_a\": %s, "
-                  "\"us_per_vertex_abc\": %s, \"walk_steps_mean\": %s, \"added_pct\": "
-                  "{\"containment\": %s, \"obtuse\": %s}}",
-                  k ? "," : "", r.n, r.order, number(r.us_a).c_str(), number(r.us_abc).c_str(),
+                  "\"page_faults_per_1000_a\": %s, \"us_per_vertex_abc\": %s, \"walk_steps_mean\": %s, "
+                  "\"added_pct\": {\"containment\": %s, \"obtuse\": %s}}",
+                  k ? "," : "", r.n, r.order, number(r.us_a).c_str(), number(r.faults_a).c_str(),
+                  number(r.us_abc).c_str(),
                   number(r.walk).c_str(), number(r.containment_pct).c_str(),
                   number(r.obtuse_pct).c_str());
     }
