@@ -94,7 +94,9 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
   std::vector<std::size_t> first(count + 1, 0);
   std::size_t total = 0;
   for (const geom::Contour& c : contours) total += c.points.size();
-  all.reserve(total);
+  // Room for the points (b) and (c) add (about 17% on traced contours; all becomes the
+  // triangulation's point array below, so its capacity is the one that counts).
+  all.reserve(total + total / 2 + 16);
   for (std::uint32_t c = 0; c < count; ++c) {
     const std::vector<geom::Point2>& pts = contours[c].points;
     for (std::size_t k = 0; k < pts.size(); ++k) {

@@ -194,9 +194,7 @@ void Triangulation::split_face(TriangleId t, VertexId p) {
   set_vertex_triangle(v1, t);
   set_vertex_triangle(v2, t1);
   vertex_triangle_[p] = t;
-  push_edge(t, 2);
-  push_edge(t1, 2);
-  push_edge(t2, 2);
+  push_edges({t, t1, t2}, {2, 2, 2});
 }
 
 // p on edge e = (a, b) of finite t = (c, a, b); u = (w, b, a) across. Four triangles:
@@ -235,10 +233,7 @@ void Triangulation::split_edge(TriangleId t, int e, VertexId p) {
   set_vertex_triangle(b, t1);
   set_vertex_triangle(w, u);
   vertex_triangle_[p] = t;
-  push_edge(t, 2);
-  push_edge(t1, 1);
-  push_edge(u, 2);
-  push_edge(u1, 1);
+  push_edges({t, t1, u, u1}, {2, 1, 2, 1});
 }
 
 // t = (p, a, b) up to rotation with p = v[i]; u = (d, b, a) across ab. Afterwards

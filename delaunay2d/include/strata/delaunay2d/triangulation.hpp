@@ -213,9 +213,14 @@ class Triangulation {
   // below flip_top_ (the vector's size is only room; see legalize).
   std::vector<std::uint64_t> flip_stack_ = std::vector<std::uint64_t>(16);
   std::size_t flip_top_ = 0;
-  void push_edge(TriangleId t, int i) {
-    if (flip_top_ == flip_stack_.size()) flip_stack_.resize(2 * flip_top_ + 16);
-    flip_stack_[flip_top_++] = (static_cast<std::uint64_t>(t) << 2) | static_cast<std::uint64_t>(i);
+  template <std::size_t K>
+  void push_edges(const TriangleId (&t)[K], const int (&i)[K]) {
+    if (flip_top_ + K > flip_stack_.size()) flip_stack_.resize(2 * flip_top_ + K + 16);
+    std::uint64_t* const top = flip_stack_.data() + flip_top_;
+    for (std::size_t k = 0; k < K; ++k) {
+      top[k] = (static_cast<std::uint64_t>(t[k]) << 2) | static_cast<std::uint64_t>(i[k]);
+    }
+    flip_top_ += K;
   }
   std::vector<VertexId>* touched_ = nullptr;  // see log_touched
 };
