@@ -5,6 +5,16 @@
 // side of its finite edge a->b on the left. A point p "conflicts" with a triangle when it
 // lies in its (perturbed) circumdisc; for an infinite triangle (a, b, inf) the disc is
 // the open half-plane left of a->b plus the open segment ab.
+//
+// Speed (step (a) on contour-ordered input, ~9 incircle and ~5 orient2d tests, 3 flips per
+// vertex): the filters are inlined (geom::fast), legalize holds the incircle test and the
+// flip in one loop, and branches on as-good-as-random data (which neighbour, which
+// vertex, the filter's sign) are replaced by arithmetic. Measured with
+//   valgrind --tool=callgrind build/bin/strata-bench delaunay --min 1e5 --max 1e5
+//       --orders contour --a-only
+// (PlaneTriangulation::build, inclusive, per vertex): 3058 -> 2205 instructions and
+// 18.3 -> 10.0 mispredicted branches (--branch-sim=yes); the order of flips, the triangle
+// ids and every result are unchanged.
 #include <algorithm>
 #include <cstdint>
 #include <string>
