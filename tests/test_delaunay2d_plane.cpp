@@ -266,6 +266,42 @@ STRATA_TEST(contour_order_location_is_constant_time) {
   CHECK(flips < 6.0);
 }
 
+STRATA_TEST(separating_skeleton_splits_the_contour_pieces_it_crosses) {
+  // Plane A: two disks at x = 7 and x = 23; its EVS between them is the line x = 15. Plane
+  // B: a 30 x 10 rectangle with vertices every 10, so no vertex lies on x = 15. Step (d)
+  // must split B's pieces (10,0)-(20,0) and (20,10)-(10,10) where x = 15 crosses them.
+  const PlaneTriangulation a({circle(7, 5, 4, 24), circle(23, 5, 4, 24)}, 0.0);
+  require_valid(a, "plane A");
+  const PlaneTriangulation lone({circle(7, 5, 4, 24)}, 0.0);
+  Contour rect;
+  for (double x = 0; x < 30; x += 10) rect.points.push_back({x, 0});
+  for (double x = 30; x > 0; x -= 10) rect.points.push_back({x, 10});
+  PlaneTriangulation b({rect}, 1.0);
+  require_valid(b, "plane B");
+  const Box box = b.bounding_box();
+  for (const Segment2& s : lone.external_skeleton_segments(box)) CHECK(!s.separates);
+  const auto segments = a.external_skeleton_segments(box);
+  std::size_t separating = 0;
+  for (const Segment2& s : segments) {
+    if (!s.separates) continue;
+    ++separating;
+    CHECK(std::fabs(s.a.x - 15) < 1e-9 && std::fabs(s.b.x - 15) < 1e-9);
+  }
+  CHECK(separating > 0);
+  b.add_skeleton_points(segments);
+  require_valid(b, "plane B after (d)");
+  int on_bottom = 0, on_top = 0;
+  for (VertexId v = 0; v < b.vertex_count(); ++v) {
+    if (b.kind(v) != VertexKind::Containment) continue;
+    const Point2& p = b.point(v);
+    if (std::fabs(p.x - 15) < 1e-9 && p.y == 0) ++on_bottom;
+    if (std::fabs(p.x - 15) < 1e-9 && p.y == 10) ++on_top;
+  }
+  CHECK_EQ(on_bottom, 1);
+  CHECK_EQ(on_top, 1);
+  check_classification(b);
+}
+
 STRATA_TEST(skeleton_points_follow_the_neighbours_evs) {
   // Plane A: two disks side by side; plane B: one blob covering both. The EVS of A,
   // projected on B, separates the two lobes; (d) puts points along it inside B.

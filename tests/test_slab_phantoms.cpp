@@ -164,9 +164,9 @@ STRATA_TEST(branches_connect_to_their_own_part_of_the_trunk) {
 STRATA_TEST(figure_16_trunk_parts_join_their_own_branch) {
   // A wide trunk below two small branches (paper figures 13-16): every trunk part must
   // join the branch on its side of the skeleton between the branches (x = 15 here).
-  // Known gap (reported): with trunk vertices every 6 or 10 units, step (d) of
-  // delaunay2d inserts a single skeleton point and 2-3 tets still cross; these spacings
-  // are left out until that spacing rule is revisited.
+  // With trunk vertices every 6 or 10 units no trunk vertex lies on x = 15: the trunk
+  // pieces across it, and the trunk triangles on them, straddle the skeleton, and 2-3 tets
+  // crossed until step (d) split the contour pieces that a separating skeleton crosses.
   auto circle = [](double cx, double cy, double r, int n) {
     geom::Contour c;
     for (int k = 0; k < n; ++k) {
@@ -175,7 +175,7 @@ STRATA_TEST(figure_16_trunk_parts_join_their_own_branch) {
     }
     return c;
   };
-  for (double step : {2.5, 3.75, 5.0}) {
+  for (double step : {2.5, 3.75, 5.0, 6.0, 7.5, 10.0}) {
     geom::Contour trunk;  // a 30 x 10 rectangle, vertices every `step`
     for (double x = 0; x < 30; x += step) trunk.points.push_back({x, 0});
     trunk.points.push_back({30, 0});

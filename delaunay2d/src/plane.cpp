@@ -644,7 +644,9 @@ std::vector<Segment2> PlaneTriangulation::external_skeleton_segments(const Box& 
     if (!clip(box, c0, d, t0, t1)) continue;
     const geom::Point2 p{c0.x + d.x * t0, c0.y + d.y * t0};
     const geom::Point2 q{c0.x + d.x * t1, c0.y + d.y * t1};
-    if (finite_point(p) && finite_point(q)) out.push_back({p, q});
+    const bool separates = contour_[e.a] != kNoContour && contour_[e.b] != kNoContour &&
+                           contour_[e.a] != contour_[e.b];
+    if (finite_point(p) && finite_point(q)) out.push_back({p, q, separates});
   }
   return out;
 }
@@ -715,7 +717,8 @@ namespace {
 // line goes out by. Placement only (the next triangle is located again exactly).
 // For an infinite triangle only its finite edge is a wall: the hull is beyond it.
 double exit_parameter(const Triangulation& t, const Triangle& tr, const geom::Point2& a,
-                      const geom::Point2& d, double len, double u, bool& leaves) {
+                      const geom::Point2& d, double len, double u, bool& leaves,
+                      int* edge = nullptr) {
   double best = INFINITY;
   leaves = false;
   for (int i = 0; i < 3; ++i) {
@@ -733,6 +736,7 @@ double exit_parameter(const Triangulation& t, const Triangle& tr, const geom::Po
     const double s = -at0 / slope;
     const double cross_u = s * len;
     leaves = true;
+    if (std::max(cross_u, u) < best && edge != nullptr) *edge = i;
     best = std::min(best, std::max(cross_u, u));
   }
   return best;
@@ -742,6 +746,13 @@ struct SkeletonCandidate {
   geom::Point2 x;
   double spacing;
   VertexId near;
+};
+
+// Where a separating segment crosses the contour piece a -> b (a point on it).
+struct PieceCrossing {
+  VertexId a;
+  VertexId b;
+  geom::Point2 x;
 };
 
 }  // namespace
@@ -757,7 +768,56 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
   const Box box = bounding_box();
   const double diag = std::sqrt(dist2(box.lo, box.hi));
   std::vector<SkeletonCandidate> candidates;
+  std::vector<PieceCrossing> crossings;
   TriangleId hint = kNoTriangle;
+  // Phase 0: a segment that separates two contours of the neighbour (two branches) splits
+  // the contour pieces it crosses, near their middle: else a piece, and the triangles on
+  // it, straddle the line between the branches, and the tets over them join a branch to
+  // the part of this contour on the other branch's side (paper figure 16).
+  // Each segment is walked both ways: one that ends on a piece (clipped at the bounding
+  // box, say) finds it on the way in.
+  const auto find_crossings = [&](const geom::Point2& a, const geom::Point2& b) {
+    const geom::Point2 ab{b.x - a.x, b.y - a.y};
+    const double len = std::sqrt(dist2(a, b));
+    if (!(len > 0)) return;
+    const double nudge = std::max(len * 1e-9, diag * 1e-12);
+    const double min_step = std::max(len / 1024, diag * 1e-6);  // along an edge, say
+    for (double u = 0; u <= len;) {
+      const geom::Point2 x = lerp(a, b, u / len);
+      if (!geom::in_exact_range(x)) break;
+      const Location loc = tri_.locate(x, hint);
+      if (loc.kind == Location::Kind::None) break;
+      hint = loc.triangle;
+      const Triangle& tr = tri_.triangle(loc.triangle);
+      bool leaves = false;
+      int edge = -1;
+      const double out = exit_parameter(tri_, tr, a, ab, len, u, leaves, &edge);
+      if (!leaves || out > len) break;
+      if (edge >= 0 && ((contour_edge_bits_[loc.triangle] >> edge) & 1u)) {
+        VertexId p = tr.v[kNext[edge]];
+        VertexId q = tr.v[kPrev[edge]];
+        if (next_[p] != q) std::swap(p, q);
+        const geom::Point2& pp = tri_.point(p);
+        const geom::Point2& pq = tri_.point(q);
+        const geom::Point2 e{pq.x - pp.x, pq.y - pp.y};
+        const double t = ((a.x - pp.x) * ab.y - (a.y - pp.y) * ab.x) / (e.x * ab.y - e.y * ab.x);
+        if (next_[p] == q && t > 0.25 && t < 0.75) crossings.push_back({p, q, lerp(pp, pq, t)});
+      }
+      // Progress: past the exit, or (x on an edge or a vertex, the exit behind it) one step.
+      u = out > u ? out + nudge : u + min_step;
+    }
+  };
+  for (const Segment2& s : segments) {
+    if (!s.separates || !finite_point(s.a) || !finite_point(s.b)) continue;
+    const geom::Point2 d{s.b.x - s.a.x, s.b.y - s.a.y};
+    double t0 = 0.0;
+    double t1 = 1.0;
+    if (!clip(box, s.a, d, t0, t1)) continue;
+    const geom::Point2 a{s.a.x + d.x * t0, s.a.y + d.y * t0};
+    const geom::Point2 b{s.a.x + d.x * t1, s.a.y + d.y * t1};
+    find_crossings(a, b);
+    find_crossings(b, a);
+  }
   for (const Segment2& s : segments) {
     if (!finite_point(s.a) || !finite_point(s.b)) continue;
     const geom::Point2 d{s.b.x - s.a.x, s.b.y - s.a.y};
@@ -807,6 +867,11 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
       u += std::max({min_step, contour_distance * 0.5, spacing * 0.5});
     }
   }
+  std::size_t split = 0;  // pieces split at crossings: Containment points
+  for (const PieceCrossing& c : crossings) {
+    if (next_[c.a] != c.b) continue;  // split by an earlier crossing
+    if (insert_on_piece(c.a, c.x, VertexKind::Containment) != kInfiniteVertex) ++split;
+  }
   std::size_t added = 0;
   for (const SkeletonCandidate& c : candidates) {
     const VertexId now = nearest_vertex(tri_, c.x, c.near);
@@ -818,7 +883,7 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
       ++stats_.added_skeleton;
     }
   }
-  if (added == 0) return 0;
+  if (added == 0 && split == 0) return 0;
   refine();
   return added;
 }

@@ -42,7 +42,8 @@ namespace strata::delaunay2d {
 /// Why a vertex is in the triangulation.
 enum class VertexKind : std::uint8_t {
   Contour,      ///< an input contour vertex
-  Containment,  ///< inserted on a contour segment by step (b)
+  Containment,  ///< inserted on a contour segment by step (b), or by step (d) where a
+                ///< separating skeleton segment crosses it
   Obtuse,       ///< inserted on a contour segment by step (c)
   Skeleton,     ///< inserted inside the region by step (d)
 };
@@ -81,6 +82,10 @@ struct VoronoiEdge {
 struct Segment2 {
   geom::Point2 a;
   geom::Point2 b;
+  /// The Voronoi edge is dual to a Delaunay edge between two different contours: it
+  /// separates two regions (two branches, say). Step (d) also splits the contour pieces
+  /// of the plane that such a segment crosses (see add_skeleton_points).
+  bool separates = false;
 };
 
 /// Axis-aligned box lo <= p <= hi.
@@ -190,6 +195,7 @@ class PlaneTriangulation {
   /// The EVS as segments between circumcentres and rays from them, all clipped to `clip`
   /// (pieces outside it are dropped). This is the input of step (d) for the neighbour
   /// planes: pass a box that covers their regions (e.g. the union of bounding boxes).
+  /// Segment2::separates is set on those dual to an edge between two different contours.
   std::vector<Segment2> external_skeleton_segments(const Box& clip) const;
   /// Bounding box of the vertices (all zero when empty).
   Box bounding_box() const;
@@ -200,8 +206,12 @@ class PlaneTriangulation {
   /// let s be half the circumradius of T (the local thickness of the region) and d the
   /// distance from x to the contour (estimated from the pieces at the nearest vertex and
   /// at T's corners); x is inserted if d >= s and no vertex is nearer than s. Samples are
-  /// max(s, d) / 2 apart. Then (b) and (c) are restored and the plane classified again.
-  /// Returns the number of points inserted. Triangle ids change. Call it once with the
+  /// max(s, d) / 2 apart. Before those, where a segment that separates two contours
+  /// (Segment2::separates) crosses a contour piece in its middle half, the piece is split
+  /// there (a Containment point, counted in stats().added_containment): else the triangles
+  /// on that piece straddle the line between two branches (paper figure 16). Then (b) and
+  /// (c) are restored and the plane classified again. Returns the number of Skeleton points
+  /// inserted. Triangle ids change. Call it once with the
   /// segments of both neighbours (computed from their planes after (c)). Throws
   /// RefinementError.
   std::size_t add_skeleton_points(const std::vector<Segment2>& segments);
