@@ -13,6 +13,9 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#ifdef STRATA_DEBUG_MANIFOLD
+#include <cstdio>
+#endif
 
 #include "parallel.hpp"
 #include "planes.hpp"
@@ -20,6 +23,11 @@
 
 namespace strata::slab3d {
 namespace {
+
+/// Rounds of Steiner points (see Statistics::added_steiner).
+constexpr int kSteinerRounds = 4;
+/// Passes of section copies (see reconstruct()).
+constexpr int kCopyRounds = 3;
 
 /// Checks what the later stages rely on and cannot report themselves: z strictly
 /// increasing and exactly representable in the predicates' range; coordinates in range.
@@ -41,33 +49,191 @@ void validate(const geom::ContourStack& stack) {
   }
 }
 
+/// Defects of a result: non-manifold vertices plus uncovered region triangles.
+std::size_t defects(const Statistics& s) { return s.nonmanifold_vertices + s.uncovered_region_triangles; }
+
+/// The refined planes of a reconstruction: the input sections, and the copies the repair
+/// inserted (a copy has its source's triangulation, points and all, at its own z).
+struct PlaneSet {
+  RefinedPlanes refined;
+  std::vector<double> z;
+  std::vector<std::uint8_t> inserted;  ///< 1 for a copy
+  std::size_t size() const { return refined.size(); }
+};
+
+PlaneMesh mesh_of(const PlaneSet& set, std::size_t i) {
+  PlaneMesh m = plane_mesh_from(*set.refined[i], static_cast<std::uint32_t>(i));
+  m.z = set.z[i];
+  return m;
+}
+
+/// Point counters of the input sections (copies not counted again).
+Statistics plane_statistics(const PlaneSet& set) {
+  Statistics st;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if (set.inserted[i]) continue;
+    const delaunay2d::PlaneStats& p = set.refined[i]->stats();
+    st.contours += p.contours;
+    st.points += p.contour_vertices;
+    st.added_containment += p.added_containment;
+    st.added_obtuse += p.added_obtuse;
+    st.added_skeleton += p.added_skeleton;
+    st.added_steiner += p.added_steiner;
+  }
+  return st;
+}
+
+/// Step 2 on refined planes, with the rounds of Steiner points: per slab, (a) graph G
+/// and (b) elimination; then the surface and caps. Where the manifold repair cannot fix
+/// a vertex by choosing tets, it proposes points to insert in that vertex's plane; the
+/// plane is refined again and its slabs rebuilt. A round is kept only if it has fewer
+/// defects than the best so far. `proposals` (optional) receives those of the kept round.
+/// The planes keep every round's points.
+Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressMeter& meter,
+                     RepairProposals* proposals, double& planes_seconds) {
+  const std::size_t n = set.size();
+  const unsigned threads = resolve_threads(options.threads);
+  std::vector<PlaneMesh> planes(n);
+  parallel_for(n, threads, [&](std::size_t i) { planes[i] = mesh_of(set, i); });
+  Reconstruction r;
+  RepairProposals round_proposals;
+  SlabCache cache;
+  bool have_best = false;
+  std::size_t best_defects = 0;
+  Statistics best_planes;
+  for (int round = 0;; ++round) {
+    const bool last = round == kSteinerRounds || !options.manifold_repair;
+    Reconstruction attempt;
+    build_solid(planes, options, attempt, &meter, &round_proposals, &cache, &set.inserted);
+    if (meter.stopped()) throw Cancelled();
+    const std::size_t found = defects(attempt.stats);
+#ifdef STRATA_DEBUG_MANIFOLD
+    std::fprintf(stderr, "round %d: %zu defects (%zu non-manifold, %zu uncovered)\n", round, found,
+                 attempt.stats.nonmanifold_vertices, attempt.stats.uncovered_region_triangles);
+#endif
+    if (!have_best || found < best_defects) {
+      have_best = true;
+      best_defects = found;
+      r.surface = std::move(attempt.surface);
+      r.tets = std::move(attempt.tets);
+      r.stats = std::move(attempt.stats);
+      best_planes = plane_statistics(set);
+      if (proposals) *proposals = round_proposals;
+    }
+    if (last || found == 0) break;
+    const auto clock = std::chrono::steady_clock::now();
+    std::size_t inserted = 0;
+    cache.plane_changed.assign(n, 0);
+    for (std::size_t i = 0; i < round_proposals.steiner.size(); ++i) {
+      if (round_proposals.steiner[i].empty()) continue;
+      const std::size_t k = set.refined[i]->add_steiner_points(round_proposals.steiner[i]);
+      if (k == 0) continue;
+      inserted += k;
+      cache.plane_changed[i] = 1;
+      planes[i] = mesh_of(set, i);
+    }
+    planes_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
+    if (inserted == 0) break;
+  }
+  r.stats.contours = best_planes.contours;
+  r.stats.points = best_planes.points;
+  r.stats.added_containment = best_planes.added_containment;
+  r.stats.added_obtuse = best_planes.added_obtuse;
+  r.stats.added_skeleton = best_planes.added_skeleton;
+  r.stats.added_steiner = best_planes.added_steiner;
+  return r;
+}
+
+/// The planes with a copy of plane i inserted halfway to its neighbour above (below)
+/// wherever proposals.copy_above[i] (copy_below[i]) is set; when both planes of a gap
+/// ask for a copy, they go at one and two thirds of it. A copy is skipped if its z is not
+/// strictly between its neighbours' or not in the predicates' exact range.
+PlaneSet with_copies(const PlaneSet& set, const RepairProposals& proposals, std::size_t& inserted) {
+  PlaneSet out;
+  inserted = 0;
+  auto flag = [](const std::vector<std::uint8_t>& f, std::size_t i) { return i < f.size() && f[i] != 0; };
+  auto push = [&](std::size_t from, double z, bool copy) {
+    out.refined.push_back(std::make_unique<delaunay2d::PlaneTriangulation>(*set.refined[from]));
+    out.z.push_back(z);
+    out.inserted.push_back(copy ? 1 : set.inserted[from]);
+  };
+  auto add_copy = [&](std::size_t from, double z, double next) {
+    if (!(out.z.back() < z) || !(z < next) || !geom::in_exact_range(z)) return;
+    push(from, z, true);
+    ++inserted;
+  };
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    push(i, set.z[i], false);
+    if (i + 1 == set.size()) break;
+    const bool up = flag(proposals.copy_above, i), down = flag(proposals.copy_below, i + 1);
+    const double a = set.z[i], b = set.z[i + 1], gap = b - a;
+    if (up && down) {
+      add_copy(i, a + gap / 3, b);
+      add_copy(i + 1, a + 2 * (gap / 3), b);
+    } else if (up) {
+      add_copy(i, a + 0.5 * gap, b);
+    } else if (down) {
+      add_copy(i + 1, a + 0.5 * gap, b);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 Reconstruction reconstruct(const geom::ContourStack& stack, const ReconstructOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   validate(stack);
-  Reconstruction r;
-  r.stats.sections = stack.sections.size();
-
   const std::size_t n = stack.sections.size();
-  // Units: each plane once for (a)-(c), once more for (d), each slab, the surface.
+  // Units: each plane once for (a)-(c), once more for (d), each slab, the surface. Extra
+  // passes (below) report 1.0 until they end.
   const bool skeleton_pass = options.skeleton_points && n > 1;
   ProgressMeter meter(options.progress, n * (skeleton_pass ? 2 : 1) + (n > 1 ? n - 1 : 0) + 1);
 
   // 1. Per plane, (a)-(d): each section triangulated once, shared by both of its slabs.
-  const std::vector<PlaneMesh> planes = triangulate_planes(stack, options, r.stats, &meter);
+  PlaneSet set;
+  set.refined = refine_planes(stack, options, &meter);
   if (meter.stopped()) throw Cancelled();
-  r.stats.seconds.planes =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const geom::Section& s : stack.sections) set.z.push_back(s.z);
+  set.inserted.assign(n, 0);
+  double planes_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  // 2. Per slab, (a) graph G and (b) elimination; then the surface and caps.
-  build_solid(planes, options, r, &meter);
-  if (meter.stopped()) throw Cancelled();
+  // 2. Per slab: graph G, elimination, repair, surface (with Steiner rounds).
+  RepairProposals proposals;
+  Reconstruction r = solve(set, options, meter, options.manifold_repair ? &proposals : nullptr, planes_seconds);
+  // Defects left at caps (a vertex with solid on one side only, e.g. a hole that begins
+  // right above the last section of a part), cones hanging from a vertex, and region
+  // triangles covered from neither side (a contour with no partner above or below): a
+  // copy of that plane halfway to its neighbour makes an exact prism there (the copy has
+  // the same triangulation), so the section has solid on both sides (or, for a lone
+  // contour, a slab of half the spacing). Up to kCopyRounds passes, each kept only if it
+  // has fewer defects.
+  std::size_t inserted_total = 0;
+  for (int round = 0; round < kCopyRounds && options.manifold_repair && defects(r.stats) > 0 && n > 1; ++round) {
+    std::size_t inserted = 0;
+    PlaneSet thick = with_copies(set, proposals, inserted);
+    if (inserted == 0) break;
+    RepairProposals next;
+    Reconstruction t = solve(thick, options, meter, &next, planes_seconds);
+#ifdef STRATA_DEBUG_MANIFOLD
+    std::fprintf(stderr, "copy pass: %zu sections inserted, defects %zu -> %zu\n", inserted, defects(r.stats),
+                 defects(t.stats));
+#endif
+    if (defects(t.stats) >= defects(r.stats)) break;
+    inserted_total += inserted;
+    t.stats.inserted_sections = inserted_total;
+    t.stats.seconds.graph += r.stats.seconds.graph;
+    t.stats.seconds.elimination += r.stats.seconds.elimination;
+    t.stats.seconds.surface += r.stats.seconds.surface;
+    r = std::move(t);
+    set = std::move(thick);
+    proposals = std::move(next);
+  }
+  r.stats.sections = n;
+  r.stats.seconds.planes = planes_seconds;
   meter.step("surface");
   if (meter.stopped()) throw Cancelled();
-
-  r.stats.seconds.total =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.stats.seconds.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
 

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#ifdef STRATA_DEBUG_MANIFOLD
+#include <cstdio>
+#endif
 
 #include "manifold.hpp"
 #include "parallel.hpp"
@@ -19,7 +22,8 @@ void add(TetCounts& a, const TetCounts& b) {
 }  // namespace
 
 void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions& options,
-                 Reconstruction& r, ProgressMeter* meter) {
+                 Reconstruction& r, ProgressMeter* meter,
+                 RepairProposals* proposals, SlabCache* cache, const std::vector<std::uint8_t>* inserted_planes) {
   const std::size_t n = planes.size();
   std::vector<std::uint32_t> offset(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i)
@@ -29,22 +33,44 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   // (d) the faces of kept tets that no other kept tet shares.
   const std::size_t slab_count = n > 1 ? n - 1 : 0;
   const unsigned threads = resolve_threads(options.threads);
-  std::vector<SlabWork> work(slab_count);
+  SlabCache local;
+  SlabCache& c = cache ? *cache : local;
+  const bool reuse = c.work.size() == slab_count && c.plane_changed.size() == n;
+  if (!reuse) {
+    c.work.assign(slab_count, SlabWork{});
+    c.keep_after_c.assign(slab_count, {});
+  }
+  std::vector<SlabWork>& work = c.work;
   parallel_for(slab_count, threads, [&](std::size_t i) {
     if (meter && meter->stopped()) return;
+    if (reuse && !c.plane_changed[i] && !c.plane_changed[i + 1]) {
+      work[i].keep = c.keep_after_c[i];
+      return;
+    }
     work[i] = eliminate_slab(planes[i], planes[i + 1], options.verify);
+    c.keep_after_c[i] = work[i].keep;
   });
   if (meter && meter->stopped()) return;
   // Across slabs, sequentially (deterministic): removals that make the boundary a
   // 2-manifold at every vertex (manifold.hpp).
   const auto repair_clock = std::chrono::steady_clock::now();
-  const ManifoldRepair repair = options.manifold_repair ? repair_manifold(planes, work) : ManifoldRepair{};
+  ManifoldRepair repair = options.manifold_repair ? repair_manifold(planes, work) : ManifoldRepair{};
+  if (proposals) {
+    *proposals = RepairProposals{};
+    proposals->copy_above.assign(n, 0);
+    proposals->copy_below.assign(n, 0);
+    if (repair.unrepaired_vertices > 0) {
+      proposals->steiner = std::move(repair.steiner);
+      proposals->copy_above = std::move(repair.copy_above);
+      proposals->copy_below = std::move(repair.copy_below);
+    }
+  }
   const double repair_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - repair_clock).count();
   std::vector<SlabOutput> slabs(slab_count);
   parallel_for(slab_count, threads, [&](std::size_t i) {
     if (meter && meter->stopped()) return;
-    slabs[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], std::move(work[i]),
+    slabs[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], work[i],
                            options.keep_tets, options.verify);
     if (meter) meter->step("slabs");
   });
@@ -76,10 +102,11 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   }
   st.seconds.elimination += repair_seconds;
   st.manifold_removed_tets = repair.removed_tets;
+  st.manifold_added_tets = repair.added_tets;
   st.nonmanifold_vertices = repair.unrepaired_vertices;
   if (options.verify && repair.unrepaired_vertices > 0) {
     st.verification.push_back("manifold repair: " + std::to_string(repair.unrepaired_vertices) +
-                              " vertices stay non-manifold (no removable repair)");
+                              " vertices stay non-manifold (no repair found)");
   }
   for (std::size_t i = 0; i < n; ++i) {
     const PlaneMesh& p = planes[i];
@@ -94,7 +121,26 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
       } else if (below && !above) {
         faces.push_back({o + c[0], o + c[1], o + c[2]});  // solid below: faces up
       } else if (!above && !below) {
+        if (inserted_planes && (*inserted_planes)[i]) continue;  // not an input section
+#ifdef STRATA_DEBUG_MANIFOLD
+        std::fprintf(stderr, "uncovered: plane %zu of %zu, triangle %u (%u %u %u)\n", i, n, t, c[0], c[1], c[2]);
+        for (int side = 0; side < 2; ++side) {
+          const std::size_t sl = side == 0 ? i : i - 1;
+          if ((side == 0 && i + 1 >= n) || (side == 1 && i == 0)) continue;
+          const SlabTets& g = cache ? cache->work[sl].g : SlabTets{};
+          if (g.size() == 0) continue;
+          const std::uint32_t tet = side == 0 ? t : g.t1_count + t;
+          std::fprintf(stderr, "  slab %zu tet %u v %u %u %u %u nb", sl, tet, g.v[tet][0], g.v[tet][1], g.v[tet][2], g.v[tet][3]);
+          for (int k = 0; k < 4; ++k) {
+            const std::int32_t nb = g.n[tet][k];
+            std::fprintf(stderr, " %d%s", nb, nb >= 0 && cache->work[sl].keep[nb] ? "K" : "");
+          }
+          std::fprintf(stderr, " after(c) %d\n", (int)cache->keep_after_c[sl][tet]);
+        }
+#endif
         ++st.uncovered_region_triangles;
+        if (proposals && i + 1 < n) proposals->copy_above[i] = 1;
+        else if (proposals && i > 0) proposals->copy_below[i] = 1;
         continue;
       } else {
         continue;
