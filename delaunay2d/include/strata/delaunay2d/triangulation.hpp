@@ -185,7 +185,7 @@ class Triangulation {
   void split_face(TriangleId t, VertexId p);
   void split_edge(TriangleId t, int e, VertexId p);
   void legalize(VertexId p);
-  void flip(TriangleId t, int i);
+  TriangleId flip(TriangleId t, int i);
   bool conflict(TriangleId t, VertexId p) const;
   int orient(VertexId a, VertexId b, VertexId c) const;
   TriangleId start_triangle(TriangleId start) const;
@@ -209,7 +209,19 @@ class Triangulation {
   VertexId last_ = kInfiniteVertex;
   int dimension_ = -1;
   TriangulationStats stats_;
-  std::vector<std::uint32_t> flip_stack_;
+  // Edges to check after a split: (triangle << 2) | index of the new vertex, the entries
+  // below flip_top_ (the vector's size is only room; see legalize).
+  std::vector<std::uint64_t> flip_stack_ = std::vector<std::uint64_t>(16);
+  std::size_t flip_top_ = 0;
+  template <std::size_t K>
+  void push_edges(const TriangleId (&t)[K], const int (&i)[K]) {
+    if (flip_top_ + K > flip_stack_.size()) flip_stack_.resize(2 * flip_top_ + K + 16);
+    std::uint64_t* const top = flip_stack_.data() + flip_top_;
+    for (std::size_t k = 0; k < K; ++k) {
+      top[k] = (static_cast<std::uint64_t>(t[k]) << 2) | static_cast<std::uint64_t>(i[k]);
+    }
+    flip_top_ += K;
+  }
   std::vector<VertexId>* touched_ = nullptr;  // see log_touched
 };
 
