@@ -30,12 +30,23 @@ bool same_mesh(const strata::SurfaceMesh& a, const strata::SurfaceMesh& b) {
 
 }  // namespace
 
+STRATA_TEST(a_single_section_reports_its_uncovered_region) {
+  strata::ContourStack s = prism();
+  s.sections.pop_back();
+  const strata::Result r = strata::reconstruct(s);
+  CHECK(r.surface.triangles.empty());
+  CHECK(r.stats.uncovered_region_triangles >= 2);  // the square: at least two triangles
+  CHECK_EQ(r.stats.nonmanifold_vertices, 0u);
+}
+
 STRATA_TEST(prism_is_closed_and_has_the_exact_volume) {
   const strata::Result r = strata::reconstruct(prism());
   const auto check = strata::geom::check_surface(r.surface);
   CHECK(check.passes());
   CHECK(std::fabs(check.volume - 250.0) < 1e-9);
   CHECK_EQ(r.stats.points, 8u);
+  CHECK_EQ(r.stats.nonmanifold_vertices, 0u);
+  CHECK_EQ(r.stats.uncovered_region_triangles, 0u);
   CHECK(!r.tets.tets.empty());
 }
 

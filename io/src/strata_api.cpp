@@ -94,6 +94,8 @@ Result reconstruct(const ContourStack& contours, const Options& options) {
   s.tets_t12 = t.tets_graph.t12;
   s.tets_kept = t.tets_kept.total();
   s.surface_triangles = t.surface_triangles;
+  s.nonmanifold_vertices = t.nonmanifold_vertices;
+  s.uncovered_region_triangles = t.uncovered_region_triangles;
   for (const io::InputWarning& w : validation.warnings) s.warnings.push_back(w.text());
   s.seconds_total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

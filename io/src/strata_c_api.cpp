@@ -22,6 +22,7 @@ struct strata_result {
   std::vector<std::uint32_t> tets;
   std::size_t input_points = 0;
   std::size_t added_points = 0;
+  std::size_t defects = 0;
 };
 
 namespace {
@@ -155,6 +156,7 @@ strata_status strata_reconstruct(const strata_contours* contours, const strata_o
     result->tets.reserve(r.tets.tets.size() * 4);
     for (const auto& t : r.tets.tets) result->tets.insert(result->tets.end(), t.begin(), t.end());
     result->input_points = r.stats.points;
+    result->defects = r.stats.nonmanifold_vertices + r.stats.uncovered_region_triangles;
     result->added_points = r.stats.added_containment + r.stats.added_obtuse + r.stats.added_internal +
                             r.stats.added_steiner;
     *out = result.release();
@@ -174,5 +176,6 @@ size_t strata_result_tet_count(const strata_result* r) { return r ? r->tets.size
 const uint32_t* strata_result_tets(const strata_result* r) { return r ? r->tets.data() : nullptr; }
 size_t strata_result_input_points(const strata_result* r) { return r ? r->input_points : 0; }
 size_t strata_result_added_points(const strata_result* r) { return r ? r->added_points : 0; }
+size_t strata_result_defects(const strata_result* r) { return r ? r->defects : 0; }
 
 }  // extern "C"

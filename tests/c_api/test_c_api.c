@@ -81,6 +81,7 @@ int main(void) {
     CHECK(volume > 249.999 && volume < 250.001); /* the prism 10 x 10 x 2.5 */
     CHECK(strata_result_tet_count(r) >= 3);
     CHECK(strata_result_input_points(r) == 8);
+    CHECK(strata_result_defects(r) == 0);
   }
   strata_result_destroy(r);
   r = NULL;

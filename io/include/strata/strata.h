@@ -103,6 +103,9 @@ const uint32_t* strata_result_tets(const strata_result* result);
 /* Statistics: input points, and points added by the method. */
 size_t strata_result_input_points(const strata_result* result);
 size_t strata_result_added_points(const strata_result* result);
+/* Defects left by the repair: non-manifold vertices plus region triangles of the input
+   sections that no tetrahedron covers. 0 when every promise of the surface holds. */
+size_t strata_result_defects(const strata_result* result);
 
 #ifdef __cplusplus
 }

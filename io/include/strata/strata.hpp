@@ -87,12 +87,19 @@ struct Statistics {
   std::size_t tets_t1 = 0, tets_t2 = 0, tets_t12 = 0;  ///< before elimination
   std::size_t tets_kept = 0;
   std::size_t surface_triangles = 0;
+  /// Defects the reconstruction could not repair (README, "What the output promises"):
+  /// vertices where the surface is not a 2-manifold, and region triangles of the input
+  /// sections that no tetrahedron covers (a single section bounds no solid). Both 0 when
+  /// every promise holds, which is the case for every input known except rare fuzzed ones.
+  std::size_t nonmanifold_vertices = 0;
+  std::size_t uncovered_region_triangles = 0;
   double seconds_total = 0.0;
   std::vector<std::string> warnings;    ///< repairs made to the input (e.g. repeated vertices)
 };
 
 struct Result {
-  SurfaceMesh surface;  ///< closed, 2-manifold, outward oriented
+  /// Closed, 2-manifold, outward oriented, slice consistent when stats reports no defect.
+  SurfaceMesh surface;
   TetMesh tets;         ///< empty unless Options::tetrahedra
   Statistics stats;
 };
