@@ -54,12 +54,20 @@ std::size_t defects(const Statistics& s) { return s.nonmanifold_vertices + s.unc
 
 /// The refined planes of a reconstruction: the input sections, and the copies the repair
 /// inserted (a copy has its source's triangulation, points and all, at its own z).
+/// While the planes are exactly those refine_planes(*source) makes, they may be released
+/// to save memory during the slabs and rebuilt on demand (ensure_refined()).
 struct PlaneSet {
-  RefinedPlanes refined;
+  RefinedPlanes refined;               ///< empty while released
   std::vector<double> z;
   std::vector<std::uint8_t> inserted;  ///< 1 for a copy
-  std::size_t size() const { return refined.size(); }
+  std::vector<delaunay2d::PlaneStats> stats;
+  const geom::ContourStack* source = nullptr;  ///< set while refine_planes(*source) rebuilds them
+  std::size_t size() const { return z.size(); }
 };
+
+void ensure_refined(PlaneSet& set, const ReconstructOptions& options) {
+  if (set.refined.empty() && set.source) set.refined = refine_planes(*set.source, options);
+}
 
 PlaneMesh mesh_of(const PlaneSet& set, std::size_t i) {
   PlaneMesh m = plane_mesh_from(*set.refined[i], static_cast<std::uint32_t>(i));
@@ -72,7 +80,7 @@ Statistics plane_statistics(const PlaneSet& set) {
   Statistics st;
   for (std::size_t i = 0; i < set.size(); ++i) {
     if (set.inserted[i]) continue;
-    const delaunay2d::PlaneStats& p = set.refined[i]->stats();
+    const delaunay2d::PlaneStats& p = set.stats[i];
     st.contours += p.contours;
     st.points += p.contour_vertices;
     st.added_containment += p.added_containment;
@@ -95,6 +103,9 @@ Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressM
   const unsigned threads = resolve_threads(options.threads);
   std::vector<PlaneMesh> planes(n);
   parallel_for(n, threads, [&](std::size_t i) { planes[i] = mesh_of(set, i); });
+  set.stats.resize(n);
+  for (std::size_t i = 0; i < n; ++i) set.stats[i] = set.refined[i]->stats();
+  if (set.source) set.refined.clear();  // rebuilt only if a repair needs them
   Reconstruction r;
   RepairProposals round_proposals;
   SlabCache cache;
@@ -122,6 +133,7 @@ Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressM
     }
     if (last || found == 0) break;
     const auto clock = std::chrono::steady_clock::now();
+    ensure_refined(set, options);
     std::size_t inserted = 0;
     cache.plane_changed.assign(n, 0);
     for (std::size_t i = 0; i < round_proposals.steiner.size(); ++i) {
@@ -129,6 +141,8 @@ Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressM
       const std::size_t k = set.refined[i]->add_steiner_points(round_proposals.steiner[i]);
       if (k == 0) continue;
       inserted += k;
+      set.source = nullptr;  // no longer what refine_planes makes
+      set.stats[i] = set.refined[i]->stats();
       cache.plane_changed[i] = 1;
       planes[i] = mesh_of(set, i);
     }
@@ -148,7 +162,9 @@ Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressM
 /// wherever proposals.copy_above[i] (copy_below[i]) is set; when both planes of a gap
 /// ask for a copy, they go at one and two thirds of it. A copy is skipped if its z is not
 /// strictly between its neighbours' or not in the predicates' exact range.
-PlaneSet with_copies(const PlaneSet& set, const RepairProposals& proposals, std::size_t& inserted) {
+PlaneSet with_copies(PlaneSet& set, const ReconstructOptions& options, const RepairProposals& proposals,
+                     std::size_t& inserted) {
+  ensure_refined(set, options);
   PlaneSet out;
   inserted = 0;
   auto flag = [](const std::vector<std::uint8_t>& f, std::size_t i) { return i < f.size() && f[i] != 0; };
@@ -196,6 +212,7 @@ Reconstruction reconstruct(const geom::ContourStack& stack, const ReconstructOpt
   if (meter.stopped()) throw Cancelled();
   for (const geom::Section& s : stack.sections) set.z.push_back(s.z);
   set.inserted.assign(n, 0);
+  set.source = &stack;
   double planes_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   // 2. Per slab: graph G, elimination, repair, surface (with Steiner rounds).
@@ -211,7 +228,7 @@ Reconstruction reconstruct(const geom::ContourStack& stack, const ReconstructOpt
   std::size_t inserted_total = 0;
   for (int round = 0; round < kCopyRounds && options.manifold_repair && defects(r.stats) > 0 && n > 1; ++round) {
     std::size_t inserted = 0;
-    PlaneSet thick = with_copies(set, proposals, inserted);
+    PlaneSet thick = with_copies(set, options, proposals, inserted);
     if (inserted == 0) break;
     RepairProposals next;
     Reconstruction t = solve(thick, options, meter, &next, planes_seconds);
