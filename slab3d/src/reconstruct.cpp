@@ -95,7 +95,8 @@ Statistics plane_statistics(const PlaneSet& set) {
 /// and (b) elimination; then the surface and caps. Where the manifold repair cannot fix
 /// a vertex by choosing tets, it proposes points to insert in that vertex's plane; the
 /// plane is refined again and its slabs rebuilt. A round is kept only if it has fewer
-/// defects than the best so far. `proposals` (optional) receives those of the kept round.
+/// defects than the best so far. `proposals` (optional) receives the section copies any
+/// round asked for.
 /// The planes keep every round's points.
 Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressMeter& meter,
                      RepairProposals* proposals, double& planes_seconds) {
@@ -129,7 +130,16 @@ Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressM
       r.tets = std::move(attempt.tets);
       r.stats = std::move(attempt.stats);
       best_planes = plane_statistics(set);
-      if (proposals) *proposals = round_proposals;
+    }
+    // Section copies asked for by any round (the planes are the same in every round; a
+    // defect a Steiner point moved may ask for a copy only in a later round).
+    if (proposals) {
+      proposals->copy_above.resize(n, 0);
+      proposals->copy_below.resize(n, 0);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (i < round_proposals.copy_above.size()) proposals->copy_above[i] |= round_proposals.copy_above[i];
+        if (i < round_proposals.copy_below.size()) proposals->copy_below[i] |= round_proposals.copy_below[i];
+      }
     }
     if (last || found == 0) break;
     const auto clock = std::chrono::steady_clock::now();
