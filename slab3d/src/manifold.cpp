@@ -344,6 +344,31 @@ class Repairer {
     return true;
   }
 
+  // Components of the complement of the kept link (node nodes_.size() stands for the
+  // void: the hull side and missing slabs), and of the kept link itself.
+  UnionFind complement_components() const {
+    const std::uint32_t n = static_cast<std::uint32_t>(nodes_.size());
+    UnionFind cu(n + 1);
+    for (std::uint32_t j = 0; j < n; ++j) {
+      if (nodes_[j].kept) continue;
+      for (std::int32_t nb : nodes_[j].nb) {
+        if (nb == kVoid) cu.unite(j, n);
+        else if (!nodes_[static_cast<std::size_t>(nb)].kept) cu.unite(j, static_cast<std::uint32_t>(nb));
+      }
+    }
+    return cu;
+  }
+  UnionFind kept_components() const {
+    const std::uint32_t n = static_cast<std::uint32_t>(nodes_.size());
+    UnionFind ku(n);
+    for (std::uint32_t j = 0; j < n; ++j) {
+      if (!nodes_[j].kept) continue;
+      for (std::int32_t nb : nodes_[j].nb)
+        if (kept(nb)) ku.unite(j, static_cast<std::uint32_t>(nb));
+    }
+    return ku;
+  }
+
   bool kept(std::int32_t j) const { return j != kVoid && nodes_[static_cast<std::size_t>(j)].kept; }
 
   // Whether the boundary edges of the kept link form one simple cycle (or none). Sets
@@ -490,16 +515,10 @@ class Repairer {
     const std::uint32_t n = static_cast<std::uint32_t>(nodes_.size());
     const std::uint32_t void_node = n;
     // Components of the complement (VOID, node n, stands for the hull side / no slab).
-    UnionFind cu(n + 1);
+    UnionFind cu = complement_components();
     bool void_used = false;
-    for (std::uint32_t j = 0; j < n; ++j) {
+    for (std::uint32_t j = 0; j < n; ++j)
       for (std::int32_t nb : nodes_[j].nb) void_used = void_used || nb == kVoid;
-      if (nodes_[j].kept) continue;
-      for (std::int32_t nb : nodes_[j].nb) {
-        if (nb == kVoid) cu.unite(j, void_node);
-        else if (!nodes_[static_cast<std::size_t>(nb)].kept) cu.unite(j, static_cast<std::uint32_t>(nb));
-      }
-    }
     std::vector<std::uint32_t> comps;
     if (void_used) comps.push_back(cu.find(void_node));
     for (std::uint32_t j = 0; j < n; ++j)
@@ -508,12 +527,7 @@ class Repairer {
     comps.erase(std::unique(comps.begin(), comps.end()), comps.end());
     const std::uint32_t void_comp = void_used ? cu.find(void_node) : kNone;
     // Components of the kept link.
-    UnionFind ku(n);
-    for (std::uint32_t j = 0; j < n; ++j) {
-      if (!nodes_[j].kept) continue;
-      for (std::int32_t nb : nodes_[j].nb)
-        if (kept(nb)) ku.unite(j, static_cast<std::uint32_t>(nb));
-    }
+    UnionFind ku = kept_components();
     std::vector<std::uint32_t> kcomps;
     for (std::uint32_t j = 0; j < n; ++j)
       if (nodes_[j].kept) kcomps.push_back(ku.find(j));
@@ -720,12 +734,7 @@ class Repairer {
             if ((y < g.lower_vertices) != is_t1) apex = global(add.slab, y);
           slabs_[add.slab].keep[add.tet] = 1;
           gather(apex);
-          UnionFind ku(nodes_.size());
-          for (std::uint32_t j = 0; j < nodes_.size(); ++j) {
-            if (!nodes_[j].kept) continue;
-            for (std::int32_t nb : nodes_[j].nb)
-              if (kept(nb)) ku.unite(j, static_cast<std::uint32_t>(nb));
-          }
+          UnionFind ku = kept_components();
           const std::int32_t me = lookup(add.slab, add.tet);
           Move m = me >= 0 ? bridge(ku, ku.find(static_cast<std::uint32_t>(me))) : Move{};
           slabs_[add.slab].keep[add.tet] = 0;
@@ -747,12 +756,7 @@ class Repairer {
     gather(v);
     const std::uint32_t i = plane_of(v);
     const std::uint32_t n = static_cast<std::uint32_t>(nodes_.size());
-    UnionFind ku(n);
-    for (std::uint32_t j = 0; j < n; ++j) {
-      if (!nodes_[j].kept) continue;
-      for (std::int32_t nb : nodes_[j].nb)
-        if (kept(nb)) ku.unite(j, static_cast<std::uint32_t>(nb));
-    }
+    UnionFind ku = kept_components();
     std::vector<std::uint8_t> cone(n, 1), used(n, 0);
     std::size_t pieces = 0;
     for (std::uint32_t j = 0; j < n; ++j) {
@@ -781,14 +785,7 @@ class Repairer {
     gather(v);
     const std::uint32_t i = plane_of(v);
     const std::uint32_t n = static_cast<std::uint32_t>(nodes_.size());
-    UnionFind cu(n + 1);
-    for (std::uint32_t j = 0; j < n; ++j) {
-      if (nodes_[j].kept) continue;
-      for (std::int32_t nb : nodes_[j].nb) {
-        if (nb == kVoid) cu.unite(j, n);
-        else if (!nodes_[static_cast<std::size_t>(nb)].kept) cu.unite(j, static_cast<std::uint32_t>(nb));
-      }
-    }
+    UnionFind cu = complement_components();
     // Per component: bit 1 = has a node below, bit 2 = above, bit 4 = reaches the void.
     std::vector<std::uint8_t> side(n + 1, 0);
     side[cu.find(n)] |= 4;
@@ -815,14 +812,7 @@ class Repairer {
     gather(v);
     const std::uint32_t i = plane_of(v);
     const std::uint32_t n = static_cast<std::uint32_t>(nodes_.size());
-    UnionFind cu(n + 1);
-    for (std::uint32_t j = 0; j < n; ++j) {
-      if (nodes_[j].kept) continue;
-      for (std::int32_t nb : nodes_[j].nb) {
-        if (nb == kVoid) cu.unite(j, n);
-        else if (!nodes_[static_cast<std::size_t>(nb)].kept) cu.unite(j, static_cast<std::uint32_t>(nb));
-      }
-    }
+    UnionFind cu = complement_components();
     std::vector<std::uint8_t> reaches(n + 1, 0);
     reaches[cu.find(n)] = 1;
     for (std::uint32_t j = 0; j < n; ++j) {
