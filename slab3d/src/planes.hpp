@@ -33,7 +33,10 @@ RefinedPlanes refine_planes(const geom::ContourStack& stack, const ReconstructOp
 /// The flat meshes of refined planes (in parallel on `threads`).
 std::vector<PlaneMesh> plane_meshes(const RefinedPlanes& planes, unsigned threads);
 
-/// Adds the point counters of the planes (contours, points, added points) to stats.
+/// Adds the point counters of one plane (contours, points, added points) to stats.
+void add_plane_statistics(const delaunay2d::PlaneStats& plane, Statistics& stats);
+
+/// The same for every plane.
 void add_plane_statistics(const RefinedPlanes& planes, Statistics& stats);
 
 /// Runs delaunay2d on every section (in parallel): (a)-(c), then, if

@@ -80,16 +80,17 @@ std::vector<PlaneMesh> plane_meshes(const RefinedPlanes& planes, unsigned thread
   return meshes;
 }
 
+void add_plane_statistics(const delaunay2d::PlaneStats& s, Statistics& stats) {
+  stats.contours += s.contours;
+  stats.points += s.contour_vertices;
+  stats.added_containment += s.added_containment;
+  stats.added_obtuse += s.added_obtuse;
+  stats.added_skeleton += s.added_skeleton;
+  stats.added_steiner += s.added_steiner;
+}
+
 void add_plane_statistics(const RefinedPlanes& planes, Statistics& stats) {
-  for (const auto& p : planes) {
-    const delaunay2d::PlaneStats& s = p->stats();
-    stats.contours += s.contours;
-    stats.points += s.contour_vertices;
-    stats.added_containment += s.added_containment;
-    stats.added_obtuse += s.added_obtuse;
-    stats.added_skeleton += s.added_skeleton;
-    stats.added_steiner += s.added_steiner;
-  }
+  for (const auto& p : planes) add_plane_statistics(p->stats(), stats);
 }
 
 std::vector<PlaneMesh> triangulate_planes(const geom::ContourStack& stack,

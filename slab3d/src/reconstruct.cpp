@@ -78,16 +78,8 @@ PlaneMesh mesh_of(const PlaneSet& set, std::size_t i) {
 /// Point counters of the input sections (copies not counted again).
 Statistics plane_statistics(const PlaneSet& set) {
   Statistics st;
-  for (std::size_t i = 0; i < set.size(); ++i) {
-    if (set.inserted[i]) continue;
-    const delaunay2d::PlaneStats& p = set.stats[i];
-    st.contours += p.contours;
-    st.points += p.contour_vertices;
-    st.added_containment += p.added_containment;
-    st.added_obtuse += p.added_obtuse;
-    st.added_skeleton += p.added_skeleton;
-    st.added_steiner += p.added_steiner;
-  }
+  for (std::size_t i = 0; i < set.size(); ++i)
+    if (!set.inserted[i]) add_plane_statistics(set.stats[i], st);
   return st;
 }
 
