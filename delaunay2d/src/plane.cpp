@@ -746,6 +746,7 @@ struct SkeletonCandidate {
   geom::Point2 x;
   double spacing;
   VertexId near;
+  std::uint32_t segment;  // index of the segment it was sampled on
 };
 
 // Where a separating segment crosses the contour piece a -> b (a point on it).
@@ -753,6 +754,7 @@ struct PieceCrossing {
   VertexId a;
   VertexId b;
   geom::Point2 x;
+  std::uint32_t walk;  // 2 * segment index + direction of the walk that found it
 };
 
 }  // namespace
@@ -776,6 +778,20 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
   // the part of this contour on the other branch's side (paper figure 16).
   // Each segment is walked both ways: one that ends on a piece (clipped at the bounding
   // box, say) finds it on the way in.
+  // Segments are walked in spatial (Hilbert) order of their midpoints, so each walk
+  // starts near where the last one ended: the location cost is then linear. Points and
+  // crossings are inserted in the segments' given order, as they come from the caller.
+  std::vector<std::uint32_t> walk_order;
+  {
+    std::vector<geom::Point2> middles(segments.size(), geom::Point2{0, 0});
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+      const Segment2& s = segments[k];
+      if (finite_point(s.a) && finite_point(s.b))
+        middles[k] = {s.a.x * 0.5 + s.b.x * 0.5, s.a.y * 0.5 + s.b.y * 0.5};
+    }
+    walk_order = hilbert_order(middles);
+  }
+  std::uint32_t walk = 0;  // tag of the walk in progress
   const auto find_crossings = [&](const geom::Point2& a, const geom::Point2& b) {
     const geom::Point2 ab{b.x - a.x, b.y - a.y};
     const double len = std::sqrt(dist2(a, b));
@@ -801,13 +817,14 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
         const geom::Point2& pq = tri_.point(q);
         const geom::Point2 e{pq.x - pp.x, pq.y - pp.y};
         const double t = ((a.x - pp.x) * ab.y - (a.y - pp.y) * ab.x) / (e.x * ab.y - e.y * ab.x);
-        if (next_[p] == q && t > 0.25 && t < 0.75) crossings.push_back({p, q, lerp(pp, pq, t)});
+        if (next_[p] == q && t > 0.25 && t < 0.75) crossings.push_back({p, q, lerp(pp, pq, t), walk});
       }
       // Progress: past the exit, or (x on an edge or a vertex, the exit behind it) one step.
       u = out > u ? out + nudge : u + min_step;
     }
   };
-  for (const Segment2& s : segments) {
+  for (const std::uint32_t k : walk_order) {
+    const Segment2& s = segments[k];
     if (!s.separates || !finite_point(s.a) || !finite_point(s.b)) continue;
     const geom::Point2 d{s.b.x - s.a.x, s.b.y - s.a.y};
     double t0 = 0.0;
@@ -815,10 +832,13 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
     if (!clip(box, s.a, d, t0, t1)) continue;
     const geom::Point2 a{s.a.x + d.x * t0, s.a.y + d.y * t0};
     const geom::Point2 b{s.a.x + d.x * t1, s.a.y + d.y * t1};
+    walk = 2 * k;
     find_crossings(a, b);
+    walk = 2 * k + 1;
     find_crossings(b, a);
   }
-  for (const Segment2& s : segments) {
+  for (const std::uint32_t k : walk_order) {
+    const Segment2& s = segments[k];
     if (!finite_point(s.a) || !finite_point(s.b)) continue;
     const geom::Point2 d{s.b.x - s.a.x, s.b.y - s.a.y};
     double t0 = 0.0;
@@ -863,10 +883,15 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
              segment_distance(x, tri_.point(prev_[w]), tri_.point(w))});
       }
       const double spacing = 0.5 * circumradius(tri_, loc.triangle);
-      if (contour_distance >= spacing) candidates.push_back({x, spacing, near});
+      if (contour_distance >= spacing) candidates.push_back({x, spacing, near, k});
       u += std::max({min_step, contour_distance * 0.5, spacing * 0.5});
     }
   }
+  // Back to the segments' order (each walk's own points stay in walk order).
+  std::stable_sort(crossings.begin(), crossings.end(),
+                   [](const PieceCrossing& l, const PieceCrossing& r) { return l.walk < r.walk; });
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const SkeletonCandidate& l, const SkeletonCandidate& r) { return l.segment < r.segment; });
   std::size_t split = 0;  // pieces split at crossings: Containment points
   for (const PieceCrossing& c : crossings) {
     if (next_[c.a] != c.b) continue;  // split by an earlier crossing
