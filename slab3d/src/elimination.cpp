@@ -1,5 +1,7 @@
 #include "elimination.hpp"
 
+#include <algorithm>
+
 namespace strata::slab3d {
 namespace {
 
@@ -64,6 +66,13 @@ std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::vector<std::uint
   std::vector<std::uint32_t> decided(2 * n, 0);  // pass stamp per (tet, plane)
   std::vector<std::uint32_t> visited(n, 0);      // search stamp per tet
   std::uint32_t search = 0;
+  // After the first pass only a tet whose sigma lies in a removed tet can change its
+  // verdict: else no tet holding sigma was removed and its component is the same.
+  // dirty[x] == pass: slab vertex x belongs to a tet removed by the previous pass.
+  std::uint32_t vertices = g.lower_vertices;
+  for (const auto& tv : g.v)
+    for (std::uint32_t x : tv) vertices = std::max(vertices, x + 1);
+  std::vector<std::uint32_t> dirty(vertices, 0);
   std::vector<std::uint32_t> component, removed;
   for (std::uint32_t pass = 1;; ++pass) {
     removed.clear();
@@ -77,6 +86,7 @@ std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::vector<std::uint
         for (std::uint32_t x : g.v[t])
           if (in_plane(g, x, p)) sigma[size++] = x;
         if (size == 3) continue;
+        if (pass > 1 && (dirty[sigma[0]] != pass || (size == 2 && dirty[sigma[1]] != pass))) continue;
         const geom::TetKind facet_kind = p == 0 ? geom::TetKind::T1 : geom::TetKind::T2;
         if (touches_facet_tet(g, keep, t, p, size, facet_kind)) continue;  // the common case
         // The kept tets around sigma reachable across faces containing sigma.
@@ -109,7 +119,10 @@ std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::vector<std::uint
         }
       }
     }
-    for (std::uint32_t u : removed) keep[u] = 0;
+    for (std::uint32_t u : removed) {
+      keep[u] = 0;
+      for (std::uint32_t x : g.v[u]) dirty[x] = pass + 1;
+    }
     passes.push_back(count_kept(g, keep));
     if (removed.empty()) break;
   }

@@ -333,6 +333,29 @@ class Repairer {
       k = m;
     }
     if (pinch_ != kNone) return false;
+    // Every link vertex has two boundary edges: the edges form disjoint cycles; one
+    // cycle iff following it from the first edge meets them all. Links are small, so
+    // the scan for the next edge is cheaper than a union-find; large ones use it.
+    const std::size_t k = boundary_.size();
+    if (k <= 64) {
+      std::uint64_t used = 1;
+      std::uint32_t at = boundary_[0][1];
+      std::size_t length = 1;
+      for (std::size_t prev = 0;;) {
+        std::size_t next = k;
+        for (std::size_t j = 0; j < k; ++j)
+          if (j != prev && !((used >> j) & 1u) && (boundary_[j][0] == at || boundary_[j][1] == at)) {
+            next = j;
+            break;
+          }
+        if (next == k) break;  // back at the first edge
+        used |= std::uint64_t{1} << next;
+        ++length;
+        at = boundary_[next][0] == at ? boundary_[next][1] : boundary_[next][0];
+        prev = next;
+      }
+      return length == k;
+    }
     ends_.erase(std::unique(ends_.begin(), ends_.end()), ends_.end());
     UnionFind uf(ends_.size());
     auto id = [&](std::uint32_t a) {
