@@ -36,9 +36,7 @@ using exact::Expansion;
 // 2D filters (inlined into the triangulation).
 using detail::decide;
 using detail::kU;
-constexpr double kCrossBound = 4.0 * kU;
 constexpr double kOrient3dBound = 8.0 * kU;
-constexpr double kLiftedDifferenceBound = 11.0 * kU;
 constexpr double kInsphereBound = 16.0 * kU;
 
 // ---- exact building blocks on raw (untranslated) coordinates ----------------------
@@ -201,12 +199,8 @@ int orient2d_exact(const Point2& a, const Point2& b, const Point2& c) {
   return orient2d_expansion(a, b, c).sign();
 }
 
-int cross_filter(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
-  const double left = (b.x - a.x) * (d.y - c.y);
-  const double right = (b.y - a.y) * (d.x - c.x);
-  const double det = left - right;
-  return decide(det, kCrossBound * (std::fabs(left) + std::fabs(right)));
-}
+// cross_filter, nearer_determinant_filter, crossing_determinant_filter: inline, in
+// predicates_cross_inline.hpp.
 
 int cross_exact(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
   require_exact_range("cross_of_differences", a, b, c, d);
@@ -404,28 +398,6 @@ int insphere_exact(const Point3& a, const Point3& b, const Point3& c, const Poin
   return lifted5(a, b, c, d, e).sign();
 }
 
-// Rows, translated by a: (b-a, |b-a|^2), (c-a, |c-a|^2), (v-w, |v-a|^2 - |w-a|^2).
-// det of these = -(D4(a,b,c,v) - D4(a,b,c,w)).
-int nearer_determinant_filter(const Point2& a, const Point2& b, const Point2& c,
-                              const Point2& v, const Point2& w) {
-  const double x1 = b.x - a.x, y1 = b.y - a.y;
-  const double x2 = c.x - a.x, y2 = c.y - a.y;
-  const double x3 = v.x - w.x, y3 = v.y - w.y;
-  const double vx = v.x - a.x, vy = v.y - a.y, wx = w.x - a.x, wy = w.y - a.y;
-  const double h1 = x1 * x1 + y1 * y1;
-  const double h2 = x2 * x2 + y2 * y2;
-  const double hv = vx * vx + vy * vy, hw = wx * wx + wy * wy;
-  const double h3 = hv - hw;
-  const double x2y3 = x2 * y3, x3y2 = x3 * y2;
-  const double x1y3 = x1 * y3, x3y1 = x3 * y1;
-  const double x1y2 = x1 * y2, x2y1 = x2 * y1;
-  const double det = (h1 * (x2y3 - x3y2) - h2 * (x1y3 - x3y1)) + h3 * (x1y2 - x2y1);
-  const double permanent = h1 * (std::fabs(x2y3) + std::fabs(x3y2)) +
-                           h2 * (std::fabs(x1y3) + std::fabs(x3y1)) +
-                           (hv + hw) * (std::fabs(x1y2) + std::fabs(x2y1));
-  return -decide(det, kLiftedDifferenceBound * permanent);
-}
-
 int nearer_determinant_exact(const Point2& a, const Point2& b, const Point2& c,
                              const Point2& v, const Point2& w) {
   require_exact_range("nearer_to_circumcenter_sos", a, b, c, v, w);
@@ -439,28 +411,6 @@ int nearer_determinant_exact(const Point2& a, const Point2& b, const Point2& c,
                          square_sum(vx, vy) - square_sum(wx, wy));
   }
   return (lifted4(a, b, c, v) - lifted4(a, b, c, w)).sign();
-}
-
-// Rows, translated by a: (b-a, |b-a|^2), (d-c, |d-a|^2 - |c-a|^2), (e-a, |e-a|^2).
-// det of these = D4(b,d,e,a) - D4(b,c,e,a).
-int crossing_determinant_filter(const Point2& a, const Point2& b, const Point2& c,
-                                const Point2& d, const Point2& e) {
-  const double x1 = b.x - a.x, y1 = b.y - a.y;
-  const double x2 = d.x - c.x, y2 = d.y - c.y;
-  const double x3 = e.x - a.x, y3 = e.y - a.y;
-  const double cx = c.x - a.x, cy = c.y - a.y, dx = d.x - a.x, dy = d.y - a.y;
-  const double h1 = x1 * x1 + y1 * y1;
-  const double hc = cx * cx + cy * cy, hd = dx * dx + dy * dy;
-  const double h2 = hd - hc;
-  const double h3 = x3 * x3 + y3 * y3;
-  const double x2y3 = x2 * y3, x3y2 = x3 * y2;
-  const double x1y3 = x1 * y3, x3y1 = x3 * y1;
-  const double x1y2 = x1 * y2, x2y1 = x2 * y1;
-  const double det = (h1 * (x2y3 - x3y2) + h3 * (x1y2 - x2y1)) - h2 * (x1y3 - x3y1);
-  const double permanent = h1 * (std::fabs(x2y3) + std::fabs(x3y2)) +
-                           (hc + hd) * (std::fabs(x1y3) + std::fabs(x3y1)) +
-                           h3 * (std::fabs(x1y2) + std::fabs(x2y1));
-  return decide(det, kLiftedDifferenceBound * permanent);
 }
 
 int crossing_determinant_exact(const Point2& a, const Point2& b, const Point2& c,
@@ -551,8 +501,14 @@ int nearer_to_circumcenter_sos(const Point2& a, Rank ra, const Point2& b, Rank r
                                const Point2& w, Rank rw) {
   const int orientation = orient2d(a, b, c);
   if (orientation == 0 || rv == rw) return 0;  // no circle, or one site against itself
-  int s = detail::nearer_determinant_filter(a, b, c, v, w);
-  if (s == 0) s = detail::nearer_determinant_exact(a, b, c, v, w);
+  const int s = detail::nearer_determinant_filter(a, b, c, v, w);
+  return s != 0 ? s * orientation : detail::nearer_sos_exact(a, ra, b, rb, c, rc, v, rv, w, rw, orientation);
+}
+
+int detail::nearer_sos_exact(const Point2& a, Rank ra, const Point2& b, Rank rb, const Point2& c,
+                             Rank rc, const Point2& v, Rank rv, const Point2& w, Rank rw,
+                             int orientation) {
+  int s = detail::nearer_determinant_exact(a, b, c, v, w);
   if (s == 0) {
     s = first_nonzero_in_rank_order(
         perturbed(ra, [&] { return cross_of_differences(b, c, w, v); }),
@@ -569,8 +525,14 @@ int crossing_excludes_sos(const Point2& a, Rank ra, const Point2& b, Rank rb, co
                           Rank rc, const Point2& d, Rank rd, const Point2& e, Rank re) {
   const int direction = cross_of_differences(a, b, c, d);
   if (direction == 0 || re == ra || re == rb) return 0;  // parallel, or e is a or b itself
-  int s = detail::crossing_determinant_filter(a, b, c, d, e);
-  if (s == 0) s = detail::crossing_determinant_exact(a, b, c, d, e);
+  const int s = detail::crossing_determinant_filter(a, b, c, d, e);
+  return s != 0 ? s * direction : detail::crossing_sos_exact(a, ra, b, rb, c, rc, d, rd, e, re, direction);
+}
+
+int detail::crossing_sos_exact(const Point2& a, Rank ra, const Point2& b, Rank rb, const Point2& c,
+                               Rank rc, const Point2& d, Rank rd, const Point2& e, Rank re,
+                               int direction) {
+  int s = detail::crossing_determinant_exact(a, b, c, d, e);
   if (s == 0) {
     s = first_nonzero_in_rank_order(
         perturbed(ra, [&] { return cross_of_differences(d, c, b, e); }),

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "predicates_cross_inline.hpp"  // geom::fast: the same predicates, filters inlined
 #include "strata/geom/predicates.hpp"
 
 namespace strata::slab3d {
@@ -32,8 +33,8 @@ std::uint32_t nearest_site(const PlaneMesh& from, std::uint32_t t, const PlaneMe
   for (;;) {
     const std::uint32_t here = s;
     const bool moved = for_each_neighbor(to, here, [&](std::uint32_t w, std::uint32_t) {
-      if (geom::nearer_to_circumcenter_sos(a, ra, b, rb, c, rc, to.points[w], to.rank(w),
-                                           to.points[here], to.rank(here)) > 0) {
+      if (geom::fast::nearer_to_circumcenter_ccw_sos(a, ra, b, rb, c, rc, to.points[w], to.rank(w),
+                                                     to.points[here], to.rank(here)) > 0) {
         s = w;
         return true;
       }
@@ -159,6 +160,8 @@ class EdgeWalker {
     return true;
   }
 
+  /// After exit() returned true: cross_of_differences(a, b, s, w), nonzero.
+  int direction() const { return direction_; }
   std::uint32_t a() const { return ia_; }
   std::uint32_t b() const { return ib_; }
   /// +1 if a is nearer than b to the circumcentre of upper triangle t (cached).
@@ -191,9 +194,10 @@ class EdgeWalker {
   int tri_side(std::uint32_t t) {
     if (stamp_[t] == walk_) return side_[t];
     const std::uint32_t* c = &upper_.corner[3 * t];
-    const int sd = geom::nearer_to_circumcenter_sos(upper_.points[c[0]], upper_.rank(c[0]), upper_.points[c[1]],
-                                                    upper_.rank(c[1]), upper_.points[c[2]], upper_.rank(c[2]), a_,
-                                                    ra_, b_, rb_);
+    // PlaneMesh triangles are counter-clockwise.
+    const int sd = geom::fast::nearer_to_circumcenter_ccw_sos(upper_.points[c[0]], upper_.rank(c[0]),
+                                                              upper_.points[c[1]], upper_.rank(c[1]),
+                                                              upper_.points[c[2]], upper_.rank(c[2]), a_, ra_, b_, rb_);
     if (sd == 0) inconsistent("a circumcentre on both sides of a bisector");
     stamp_[t] = walk_;
     side_[t] = static_cast<std::int8_t>(sd);
@@ -205,19 +209,24 @@ class EdgeWalker {
   // parallel to the bisector stays on the side of its origin.
   int ray_side(bool first) {
     const geom::Point2& ps = upper_.points[s_];
-    const int c = first ? geom::cross_of_differences(a_, b_, ps, upper_.points[neighbour(0)])
-                        : geom::cross_of_differences(a_, b_, upper_.points[neighbour(m_)], ps);
+    const int c = first ? geom::fast::cross_of_differences(a_, b_, ps, upper_.points[neighbour(0)])
+                        : geom::fast::cross_of_differences(a_, b_, upper_.points[neighbour(m_)], ps);
     if (c != 0) return -c;
     return tri_side(out_[first ? 0 : m_ - 1] / 3);
   }
-  // The crossing of the bisectors of ab and sw lies on the Voronoi edge of ab.
-  bool on_lower_edge(std::uint32_t w) const {
+  // The crossing of the bisectors of ab and sw lies on the Voronoi edge of ab. (Both
+  // questions are about one crossing: the direction of the two bisectors is asked once.)
+  bool on_lower_edge(std::uint32_t w) {
     const geom::Point2 &ps = upper_.points[s_], &pw = upper_.points[w];
     const geom::Rank rs = upper_.rank(s_), rw = upper_.rank(w);
-    if (geom::crossing_excludes_sos(a_, ra_, b_, rb_, ps, rs, pw, rw, lower_.points[io1_], lower_.rank(io1_)) <= 0)
+    const int direction = geom::fast::cross_of_differences(a_, b_, ps, pw);
+    direction_ = direction;
+    if (direction == 0) return false;  // parallel bisectors: no crossing
+    if (geom::fast::crossing_excludes_sos(direction, a_, ra_, b_, rb_, ps, rs, pw, rw, lower_.points[io1_],
+                                          lower_.rank(io1_)) <= 0)
       return false;
-    return io2_ == kNone ||
-           geom::crossing_excludes_sos(a_, ra_, b_, rb_, ps, rs, pw, rw, lower_.points[io2_], lower_.rank(io2_)) > 0;
+    return io2_ == kNone || geom::fast::crossing_excludes_sos(direction, a_, ra_, b_, rb_, ps, rs, pw, rw,
+                                                              lower_.points[io2_], lower_.rank(io2_)) > 0;
   }
 
   const PlaneMesh& lower_;
@@ -233,6 +242,7 @@ class EdgeWalker {
   std::uint32_t ia_ = 0, ib_ = 0, io1_ = 0, io2_ = 0;
   geom::Point2 a_, b_;
   geom::Rank ra_ = 0, rb_ = 0;
+  int direction_ = 0;
 };
 
 /// The t12 along the Voronoi edge of lower half-edge e, from the circumcentre of e's
@@ -254,7 +264,7 @@ void walk_lower_edge(SlabTets& g, const PlaneMesh& lower, const PlaneMesh& upper
     if (steps > upper.vertex_count()) inconsistent("a Voronoi edge walk does not end");
     const std::uint32_t t = static_cast<std::uint32_t>(g.v.size());
     // orient3d(a, b, s, w) has the sign of (b - a) x (w - s) when a, b lie below s, w.
-    if (geom::cross_of_differences(lower.points[ia], lower.points[ib], upper.points[s], upper.points[w]) > 0) {
+    if (walker.direction() > 0) {
       g.v.push_back({ia, ib, nl + s, nl + w});
     } else {
       g.v.push_back({ib, ia, nl + s, nl + w});

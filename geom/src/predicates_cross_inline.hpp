@@ -1,0 +1,127 @@
+// The floating-point filters of the cross-plane predicates (cross_of_differences,
+// nearer_to_circumcenter_sos, crossing_excludes_sos), inline, and fast entry points for
+// graph G (slab3d), which asks them about 40 times per input vertex: there the call into
+// predicates.cpp and the sign factor each public function recomputes (the orientation of
+// a triangle that is counter-clockwise by construction; the direction of two bisectors,
+// the same for every question about one crossing) cost as much as the filter.
+//
+// Internal to the strata library, for the reason given in predicates_inline.hpp (the
+// error bounds assume the library's -ffp-contract=off build). Results are exactly those of
+// the public functions: the same filter expression, evaluated in the same order, then the
+// same exact stage and perturbation.
+#pragma once
+
+#include <cmath>
+
+#include "predicates_inline.hpp"
+#include "strata/geom/point.hpp"
+
+namespace strata::geom {
+
+namespace detail {
+
+// Error bounds, (k + 1) u times the permanent (k the rounding depth), derived at the top of
+// predicates.cpp: the 2x2 cross product k = 3, the lifted 3x3 differences k = 10.
+constexpr double kCrossBound = 4.0 * kU;
+constexpr double kLiftedDifferenceBound = 11.0 * kU;
+
+// +1 / -1 when the filter proves the sign of (b - a) x (d - c), 0 when it cannot decide.
+inline int cross_filter(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  const double left = (b.x - a.x) * (d.y - c.y);
+  const double right = (b.y - a.y) * (d.x - c.x);
+  const double det = left - right;
+  return decide(det, kCrossBound * (std::fabs(left) + std::fabs(right)));
+}
+
+/// Unperturbed sign of the lifted determinant behind nearer_to_circumcenter_sos (before
+/// the orientation factor): D4(a,b,c,v) - D4(a,b,c,w), D4 = det[(x, y, x^2+y^2, 1)].
+/// Rows, translated by a: (b-a, |b-a|^2), (c-a, |c-a|^2), (v-w, |v-a|^2 - |w-a|^2);
+/// their determinant is -(D4(a,b,c,v) - D4(a,b,c,w)).
+inline int nearer_determinant_filter(const Point2& a, const Point2& b, const Point2& c,
+                                     const Point2& v, const Point2& w) {
+  const double x1 = b.x - a.x, y1 = b.y - a.y;
+  const double x2 = c.x - a.x, y2 = c.y - a.y;
+  const double x3 = v.x - w.x, y3 = v.y - w.y;
+  const double vx = v.x - a.x, vy = v.y - a.y, wx = w.x - a.x, wy = w.y - a.y;
+  const double h1 = x1 * x1 + y1 * y1;
+  const double h2 = x2 * x2 + y2 * y2;
+  const double hv = vx * vx + vy * vy, hw = wx * wx + wy * wy;
+  const double h3 = hv - hw;
+  const double x2y3 = x2 * y3, x3y2 = x3 * y2;
+  const double x1y3 = x1 * y3, x3y1 = x3 * y1;
+  const double x1y2 = x1 * y2, x2y1 = x2 * y1;
+  const double det = (h1 * (x2y3 - x3y2) - h2 * (x1y3 - x3y1)) + h3 * (x1y2 - x2y1);
+  const double permanent = h1 * (std::fabs(x2y3) + std::fabs(x3y2)) +
+                           h2 * (std::fabs(x1y3) + std::fabs(x3y1)) +
+                           (hv + hw) * (std::fabs(x1y2) + std::fabs(x2y1));
+  return -decide(det, kLiftedDifferenceBound * permanent);
+}
+
+/// Unperturbed sign of the determinant behind crossing_excludes_sos (before the factor
+/// cross_of_differences(a,b,c,d)): D4(b,d,e,a) - D4(b,c,e,a). Rows, translated by a:
+/// (b-a, |b-a|^2), (d-c, |d-a|^2 - |c-a|^2), (e-a, |e-a|^2).
+inline int crossing_determinant_filter(const Point2& a, const Point2& b, const Point2& c,
+                                       const Point2& d, const Point2& e) {
+  const double x1 = b.x - a.x, y1 = b.y - a.y;
+  const double x2 = d.x - c.x, y2 = d.y - c.y;
+  const double x3 = e.x - a.x, y3 = e.y - a.y;
+  const double cx = c.x - a.x, cy = c.y - a.y, dx = d.x - a.x, dy = d.y - a.y;
+  const double h1 = x1 * x1 + y1 * y1;
+  const double hc = cx * cx + cy * cy, hd = dx * dx + dy * dy;
+  const double h2 = hd - hc;
+  const double h3 = x3 * x3 + y3 * y3;
+  const double x2y3 = x2 * y3, x3y2 = x3 * y2;
+  const double x1y3 = x1 * y3, x3y1 = x3 * y1;
+  const double x1y2 = x1 * y2, x2y1 = x2 * y1;
+  const double det = (h1 * (x2y3 - x3y2) + h3 * (x1y2 - x2y1)) - h2 * (x1y3 - x3y1);
+  const double permanent = h1 * (std::fabs(x2y3) + std::fabs(x3y2)) +
+                           (hc + hd) * (std::fabs(x1y3) + std::fabs(x3y1)) +
+                           h3 * (std::fabs(x1y2) + std::fabs(x2y1));
+  return decide(det, kLiftedDifferenceBound * permanent);
+}
+
+// Out of line (predicates.cpp): the exact stages.
+int cross_exact(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
+/// nearer_to_circumcenter_sos after its filter could not decide, given
+/// orientation = orient2d(a, b, c) != 0 and rv != rw.
+int nearer_sos_exact(const Point2& a, Rank ra, const Point2& b, Rank rb, const Point2& c,
+                     Rank rc, const Point2& v, Rank rv, const Point2& w, Rank rw, int orientation);
+/// crossing_excludes_sos after its filter could not decide, given
+/// direction = cross_of_differences(a, b, c, d) != 0 and re != ra, rb.
+int crossing_sos_exact(const Point2& a, Rank ra, const Point2& b, Rank rb, const Point2& c,
+                       Rank rc, const Point2& d, Rank rd, const Point2& e, Rank re, int direction);
+
+}  // namespace detail
+
+namespace fast {
+
+/// = geom::cross_of_differences(a, b, c, d), with the filter inlined.
+inline int cross_of_differences(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  const int s = detail::cross_filter(a, b, c, d);
+  return s != 0 ? s : detail::cross_exact(a, b, c, d);
+}
+
+/// = geom::nearer_to_circumcenter_sos(a, ra, b, rb, c, rc, v, rv, w, rw) when triangle abc
+/// is counter-clockwise (precondition, not checked: orient2d(a, b, c) > 0, as every
+/// triangle of a Delaunay triangulation or slab3d::PlaneMesh is).
+inline int nearer_to_circumcenter_ccw_sos(const Point2& a, Rank ra, const Point2& b, Rank rb,
+                                          const Point2& c, Rank rc, const Point2& v, Rank rv,
+                                          const Point2& w, Rank rw) {
+  if (rv == rw) return 0;
+  const int s = detail::nearer_determinant_filter(a, b, c, v, w);
+  return s != 0 ? s : detail::nearer_sos_exact(a, ra, b, rb, c, rc, v, rv, w, rw, 1);
+}
+
+/// = geom::crossing_excludes_sos(a, ra, ..., e, re) given
+/// direction = geom::cross_of_differences(a, b, c, d) (precondition: that value, nonzero).
+inline int crossing_excludes_sos(int direction, const Point2& a, Rank ra, const Point2& b, Rank rb,
+                                 const Point2& c, Rank rc, const Point2& d, Rank rd, const Point2& e,
+                                 Rank re) {
+  if (re == ra || re == rb) return 0;
+  const int s = detail::crossing_determinant_filter(a, b, c, d, e);
+  return s != 0 ? s * direction : detail::crossing_sos_exact(a, ra, b, rb, c, rc, d, rd, e, re, direction);
+}
+
+}  // namespace fast
+
+}  // namespace strata::geom
