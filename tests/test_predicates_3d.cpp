@@ -46,6 +46,31 @@ STRATA_TEST(orient3d_matches_exact_evaluator) {
   CHECK_EQ(tally.mismatches(), 0u);
 }
 
+// Three or four points at one height (a section: the case orient3d answers by a
+// factored formula), with the odd point in each position, on grids where orient2d of the
+// three is often exactly 0, at heights that are close, far and at the range's limits.
+STRATA_TEST(orient3d_three_points_at_one_height) {
+  cs::Tally tally("orient3d three at one height");
+  cs::Gen gen(17);
+  const double heights[] = {0.0, 1.0, -2.5, 0x1p-100, 1.0 + 0x1p-52, 1e10, -3.0, geom::kMinMagnitude};
+  const double coords[] = {0.0, 0.5, 1.0, 1.5, 2.0, -1.0, 3.0, 1e-3, 0x1p-60, 7.25};
+  std::size_t zeros = 0;
+  for (std::size_t i = 0, n = cs::count(200000); i < n; ++i) {
+    const double h = heights[gen.range(0, 7)];
+    const double other = gen.range(0, 4) == 0 ? h : heights[gen.range(0, 7)];
+    const int odd = static_cast<int>(gen.range(0, 3));
+    Point3 p[4];
+    for (int k = 0; k < 4; ++k)
+      p[k] = {coords[gen.range(0, 9)], coords[gen.range(0, 9)], k == odd ? other : h};
+    const int want = ex::orient3d(p[0], p[1], p[2], p[3]);
+    zeros += want == 0 ? 1 : 0;
+    tally.check(geom::orient3d(p[0], p[1], p[2], p[3]), want, [&] { return cs::hex(p, 4); });
+  }
+  tally.summary();
+  CHECK_EQ(tally.mismatches(), 0u);
+  CHECK(zeros > 0);  // the degenerate answers were asked too
+}
+
 STRATA_TEST(exactness_range_extremes_3d) {
   cs::Tally tally("3d range extremes");
   const double lo = geom::kMinMagnitude, hi = std::nextafter(geom::kMaxMagnitude, 0.0);

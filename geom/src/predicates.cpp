@@ -317,6 +317,17 @@ int orient3d_filter(const Point3& a, const Point3& b, const Point3& c, const Poi
 
 int orient3d_exact(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
   require_exact_range("orient3d", a, b, c, d);
+  // Three (or four) points in one plane z = h, the usual case in strata (sections), is
+  // where the filter fails most (four points of one section: exactly 0). There the
+  // determinant factors exactly: with a, b, c at height h,
+  //   det[a - d; b - d; c - d] = (h - d.z) * orient2d(a, b, c),
+  // and swapping two points flips the sign. Exact comparisons and orient2d only.
+  const auto flat = [](const Point3& p) { return Point2{p.x, p.y}; };
+  const auto height_sign = [](double h, double z) { return static_cast<int>(h > z) - static_cast<int>(h < z); };
+  if (a.z == b.z && b.z == c.z) return height_sign(a.z, d.z) * orient2d(flat(a), flat(b), flat(c));
+  if (a.z == b.z && b.z == d.z) return -height_sign(a.z, c.z) * orient2d(flat(a), flat(b), flat(d));  // (a,b,d,c)
+  if (a.z == c.z && c.z == d.z) return -height_sign(a.z, b.z) * orient2d(flat(a), flat(d), flat(c));  // (a,d,c,b)
+  if (b.z == c.z && c.z == d.z) return -height_sign(d.z, a.z) * orient2d(flat(d), flat(b), flat(c));  // (d,b,c,a)
   ExactDifferences diff;
   const double adx = diff(a.x, d.x), ady = diff(a.y, d.y), adz = diff(a.z, d.z);
   const double bdx = diff(b.x, d.x), bdy = diff(b.y, d.y), bdz = diff(b.z, d.z);
