@@ -2,6 +2,7 @@
 // Medit .mesh (tetrahedra). See mesh_io.hpp for the promises (exact text round trip,
 // deterministic bytes).
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -22,14 +23,18 @@ using geom::TetMesh;
 // Text buffer with the number formats every text writer shares.
 class Text {
  public:
+  // The shortest text that reads back as exactly v (std::to_chars; "0.1", not
+  // "0.10000000000000001"), independent of the locale.
   Text& num(double v) {
     char buf[40];
-    const int n = std::snprintf(buf, sizeof buf, "%.17g", v);
-    s_.append(buf, static_cast<std::size_t>(n));
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    s_.append(buf, static_cast<std::size_t>(r.ptr - buf));
     return *this;
   }
   Text& num(std::uint64_t v) {
-    s_ += std::to_string(v);
+    char buf[24];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    s_.append(buf, static_cast<std::size_t>(r.ptr - buf));
     return *this;
   }
   Text& point(const Point3& p) { return num(p.x).sp().num(p.y).sp().num(p.z); }

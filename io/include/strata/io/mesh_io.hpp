@@ -11,8 +11,9 @@
 //             .mesh Medit (MeshVersionFormatted 2, double precision); the reference number of
 //                   each tetrahedron is its kind (1, 2, 3)
 //
-// Text formats print every coordinate with 17 significant digits, so reading a file back
-// gives the very same doubles; PLY stores doubles. Output bytes depend only on the mesh
+// Text formats print every coordinate as the shortest decimal that reads back as the same
+// double (std::to_chars), so reading a file back gives the very same doubles; PLY stores
+// doubles. Output bytes depend only on the mesh
 // (no dates, no version strings, little-endian whatever the host).
 //
 // Readers (OBJ, OFF, PLY ascii and binary little-endian, STL binary and ASCII) accept
