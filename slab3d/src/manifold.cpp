@@ -16,6 +16,10 @@ constexpr std::int32_t kVoid = -1;
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 /// A move that leaves more than this many vertices non-manifold is not followed by fixes.
 constexpr std::size_t kDeepVertices = 6;
+/// Phase 3 (pair_search) skips a vertex with more candidate tets than this, and stops
+/// after this many rounds.
+constexpr std::size_t kPairSearchNodes = 48;
+constexpr int kPairSearchRounds = 3;
 
 struct Node {
   std::uint32_t slab = 0;
@@ -110,33 +114,7 @@ class Repairer {
             queue_.push_back(v);
           }
       }
-      for (;;) {
-        while (!queue_.empty()) {
-          const std::uint32_t v = queue_.front();
-          queue_.pop_front();
-          queued_[v] = 0;
-          if (quick_manifold(v)) {
-            failed_[v] = 0;
-            continue;
-          }
-          gather(v);
-          manifold();  // sets pinch_ for vertex_moves()
-          const std::vector<Move> moves = vertex_moves();
-          bool done = false;
-          for (const Move& m : moves)
-            if (try_move(m)) {
-              done = true;
-              break;
-            }
-          failed_[v] = done ? 0 : 1;
-          if (done && !queued_[v]) {  // look again: one repair may leave a second defect at v
-            queued_[v] = 1;
-            queue_.push_back(v);
-          }
-        }
-        cover_pass();
-        if (queue_.empty()) break;
-      }
+      settle();
       // Phase 2 is kept only if it leaves no defect: otherwise phase 1's result stands
       // (its defects are the ones the Steiner points and section copies are made for).
       if (deep_ && (std::find(failed_.begin(), failed_.end(), 1) != failed_.end() || uncovered_count() > 0)) {
@@ -145,6 +123,7 @@ class Repairer {
         result_ = saved_result;
       }
     }
+    pair_search();
     for (std::uint8_t f : failed_) result_.unrepaired_vertices += f;
     result_.steiner.assign(planes_.size(), {});
     result_.copy_above.assign(planes_.size(), 0);
@@ -271,6 +250,114 @@ class Repairer {
   }
 
   bool bad(std::uint32_t u) { return !quick_manifold(u); }
+
+  // Phase 1's loop: each queued vertex takes the first of its moves that helps, then the
+  // cover pass; until nothing is queued.
+  void settle() {
+    for (;;) {
+      while (!queue_.empty()) {
+        const std::uint32_t v = queue_.front();
+        queue_.pop_front();
+        queued_[v] = 0;
+        if (quick_manifold(v)) {
+          failed_[v] = 0;
+          continue;
+        }
+        gather(v);
+        manifold();  // sets pinch_ for vertex_moves()
+        const std::vector<Move> moves = vertex_moves();
+        bool done = false;
+        for (const Move& m : moves)
+          if (try_move(m)) {
+            done = true;
+            break;
+          }
+        failed_[v] = done ? 0 : 1;
+        if (done && !queued_[v]) {  // look again: one repair may leave a second defect at v
+          queued_[v] = 1;
+          queue_.push_back(v);
+        }
+      }
+      cover_pass();
+      if (queue_.empty()) break;
+    }
+  }
+
+  // Phase 3, for the vertices still failing: every toggle at the vertex (toggles_at),
+  // alone or followed by one toggle at a vertex the first left non-manifold (the vertex
+  // itself included), judged like any move; the best strictly improving one is applied
+  // and phase 1 runs again. Rare (a few vertices per thousand inputs), and bounded: a
+  // vertex with more than kPairSearchNodes toggles is skipped.
+  // The toggles pair_search may make at vertex u: its kept tets that may leave without
+  // uncovering a region triangle, removed; its admissible tets not kept, added.
+  // A kept t1 / t2 whose twin is not kept may also be swapped for its twin.
+  std::vector<Move> toggles_at(std::uint32_t u) {
+    gather(u);
+    std::vector<Move> options;
+    for (const Node& node : nodes_) {
+      if (!node.kept) {
+        if (node.admissible) options.push_back(Move{set(node, true)});
+      } else if (leavable(node, true)) {
+        Move m;
+        add_removal(m, node);
+        options.push_back(std::move(m));
+      }
+    }
+    return options;
+  }
+
+  void pair_search() {
+    deep_ = false;
+    for (int round = 0; round < kPairSearchRounds; ++round) {
+      bool applied = false;
+      for (std::uint32_t v = 0; v < failed_.size(); ++v) {
+        if (!failed_[v]) continue;
+        if (quick_manifold(v)) {
+          failed_[v] = 0;
+          continue;
+        }
+        const std::vector<Move> options = toggles_at(v);
+        if (options.size() > kPairSearchNodes) continue;
+        long best = 0;
+        Move best_move;
+        for (const Move& first : options) {
+          Transaction x;
+          apply(x, first);
+          const long d = delta(x);
+          if (d < best) {
+            best = d;
+            best_move = first;
+          }
+          // The second toggle: one of the own tets of a vertex the first left bad (v too).
+          std::vector<std::uint32_t> now_bad;
+          for (const auto& e : x.vertices)
+            if (bad(e.first)) now_bad.push_back(e.first);
+          rollback(x);
+          if (now_bad.size() > kDeepVertices) continue;
+          for (std::uint32_t u : now_bad) {
+            const std::vector<Move> seconds = toggles_at(u);
+            if (seconds.size() > kPairSearchNodes) continue;
+            for (const Move& second : seconds) {
+              if (second[0].slab == first[0].slab && second[0].tet == first[0].tet) continue;
+              Move both = first;
+              both.insert(both.end(), second.begin(), second.end());
+              Transaction y;
+              apply(y, both);
+              const long d2 = delta(y);
+              rollback(y);
+              if (d2 < best) {
+                best = d2;
+                best_move = std::move(both);
+              }
+            }
+          }
+        }
+        if (best < 0 && try_move(best_move)) applied = true;
+      }
+      if (!applied) break;
+      settle();
+    }
+  }
 
   // manifold() for vertex v without building its link: the boundary edges of the kept
   // link straight from the tets' neighbour arrays (a face containing v separates two

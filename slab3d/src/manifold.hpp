@@ -26,7 +26,11 @@
 // triangles) over everything it changes (the vertices of its tets, their facets) and
 // uncovers no region triangle; so the repair never makes the result worse, and it
 // terminates. A second phase lets each failing vertex take a move followed by one fix at
-// every vertex it breaks; it is kept only if it leaves no defect at all. Deterministic:
+// every vertex it breaks; it is kept only if it leaves no defect at all. A third phase,
+// for the vertices still failing, searches exhaustively: every toggle of one of the
+// vertex's tets (an admissible one added, a leavable one removed or swapped), alone or
+// followed by one toggle at a vertex the first left non-manifold; the best that strictly
+// lowers the count is applied, and phase 1 runs again (up to 3 rounds). Deterministic:
 // vertices are examined sequentially in a fixed order (a FIFO queue seeded in global
 // vertex order), independent of the thread count. When no move helps, the vertex stays
 // non-manifold and is counted, and the repair proposes (reconstruct.cpp acts on them):
