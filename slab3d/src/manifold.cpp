@@ -7,6 +7,7 @@
 #include <numeric>
 #ifdef STRATA_DEBUG_MANIFOLD
 #include <cstdio>
+#include <cstdlib>
 #endif
 
 namespace strata::slab3d {
@@ -20,6 +21,12 @@ constexpr std::size_t kDeepVertices = 6;
 /// after this many rounds.
 constexpr std::size_t kPairSearchNodes = 48;
 constexpr int kPairSearchRounds = 3;
+/// Phase 3's search: up to this many toggles per move, the best this many kept per level.
+constexpr int kSearchDepth = 8;
+constexpr std::size_t kBeamWidth = 32;
+/// Phase 3 evaluates at most this many moves per repair (all vertices, all rounds): it
+/// costs at most a few hundred milliseconds whatever the input.
+constexpr std::size_t kSearchEvaluations = 4000;
 
 struct Node {
   std::uint32_t slab = 0;
@@ -316,41 +323,48 @@ class Repairer {
           failed_[v] = 0;
           continue;
         }
-        const std::vector<Move> options = toggles_at(v);
-        if (options.size() > kPairSearchNodes) continue;
+        // Beam search: level k extends each of the best kBeamWidth moves of level k-1 by
+        // one toggle at a vertex it leaves non-manifold (at level 1: v).
+        struct Candidate {
+          Move move;
+          long d;
+          std::vector<std::uint32_t> bad_after;
+        };
+        std::vector<Candidate> beam{{Move{}, 0, {v}}};
         long best = 0;
         Move best_move;
-        for (const Move& first : options) {
-          Transaction x;
-          apply(x, first);
-          const long d = delta(x);
-          if (d < best) {
-            best = d;
-            best_move = first;
-          }
-          // The second toggle: one of the own tets of a vertex the first left bad (v too).
-          std::vector<std::uint32_t> now_bad;
-          for (const auto& e : x.vertices)
-            if (bad(e.first)) now_bad.push_back(e.first);
-          rollback(x);
-          if (now_bad.size() > kDeepVertices) continue;
-          for (std::uint32_t u : now_bad) {
-            const std::vector<Move> seconds = toggles_at(u);
-            if (seconds.size() > kPairSearchNodes) continue;
-            for (const Move& second : seconds) {
-              if (second[0].slab == first[0].slab && second[0].tet == first[0].tet) continue;
-              Move both = first;
-              both.insert(both.end(), second.begin(), second.end());
-              Transaction y;
-              apply(y, both);
-              const long d2 = delta(y);
-              rollback(y);
-              if (d2 < best) {
-                best = d2;
-                best_move = std::move(both);
+        for (int level = 0; level < kSearchDepth && best == 0 && !beam.empty(); ++level) {
+          std::vector<Candidate> next;
+          for (const Candidate& c : beam) {
+            if (c.bad_after.size() > kDeepVertices) continue;
+            for (std::uint32_t u : c.bad_after) {
+              const std::vector<Move> options = toggles_at(u);
+              if (options.size() > kPairSearchNodes) continue;
+              for (const Move& o : options) {
+                bool repeat = false;  // a tet toggled twice undoes itself
+                for (const Toggle& t : c.move) repeat = repeat || (t.slab == o[0].slab && t.tet == o[0].tet);
+                if (repeat) continue;
+                if (search_budget_ == 0) break;
+                --search_budget_;
+                Move m = c.move;
+                m.insert(m.end(), o.begin(), o.end());
+                Transaction x;
+                apply(x, m);
+                Candidate e{std::move(m), delta(x), {}};
+                for (const auto& w : x.vertices)
+                  if (bad(w.first)) e.bad_after.push_back(w.first);
+                rollback(x);
+                if (e.d < best) {
+                  best = e.d;
+                  best_move = e.move;
+                }
+                next.push_back(std::move(e));
               }
             }
           }
+          std::stable_sort(next.begin(), next.end(), [](const Candidate& l, const Candidate& r) { return l.d < r.d; });
+          if (next.size() > kBeamWidth) next.resize(kBeamWidth);
+          beam = std::move(next);
         }
         if (best < 0 && try_move(best_move)) applied = true;
       }
@@ -1024,6 +1038,7 @@ class Repairer {
   std::vector<std::uint32_t> ends_;
   std::uint32_t pinch_ = kNone;
   bool deep_ = false;  // phase 2 of run()
+  std::size_t search_budget_ = kSearchEvaluations;  // phase 3's moves left to evaluate
   std::vector<std::uint8_t> queued_, failed_;
   std::deque<std::uint32_t> queue_;
   ManifoldRepair result_;
