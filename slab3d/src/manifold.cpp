@@ -17,7 +17,7 @@ constexpr std::int32_t kVoid = -1;
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 /// A move that leaves more than this many vertices non-manifold is not followed by fixes.
 constexpr std::size_t kDeepVertices = 6;
-/// Phase 3 (pair_search) skips a vertex with more candidate tets than this, and stops
+/// Phase 3 (chain_search) skips a vertex with more candidate tets than this, and stops
 /// after this many rounds.
 constexpr std::size_t kPairSearchNodes = 48;
 constexpr int kPairSearchRounds = 3;
@@ -130,7 +130,7 @@ class Repairer {
         result_ = saved_result;
       }
     }
-    pair_search();
+    chain_search();
     for (std::uint8_t f : failed_) result_.unrepaired_vertices += f;
     result_.steiner.assign(planes_.size(), {});
     result_.copy_above.assign(planes_.size(), 0);
@@ -290,14 +290,14 @@ class Repairer {
     }
   }
 
-  // Phase 3, for the vertices still failing: every toggle at the vertex (toggles_at),
-  // alone or followed by one toggle at a vertex the first left non-manifold (the vertex
-  // itself included), judged like any move; the best strictly improving one is applied
-  // and phase 1 runs again. Rare (a few vertices per thousand inputs), and bounded: a
-  // vertex with more than kPairSearchNodes toggles is skipped.
-  // The toggles pair_search may make at vertex u: its kept tets that may leave without
-  // uncovering a region triangle, removed; its admissible tets not kept, added.
-  // A kept t1 / t2 whose twin is not kept may also be swapped for its twin.
+  // Phase 3, for the vertices still failing: chains of toggles (toggles_at), the first
+  // at the vertex, each next one at a vertex the chain leaves non-manifold, judged like
+  // any move; the best strictly improving chain is applied and phase 1 runs again. Rare
+  // (a few vertices per thousand inputs), and bounded: kSearchEvaluations chains per
+  // repair, and a vertex with more than kPairSearchNodes toggles is skipped.
+  // The toggles chain_search may make at vertex u: its kept tets that may leave without
+  // uncovering a region triangle, removed; its admissible tets not kept, added. A kept
+  // t1 / t2 whose twin is not kept may also be swapped for its twin.
   std::vector<Move> toggles_at(std::uint32_t u) {
     gather(u);
     std::vector<Move> options;
@@ -313,7 +313,7 @@ class Repairer {
     return options;
   }
 
-  void pair_search() {
+  void chain_search() {
     deep_ = false;
     for (int round = 0; round < kPairSearchRounds; ++round) {
       bool applied = false;

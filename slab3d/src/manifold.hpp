@@ -27,10 +27,12 @@
 // uncovers no region triangle; so the repair never makes the result worse, and it
 // terminates. A second phase lets each failing vertex take a move followed by one fix at
 // every vertex it breaks; it is kept only if it leaves no defect at all. A third phase,
-// for the vertices still failing, searches exhaustively: every toggle of one of the
-// vertex's tets (an admissible one added, a leavable one removed or swapped), alone or
-// followed by one toggle at a vertex the first left non-manifold; the best that strictly
-// lowers the count is applied, and phase 1 runs again (up to 3 rounds). Deterministic:
+// for the vertices still failing, searches: a move is a chain of toggles (an admissible
+// tet added, a leavable one removed or swapped for its twin), the first at the vertex,
+// each next one at a vertex the chain so far leaves non-manifold; a beam search over
+// chains of up to 8 toggles (the best 32 kept per length) applies the best chain that
+// strictly lowers the count, and phase 1 runs again (up to 3 rounds). It evaluates at
+// most 4000 chains per repair, so its cost is bounded whatever the input. Deterministic:
 // vertices are examined sequentially in a fixed order (a FIFO queue seeded in global
 // vertex order), independent of the thread count. When no move helps, the vertex stays
 // non-manifold and is counted, and the repair proposes (reconstruct.cpp acts on them):
