@@ -7,7 +7,6 @@
 #include <numeric>
 #ifdef STRATA_DEBUG_MANIFOLD
 #include <cstdio>
-#include <cstdlib>
 #endif
 
 namespace strata::slab3d {
