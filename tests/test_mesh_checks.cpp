@@ -383,14 +383,16 @@ bool collinear_int(const SurfaceMesh& m, std::uint32_t t) {
 }
 }  // namespace
 
-STRATA_TEST(pair_test_matches_separating_axis_oracle) {
-  // Integer points in [0, 3]^3: coplanar, collinear and touching configurations abound.
-  Rng rng{42};
+namespace {
+// Random triangle pairs on integer points in [0, 3]^3 (flat: all in the plane z = 2, the
+// case of two caps of one section, which the pair test decides in 2D) against the oracle.
+void check_pairs_against_oracle(bool flat, std::uint64_t seed) {
+  Rng rng{seed};
   int counts[3][2] = {{0, 0}, {0, 0}, {0, 0}};  // [shared][intersect]
   for (int round = 0; round < 25000; ++round) {
     SurfaceMesh m;
     for (int i = 0; i < 6; ++i)
-      m.vertices.push_back({double(rng.below(4)), double(rng.below(4)), double(rng.below(4))});
+      m.vertices.push_back({double(rng.below(4)), double(rng.below(4)), flat ? 2.0 : double(rng.below(4))});
     const int shared = rng.below(3);
     m.triangles.push_back({0, 1, 2});
     if (shared == 0) m.triangles.push_back({3, 4, 5});
@@ -417,6 +419,14 @@ STRATA_TEST(pair_test_matches_separating_axis_oracle) {
   }
   for (int s = 0; s < 3; ++s) CHECK(counts[s][0] > 100 && counts[s][1] > 100);
 }
+}  // namespace
+
+STRATA_TEST(pair_test_matches_separating_axis_oracle) {
+  // Integer points in [0, 3]^3: coplanar, collinear and touching configurations abound.
+  check_pairs_against_oracle(false, 42);
+}
+
+STRATA_TEST(pair_test_matches_oracle_in_one_plane) { check_pairs_against_oracle(true, 43); }
 
 STRATA_TEST(identical_triangles_intersect) {
   SurfaceMesh m;

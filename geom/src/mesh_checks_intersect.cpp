@@ -118,6 +118,58 @@ bool edges_meet(const Tri& a, const Tri& b) {
   return false;
 }
 
+// Both triangles in one plane z = h (the caps of one section: the common coplanar case
+// on reconstructed surfaces), decided in 2D straight away, with the same incidence tests
+// the 3D path ends in. Their xy projection is proper (axis 0).
+bool same_height(const Tri& A, const Tri& B) {
+  const double h = A.p[0]->z;
+  return A.p[1]->z == h && A.p[2]->z == h && B.p[0]->z == h && B.p[1]->z == h && B.p[2]->z == h;
+}
+
+// The closed segment pq meets the closed proper triangle abc (all in the plane).
+bool segment_meets_triangle_2d(const Point2& p, const Point2& q, const Point2& a, const Point2& b,
+                               const Point2& c) {
+  return in_closed_triangle_2d(a, b, c, p) || in_closed_triangle_2d(a, b, c, q) ||
+         segments_meet_2d(p, q, a, b) || segments_meet_2d(p, q, b, c) || segments_meet_2d(p, q, c, a);
+}
+
+// B lies strictly outside the line of an edge of A (A on the other side): disjoint.
+bool edge_separates_2d(const Point2* a, const Point2* b) {
+  const int o = orient2d(a[0], a[1], a[2]);
+  for (int k = 0; k < 3; ++k) {
+    const Point2& p = a[k];
+    const Point2& q = a[(k + 1) % 3];
+    if (orient2d(p, q, b[0]) * o < 0 && orient2d(p, q, b[1]) * o < 0 && orient2d(p, q, b[2]) * o < 0)
+      return true;
+  }
+  return false;
+}
+
+bool intersect_same_height(const Tri& A, const Tri& B, int shared, const int* ia, const int* ib) {
+  Point2 a[3], b[3];
+  for (int k = 0; k < 3; ++k) {
+    a[k] = {A.p[k]->x, A.p[k]->y};
+    b[k] = {B.p[k]->x, B.p[k]->y};
+  }
+  if (shared == 0) {
+    if (edge_separates_2d(a, b) || edge_separates_2d(b, a)) return false;
+    for (int k = 0; k < 3; ++k)
+      if (segment_meets_triangle_2d(a[k], a[(k + 1) % 3], b[0], b[1], b[2]) ||
+          segment_meets_triangle_2d(b[k], b[(k + 1) % 3], a[0], a[1], a[2]))
+        return true;
+    return false;
+  }
+  if (shared == 2) {  // on the same side of the shared edge uw
+    const Point2& u = a[ia[0]];
+    const Point2& w = a[ia[1]];
+    return orient2d(u, w, a[3 - ia[0] - ia[1]]) == orient2d(u, w, b[3 - ib[0] - ib[1]]);
+  }
+  // One shared vertex (see the top of the file): an opposite edge meets the other triangle.
+  const int i = ia[0], j = ib[0];
+  return segment_meets_triangle_2d(a[(i + 1) % 3], a[(i + 2) % 3], b[0], b[1], b[2]) ||
+         segment_meets_triangle_2d(b[(j + 1) % 3], b[(j + 2) % 3], a[0], a[1], a[2]);
+}
+
 bool intersect(const Tri& A, const Tri& B) {
   if (A.axis < 0 || B.axis < 0) return false;
   int shared = 0;
@@ -130,6 +182,7 @@ bool intersect(const Tri& A, const Tri& B) {
         ++shared;
       }
   if (shared == 3) return true;  // the same triangle twice
+  if (same_height(A, B)) return intersect_same_height(A, B, shared, ia, ib);
   if (shared == 0) {
     if (strictly_one_side(A, B) || strictly_one_side(B, A)) return false;
     return edges_meet(A, B) || edges_meet(B, A);
