@@ -148,7 +148,11 @@ class Repairer {
       }
       if (above && !below && i + 1 < planes_.size()) result_.copy_above[i] = 1;
       else if (below && !above && i >= 1) result_.copy_below[i] = 1;
-      else propose_steiner(v);
+      else {
+        const std::size_t before = result_.steiner[i].size();
+        propose_steiner(v);
+        if (result_.steiner[i].size() == before) propose_slit_split(v);  // no hole to move
+      }
       propose_cone_copies(v);
       propose_hole_copies(v);
     }
@@ -931,6 +935,22 @@ class Repairer {
   // tet no longer has v as a vertex. Projected centre of a t1 / t2: the circumcentre of
   // its facet; of a t12 ab-cd: where the bisectors of ab and of cd cross. Placement only
   // (rounded); decisions about the new point are exact later.
+  // A vertex with solid on both sides pinched at a vertex w of its own plane: the solid
+  // is slit along the region edge vw (the t12 over it removed below and above). A
+  // Steiner point at the middle of vw replaces that edge. Placement only: the point is
+  // located exactly when inserted, and skipped if it falls on a contour.
+  void propose_slit_split(std::uint32_t v) {
+    gather(v);
+    manifold();  // sets pinch_
+    if (pinch_ == kNone) return;
+    const std::uint32_t i = plane_of(v);
+    if (plane_of(pinch_) != i) return;
+    const geom::Point2& a = planes_[i].points[v - offset_[i]];
+    const geom::Point2& b = planes_[i].points[pinch_ - offset_[i]];
+    const geom::Point2 x{a.x * 0.5 + b.x * 0.5, a.y * 0.5 + b.y * 0.5};
+    if (geom::in_exact_range(x)) result_.steiner[i].push_back(x);
+  }
+
   void propose_steiner(std::uint32_t v) {
     gather(v);
     const std::uint32_t i = plane_of(v);

@@ -37,7 +37,9 @@
 // vertex order), independent of the thread count. When no move helps, the vertex stays
 // non-manifold and is counted, and the repair proposes (reconstruct.cpp acts on them):
 //   - Steiner points under the notches of a vertex with solid on both sides (the
-//     projected sphere centres of the tets of each hole);
+//     projected sphere centres of the tets of each hole), or, where it has no hole but
+//     is pinched at a vertex w of its own plane (the solid slit along the region edge
+//     vw, the t12 over it gone below and above), the middle of vw;
 //   - a copy of its plane on the solid side for a vertex of a cap (solid on one side);
 //   - a copy of the next plane for a cone of t1 / t2 hanging from the vertex;
 //   - a copy of its plane for holes reaching the vertex from both sides.
