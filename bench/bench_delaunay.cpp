@@ -12,7 +12,11 @@
 // located point, points added by (b) and (c) in % of the input. The processor time of (a)
 // includes the kernel's: the page faults of the first touch of fresh memory (about 87 bytes
 // per vertex, 21 faults per 1000 vertices), each ~10 us on the development VM (the
-// hypervisor backs the page), so their count is shown too.
+// hypervisor backs the page), so their count is shown too. (a) is timed twice:
+//   cold    a new PlaneTriangulation (fresh memory, as a single plane gets it);
+//   reused  PlaneTriangulation::assign into an object that already held this plane (its
+//           arrays keep their capacity: no fresh memory), as when many planes are
+//           triangulated in a row into one object. Same triangulation.
 //
 // For instruction counts (the machine is shared, wall times drift), one size, one order and
 // step (a) only, e.g.
@@ -94,13 +98,18 @@ struct Run {
   const char* order = "";
   double us_a = 0;
   double faults_a = -1;  // page faults of (a) per 1000 vertices (< 0: unknown)
+  double us_a_reused = -1;  // (a) by assign() into a reused object (< 0: not measured)
+  double faults_a_reused = -1;
   double us_abc = -1;  // < 0: not measured
   double walk = 0;
   double containment_pct = -1;
   double obtuse_pct = -1;
 };
 
-Run run_plane(const std::vector<Contour>& contours, std::size_t n, bool spatial, bool a_only_run) {
+// `reused` already holds this plane (or is empty on the first call: then it is filled once
+// untimed first).
+Run run_plane(const std::vector<Contour>& contours, std::size_t n, bool spatial, bool a_only_run,
+              PlaneTriangulation& reused) {
   Run r;
   r.n = n;
   r.order = spatial ? "sorted" : "contour";
@@ -108,7 +117,7 @@ Run run_plane(const std::vector<Contour>& contours, std::size_t n, bool spatial,
   a_only.containment = false;
   a_only.obtuse = false;
   a_only.spatial_order = spatial;
-  const double faults0 = page_faults();
+  double faults0 = page_faults();
   auto t0 = std::clock();
   {
     const PlaneTriangulation p(contours, 0.0, a_only);
@@ -117,6 +126,13 @@ Run run_plane(const std::vector<Contour>& contours, std::size_t n, bool spatial,
     if (faults0 >= 0 && faults1 >= 0) r.faults_a = (faults1 - faults0) * 1e3 / double(n);
     r.walk = double(p.stats().walk_steps) / double(std::max<std::uint64_t>(1, p.stats().insertions));
   }
+  if (reused.vertex_count() == 0) reused.assign(contours, 0.0, a_only);
+  faults0 = page_faults();
+  t0 = std::clock();
+  reused.assign(contours, 0.0, a_only);
+  r.us_a_reused = seconds_since(t0) * 1e6 / double(n);
+  const double faults1 = page_faults();
+  if (faults0 >= 0 && faults1 >= 0) r.faults_a_reused = (faults1 - faults0) * 1e3 / double(n);
   if (a_only_run) return r;
   PlaneOptions all;
   all.spatial_order = spatial;
@@ -164,6 +180,10 @@ Run best_of(int k, F&& once) {
       best.us_a = r.us_a;
       best.faults_a = r.faults_a;
     }
+    if (r.us_a_reused >= 0 && r.us_a_reused < best.us_a_reused) {
+      best.us_a_reused = r.us_a_reused;
+      best.faults_a_reused = r.faults_a_reused;
+    }
     if (r.us_abc >= 0 && r.us_abc < best.us_abc) best.us_abc = r.us_abc;
   }
   return best;
@@ -173,6 +193,13 @@ std::string number(double v) {
   if (v < 0) return "null";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+std::string fixed3(double v) {
+  if (v < 0) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
   return buf;
 }
 
@@ -206,7 +233,8 @@ int run(const std::vector<std::string>& args) {
                    "                             [--repeat K]\n"
                    "  sizes N0, 10 N0, ... from --min (default 1e3) up to --max (default 1e6;\n"
                    "  1e7 takes ~1 min); --a-only skips (a)-(c); --repeat: best of K runs (the\n"
-                   "  later ones may reuse memory the first one faulted in)\n");
+                   "  later ones may reuse memory the first one faulted in); (a) reused: assign()\n"
+                   "  into an object that already held the plane (no fresh memory)\n");
       return 2;
     }
   }
@@ -217,18 +245,23 @@ int run(const std::vector<std::string>& args) {
   for (std::size_t n = std::max<std::size_t>(1, min_n); n <= max_n; n *= 10) {
     const std::vector<Contour> contours = make_contours(n);
     const std::size_t before = runs.size();
-    if (wanted("contour"))
-      runs.push_back(best_of(repeat, [&] { return run_plane(contours, n, false, a_only); }));
-    if (wanted("sorted"))
-      runs.push_back(best_of(repeat, [&] { return run_plane(contours, n, true, a_only); }));
+    if (wanted("contour")) {
+      PlaneTriangulation reused({}, 0.0);
+      runs.push_back(best_of(repeat, [&] { return run_plane(contours, n, false, a_only, reused); }));
+    }
+    if (wanted("sorted")) {
+      PlaneTriangulation reused({}, 0.0);
+      runs.push_back(best_of(repeat, [&] { return run_plane(contours, n, true, a_only, reused); }));
+    }
     if (wanted("random") && n <= max_random)
       runs.push_back(best_of(repeat, [&] { return run_random(contours, n); }));
     if (!json) {
       for (std::size_t k = before; k < runs.size(); ++k) {
         const Run& r = runs[k];
-        std::printf("n=%-9zu %-8s (a) %7.3f us/vertex (%4s faults/1000)  (a)-(c) %7s us/vertex  "
-                    "walk %6.2f  added: containment %s%%, obtuse %s%%\n",
-                    r.n, r.order, r.us_a, number(r.faults_a).c_str(), number(r.us_abc).c_str(), r.walk,
+        std::printf("n=%-9zu %-8s (a) %7.3f us/vertex (%4s faults/1000), reused %7s (%4s)  "
+                    "(a)-(c) %7s us/vertex  walk %6.2f  added: containment %s%%, obtuse %s%%\n",
+                    r.n, r.order, r.us_a, number(r.faults_a).c_str(), fixed3(r.us_a_reused).c_str(),
+                    number(r.faults_a_reused).c_str(), number(r.us_abc).c_str(), r.walk,
                     number(r.containment_pct).c_str(), number(r.obtuse_pct).c_str());
       }
       std::fflush(stdout);
@@ -239,9 +272,11 @@ int run(const std::vector<std::string>& args) {
     for (std::size_t k = 0; k < runs.size(); ++k) {
       const Run& r = runs[k];
       std::printf("%s\n  {\"n\": %zu, \"order\": \"%s\", \"us_per_vertex_a\": %s, "
-                  "\"page_faults_per_1000_a\": %s, \"us_per_vertex_abc\": %s, \"walk_steps_mean\": %s, "
-                  "\"added_pct\": {\"containment\": %s, \"obtuse\": %s}}",
+                  "\"page_faults_per_1000_a\": %s, \"us_per_vertex_a_reused\": %s, "
+                  "\"page_faults_per_1000_a_reused\": %s, \"us_per_vertex_abc\": %s, "
+                  "\"walk_steps_mean\": %s, \"added_pct\": {\"containment\": %s, \"obtuse\": %s}}",
                   k ? "," : "", r.n, r.order, number(r.us_a).c_str(), number(r.faults_a).c_str(),
+                  number(r.us_a_reused).c_str(), number(r.faults_a_reused).c_str(),
                   number(r.us_abc).c_str(),
                   number(r.walk).c_str(), number(r.containment_pct).c_str(),
                   number(r.obtuse_pct).c_str());

@@ -230,4 +230,42 @@ STRATA_TEST(larger_random_sets_validate) {
   CHECK(double(t.stats().walk_steps) / double(pts.size()) < 8.0);
 }
 
+// clear() empties the triangulation (collinear start again, stats reset) and a refill is
+// the brute-force triangulation of the new points, with the capacity kept.
+STRATA_TEST(clear_then_refill) {
+  std::uint64_t state = 12345;
+  const auto next = [&state] {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return double(state >> 11) * 0x1p-53;
+  };
+  Triangulation t;
+  std::size_t capacity = 0;
+  for (const std::size_t n : {200u, 40u, 3u, 60u}) {
+    t.clear();
+    CHECK_EQ(t.vertex_count(), 0u);
+    CHECK_EQ(t.triangle_count(), 0u);
+    CHECK_EQ(t.dimension(), -1);
+    CHECK_EQ(t.stats().insertions, 0u);
+    CHECK(t.validate().ok);
+    CHECK(t.triangles().capacity() >= capacity);
+    std::vector<Point2> pts;
+    for (std::size_t i = 0; i < n; ++i) pts.push_back({next(), next()});
+    pts.push_back(pts[0]);  // a duplicate
+    for (const Point2& p : pts) t.insert(p);
+    REQUIRE(t.validate().ok);
+    CHECK_EQ(t.stats().duplicates, 1u);
+    CHECK(triangle_set(t) == brute_force_delaunay(distinct(pts)));
+    capacity = std::max(capacity, t.triangle_count());
+  }
+  // Collinear points after a clear: dimension 1, then a fan.
+  t.clear();
+  for (int i = 0; i < 5; ++i) t.insert({double(i), double(i)});
+  CHECK_EQ(t.dimension(), 1);
+  t.insert({0, 1});
+  CHECK_EQ(t.dimension(), 2);
+  CHECK(t.validate().ok);
+}
+
 STRATA_TEST_MAIN()

@@ -463,4 +463,65 @@ STRATA_TEST(random_polygons_validate) {
   }
 }
 
+// assign() into one object, plane after plane (larger, smaller, failing, empty): each time
+// exactly what the constructor gives, and the arrays keep their capacity.
+STRATA_TEST(assign_reuses_one_object_with_the_constructors_result) {
+  const auto same = [](const PlaneTriangulation& x, const PlaneTriangulation& y) {
+    const Triangulation& s = x.triangulation();
+    const Triangulation& t = y.triangulation();
+    if (s.points() != t.points() || s.triangle_count() != t.triangle_count()) return false;
+    for (TriangleId i = 0; i < s.triangle_count(); ++i) {
+      if (s.triangle(i).v != t.triangle(i).v || s.triangle(i).n != t.triangle(i).n) return false;
+      if (x.is_inside(i) != y.is_inside(i)) return false;
+      for (int k = 0; k < 3; ++k) {
+        if (x.edge_kind(i, k) != y.edge_kind(i, k)) return false;
+      }
+    }
+    for (VertexId v = 0; v < s.vertex_count(); ++v) {
+      if (x.kind(v) != y.kind(v) || x.contour(v) != y.contour(v) ||
+          x.next_on_contour(v) != y.next_on_contour(v)) {
+        return false;
+      }
+    }
+    return x.contour_edges().size() == y.contour_edges().size() &&
+           x.stats().added_containment == y.stats().added_containment &&
+           x.stats().added_obtuse == y.stats().added_obtuse &&
+           x.stats().walk_steps == y.stats().walk_steps &&
+           x.stats().merged_duplicates == y.stats().merged_duplicates && x.z() == y.z();
+  };
+  const std::vector<std::vector<Contour>> planes = {
+      {circle(0, 0, 10, 400), reversed(circle(0.5, 0, 6, 200))},
+      {star(0, 0, 3, 10, 12, 1.0)},
+      traced_annulus(14, 7),
+      {Contour{{{0, 0}, {0, 0}, {4, 0}, {4, 4}, {0, 4}, {0, 0}}}},
+      {circle(0, 0, 1, 30), circle(2.5, 0, 1, 30), circle(0, 2.5, 1, 7)},
+  };
+  PlaneOptions only_a;
+  only_a.containment = false;
+  only_a.obtuse = false;
+  PlaneTriangulation reused(std::vector<Contour>{}, 0.0);
+  std::size_t capacity = 0;
+  for (const PlaneOptions& options : {PlaneOptions{}, only_a}) {
+    for (std::size_t k = 0; k < planes.size(); ++k) {
+      const double z = 0.5 * double(k);
+      reused.assign(planes[k], z, options);
+      require_valid(reused, "assigned plane");
+      CHECK(same(reused, PlaneTriangulation(planes[k], z, options)));
+      // Memory is kept: the triangle array never shrinks below the largest plane so far.
+      CHECK(reused.triangulation().triangles().capacity() >= capacity);
+      capacity = std::max(capacity, reused.triangulation().triangle_count());
+    }
+  }
+  // A failing assign leaves an empty, valid plane, which can be assigned again.
+  CHECK_THROWS(reused.assign({Contour{{{0, 0}, {1, 0}, {0, 0}}}}, 0.0));
+  CHECK_EQ(reused.vertex_count(), 0u);
+  CHECK(reused.validate().ok);
+  CHECK(reused.contour_edges().empty());
+  reused.assign(planes[1], 2.0);
+  CHECK(same(reused, PlaneTriangulation(planes[1], 2.0)));
+  reused.assign({}, 3.0);
+  CHECK_EQ(reused.vertex_count(), 0u);
+  CHECK(reused.validate().ok);
+}
+
 STRATA_TEST_MAIN()

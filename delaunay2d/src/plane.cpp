@@ -86,16 +86,44 @@ PlaneTriangulation::PlaneTriangulation(const std::vector<geom::Contour>& contour
   refine();
 }
 
+void PlaneTriangulation::clear() noexcept {
+  tri_.clear();
+  kind_.clear();
+  contour_.clear();
+  next_.clear();
+  prev_.clear();
+  for (std::vector<VertexId>& map : contour_vertices_) map.clear();
+  contour_vertices_.clear();
+  inside_.clear();
+  contour_edge_bits_.clear();
+  contour_edges_.clear();
+  stats_ = PlaneStats{};
+}
+
+void PlaneTriangulation::assign(const std::vector<geom::Contour>& contours, double z,
+                                const PlaneOptions& options) {
+  clear();
+  z_ = z;
+  options_ = options;
+  try {
+    build(contours);
+    refine();
+  } catch (...) {
+    clear();
+    throw;
+  }
+}
+
 void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
   const std::uint32_t count = static_cast<std::uint32_t>(contours.size());
   stats_.contours = count;
+  // Every array is empty here (new object, or clear()); their capacity is reused.
   contour_vertices_.resize(count);
-  std::vector<geom::Point2> all;
+  std::vector<geom::Point2>& all = tri_.points_;  // becomes the triangulation's points
   std::vector<std::size_t> first(count + 1, 0);
   std::size_t total = 0;
   for (const geom::Contour& c : contours) total += c.points.size();
-  // Room for the points (b) and (c) add (about 17% on traced contours; all becomes the
-  // triangulation's point array below, so its capacity is the one that counts).
+  // Room for the points (b) and (c) add (about 17% on traced contours).
   all.reserve(total + total / 2 + 16);
   for (std::uint32_t c = 0; c < count; ++c) {
     const std::vector<geom::Point2>& pts = contours[c].points;
@@ -174,7 +202,6 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
                                  here.first, here.second);
   };
   tri_.reserve(n + n / 2 + 16);
-  tri_.points_ = std::move(all);
   tri_.vertex_triangle_.assign(n, kNoTriangle);
 
   if (options_.spatial_order) {

@@ -451,6 +451,18 @@ void Triangulation::reserve(std::size_t n) {
   triangles_.reserve(2 * n + 2);
 }
 
+void Triangulation::clear() noexcept {
+  points_.clear();
+  triangles_.clear();
+  vertex_triangle_.clear();
+  pending_.clear();
+  last_ = kInfiniteVertex;
+  dimension_ = -1;
+  stats_ = TriangulationStats{};
+  flip_top_ = 0;
+  touched_ = nullptr;
+}
+
 Triangulation Triangulation::from_points(const std::vector<geom::Point2>& points,
                                          std::vector<VertexId>* ids) {
   for (const geom::Point2& p : points) check_range(p);

@@ -162,6 +162,14 @@ class PlaneTriangulation {
   PlaneTriangulation(const std::vector<geom::Contour>& contours, double z,
                      const PlaneOptions& options = {});
 
+  /// Replaces this plane by PlaneTriangulation(contours, z, options) -- the same result --
+  /// reusing the memory of its arrays: triangulating many planes in a row into one object
+  /// touches no fresh memory once it has grown to the largest plane (the first touch of a
+  /// page is a large part of the cost of step (a); see bench/bench_delaunay.cpp). Throws
+  /// as the constructor; the plane is then left empty (no vertices, valid).
+  void assign(const std::vector<geom::Contour>& contours, double z,
+              const PlaneOptions& options = {});
+
   double z() const { return z_; }
   const Triangulation& triangulation() const { return tri_; }
   std::size_t vertex_count() const { return tri_.vertex_count(); }
@@ -237,6 +245,7 @@ class PlaneTriangulation {
 
  private:
   void build(const std::vector<geom::Contour>& contours);
+  void clear() noexcept;  // empty, capacities kept
   void refine();
   std::vector<VertexId> pieces_to_check(const std::vector<std::uint8_t>* inside_left) const;
   void restore_containment(std::vector<VertexId>& work, std::vector<VertexId>& touched);

@@ -112,6 +112,12 @@ class Triangulation {
   /// Reserves room for n vertices (and their triangles).
   void reserve(std::size_t n);
 
+  /// Removes every vertex and triangle and resets stats(): the triangulation is as if
+  /// default-constructed, but its arrays keep their capacity, so that filling it again
+  /// (many planes in a row) reuses memory already mapped instead of touching fresh
+  /// pages. Never throws.
+  void clear() noexcept;
+
   /// Inserts p, locating it by a walk that starts at the triangle of the previously
   /// inserted (or merged) vertex, so that points given in contour order cost O(1) each.
   /// Returns the new id, or the id of an equal existing vertex (inserted = false).
