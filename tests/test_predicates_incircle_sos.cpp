@@ -9,6 +9,7 @@
 #include "check.hpp"
 #include "exact_eval.hpp"
 #include "predicate_cases.hpp"
+#include "predicates_inline.hpp"  // the filters (internal), for incircle_filter2
 #include "strata/geom/predicates.hpp"
 
 namespace geom = strata::geom;
@@ -118,6 +119,38 @@ STRATA_TEST(insphere_sos_restricted_to_a_plane_is_incircle_sos) {
   }
   tally.summary();
   CHECK_EQ(tally.mismatches(), 0u);
+}
+
+// The two-lane filter (SSE2 where available) is the scalar filter lane by lane: the same
+// sign or the same "undecided" on every case of every family, and never a sign that
+// disagrees with the exact one.
+STRATA_TEST(incircle_filter2_is_two_scalar_filters) {
+  cs::Tally tally("incircle_filter2 vs incircle_filter");
+  cs::Gen gen(29);
+  Point2 p[7];
+  std::size_t undecided = 0;
+  for (int f = 0; f < static_cast<int>(cs::Family2::kCount); ++f) {
+    const auto fam = static_cast<cs::Family2>(f);
+    for (std::size_t i = 0, n = cs::count(20000); i < n; ++i) {
+      gen.make(fam, p, 7);
+      // Lane 0: (p0, p1, p2; p6), lane 1: (p3, p4, p5; p6), d shared as in the triangulation.
+      unsigned decided = 4;
+      const unsigned in =
+          geom::detail::incircle_filter2(p[0], p[1], p[2], p[3], p[4], p[5], p[6], &decided);
+      CHECK(in <= 3u && decided <= 3u && (in & ~decided) == 0u);
+      const int s0 = (decided & 1u) ? ((in & 1u) ? 1 : -1) : 0;
+      const int s1 = (decided & 2u) ? ((in & 2u) ? 1 : -1) : 0;
+      auto d = [&] { return std::string(cs::name(fam)) + ": " + cs::hex(p, 7); };
+      tally.check(s0, geom::detail::incircle_filter(p[0], p[1], p[2], p[6]), d);
+      tally.check(s1, geom::detail::incircle_filter(p[3], p[4], p[5], p[6]), d);
+      if (s0 != 0) tally.check(s0, ex::incircle(p[0], p[1], p[2], p[6]), d);
+      if (s1 != 0) tally.check(s1, ex::incircle(p[3], p[4], p[5], p[6]), d);
+      undecided += (s0 == 0) + (s1 == 0);
+    }
+  }
+  tally.summary();
+  CHECK_EQ(tally.mismatches(), 0u);
+  CHECK(undecided > 0);  // the degenerate families reach the exact stage
 }
 
 STRATA_TEST_MAIN()

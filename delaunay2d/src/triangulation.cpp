@@ -25,6 +25,12 @@
 #include "strata/geom/predicates.hpp"
 #include "predicates_inline.hpp"  // geom::fast: the same predicates with the filter inlined
 
+#if defined(__GNUC__)
+#define STRATA_ALWAYS_INLINE __attribute__((always_inline))
+#else
+#define STRATA_ALWAYS_INLINE
+#endif
+
 namespace strata::delaunay2d {
 
 namespace {
@@ -61,6 +67,50 @@ void check_range(const geom::Point2& p) {
   }
 }
 
+// p conflicts with triangle o (see Triangulation::conflict), whose vertices are a, b, c
+// counter-clockwise (a rotation of the stored order).
+inline bool conflicts(const Triangle* tris, const geom::Point2* pts, TriangleId o, VertexId a,
+                      VertexId b, VertexId c, VertexId p) {
+  if (std::max(a, std::max(b, c)) == kInfiniteVertex) {
+    const Triangle& tr = tris[o];
+    const int i = tr.v[0] == kInfiniteVertex ? 0 : tr.v[1] == kInfiniteVertex ? 1 : 2;
+    const VertexId e = tr.v[kNext[i]];
+    const VertexId f = tr.v[kPrev[i]];
+    const int o2 = geom::fast::orient2d(pts[e], pts[f], pts[p]);
+    if (o2 != 0) return o2 > 0;
+    return strictly_between(pts[e], pts[f], pts[p]);
+  }
+  return geom::fast::incircle_sos(pts[a], a, pts[b], b, pts[c], c, pts[p], p) > 0;
+}
+
+// conflicts() for two triangles at once: bit 0 for o0 (vertices a0, b0, c0), bit 1 for o1.
+// Always inlined (GCC would not, for its size: the call cost a third of it).
+STRATA_ALWAYS_INLINE inline unsigned conflicts2(const Triangle* tris, const geom::Point2* pts,
+                                                TriangleId o0, VertexId a0, VertexId b0,
+                                                VertexId c0, TriangleId o1, VertexId a1,
+                                                VertexId b1, VertexId c1, VertexId p) {
+  const VertexId top0 = std::max(a0, std::max(b0, c0));
+  const VertexId top1 = std::max(a1, std::max(b1, c1));
+  if (std::max(top0, top1) == kInfiniteVertex) {  // on the hull: rare
+    return static_cast<unsigned>(conflicts(tris, pts, o0, a0, b0, c0, p)) |
+           (static_cast<unsigned>(conflicts(tris, pts, o1, a1, b1, c1, p)) << 1);
+  }
+  unsigned decided = 0;
+  unsigned in = geom::detail::incircle_filter2(pts[a0], pts[b0], pts[c0], pts[a1], pts[b1],
+                                               pts[c1], pts[p], &decided);
+  if (decided != 3u) {  // the exact stage for a lane the filter left open: rare
+    if (!(decided & 1u) &&
+        geom::detail::incircle_sos_exact(pts[a0], a0, pts[b0], b0, pts[c0], c0, pts[p], p) > 0) {
+      in |= 1u;
+    }
+    if (!(decided & 2u) &&
+        geom::detail::incircle_sos_exact(pts[a1], a1, pts[b1], b1, pts[c1], c1, pts[p], p) > 0) {
+      in |= 2u;
+    }
+  }
+  return in;
+}
+
 }  // namespace
 
 // ---- predicates by vertex id ----------------------------------------------------------
@@ -71,17 +121,7 @@ int Triangulation::orient(VertexId a, VertexId b, VertexId c) const {
 
 bool Triangulation::conflict(TriangleId t, VertexId p) const {
   const Triangle& tr = triangles_[t];
-  const VertexId v0 = tr.v[0], v1 = tr.v[1], v2 = tr.v[2];
-  if (has_infinite_vertex(tr)) {
-    const int i = v0 == kInfiniteVertex ? 0 : v1 == kInfiniteVertex ? 1 : 2;
-    const VertexId a = tr.v[kNext[i]];
-    const VertexId b = tr.v[kPrev[i]];
-    const int o = orient(a, b, p);
-    if (o != 0) return o > 0;
-    return strictly_between(points_[a], points_[b], points_[p]);
-  }
-  const geom::Point2* pts = points_.data();
-  return geom::fast::incircle_sos(pts[v0], v0, pts[v1], v1, pts[v2], v2, pts[p], p) > 0;
+  return conflicts(triangles_.data(), points_.data(), t, tr.v[0], tr.v[1], tr.v[2], p);
 }
 
 // ---- point location ---------------------------------------------------------------------
@@ -177,14 +217,46 @@ Location Triangulation::locate(const geom::Point2& p, TriangleId start) const {
 }
 
 // ---- topology updates -------------------------------------------------------------------
+//
+// Lawson's legalisation, testing eagerly: when a split or a flip creates a triangle
+// (p, x, y) whose outer edge xy may be illegal, the test "does p lie in the circle of the
+// triangle across xy" is made at once (the new triangles come in pairs after a flip, and
+// so do their tests: geom::detail::incircle_filter2 runs both filters in the two lanes of
+// one vector), and only an edge found illegal goes on the stack, to be flipped when popped
+// (LIFO). This flips the same edges in the same order as testing each edge when it is
+// popped: while the edges created after it are processed, the triangle across an edge of
+// the star of p does not change (every flip rewrites one triangle of the star and the
+// outer triangle across its own edge; an outer triangle is adjacent to the star by one
+// edge only, as two star triangles sharing it would leave a vertex of degree 2). The
+// triangles' vertices are passed counter-clockwise but rotated from their stored order;
+// the perturbed incircle test is invariant under rotation, so the decisions are the same.
 
 namespace {
 // Replaces the neighbour `from` of triangle t by `to` (precondition: t has neighbour `from`).
-inline void relink(Triangle* tris, TriangleId t, TriangleId from, TriangleId to) {
+// Returns the vertex of t opposite that edge.
+inline VertexId relink(Triangle* tris, TriangleId t, TriangleId from, TriangleId to) {
   Triangle& tr = tris[t];
-  tr.n[neighbour_index(tr, from)] = to;
+  const int k = neighbour_index(tr, from);
+  tr.n[k] = to;
+  return tr.v[k];
+}
+
+// The vertex of o opposite its edge shared with neighbour t.
+inline VertexId opposite(const Triangle* tris, TriangleId o, TriangleId t) {
+  const Triangle& tr = tris[o];
+  return tr.v[neighbour_index(tr, t)];
+}
+
+// Stack entry: triangle t whose edge opposite its vertex i is to be flipped.
+inline std::uint64_t entry(TriangleId t, int i) {
+  return (static_cast<std::uint64_t>(t) << 2) | static_cast<std::uint64_t>(i);
 }
 }  // namespace
+
+std::uint64_t* Triangulation::flip_room(std::size_t k) {
+  if (flip_top_ + k > flip_stack_.size()) flip_stack_.resize(2 * flip_top_ + k + 16);
+  return flip_stack_.data();
+}
 
 // (v0, v1, v2) -> (v0, v1, p), (v1, v2, p), (v2, v0, p), each with p at index 2.
 void Triangulation::split_face(TriangleId t, VertexId p) {
@@ -198,13 +270,25 @@ void Triangulation::split_face(TriangleId t, VertexId p) {
   triangles_.push_back({{v2, v0, p}, {t, t1, n1}});
   Triangle* const tris = triangles_.data();
   tris[t] = {{v0, v1, p}, {t1, t2, n2}};
-  relink(tris, n0, t, t1);
-  relink(tris, n1, t, t2);
+  const VertexId x0 = relink(tris, n0, t, t1);  // n0 = (v2, v1, x0)
+  const VertexId x1 = relink(tris, n1, t, t2);  // n1 = (v0, v2, x1)
+  const VertexId x2 = opposite(tris, n2, t);    // n2 = (v1, v0, x2)
   set_vertex_triangle(v0, t);
   set_vertex_triangle(v1, t);
   set_vertex_triangle(v2, t1);
   vertex_triangle_[p] = t;
-  push_edges({t, t1, t2}, {2, 2, 2});
+  const geom::Point2* const pts = points_.data();
+  const unsigned c = conflicts2(tris, pts, n2, v1, v0, x2, n0, v2, v1, x0, p);
+  const bool c2 = conflicts(tris, pts, n1, v0, v2, x1, p);
+  std::uint64_t* const stack = flip_room(3);
+  std::size_t top = flip_top_;
+  stack[top] = entry(t, 2);
+  top += c & 1u;
+  stack[top] = entry(t1, 2);
+  top += c >> 1;
+  stack[top] = entry(t2, 2);
+  top += c2 ? 1 : 0;
+  flip_top_ = top;
 }
 
 // p on edge e = (a, b) of finite t = (c, a, b); u = (w, b, a) across. Four triangles:
@@ -236,80 +320,80 @@ void Triangulation::split_edge(TriangleId t, int e, VertexId p) {
   triangles_.push_back({{c, p, b}, {u, tn_a, t}});
   triangles_[u] = {{w, b, p}, {t1, u1, un_a}};
   triangles_.push_back({{w, p, a}, {t, un_b, u}});
-  relink(triangles_.data(), tn_a, t, t1);
-  relink(triangles_.data(), un_b, u, u1);
+  Triangle* const tris = triangles_.data();
+  const VertexId xa = relink(tris, tn_a, t, t1);  // tn_a = (c, b, xa)
+  const VertexId xw = relink(tris, un_b, u, u1);  // un_b = (w, a, xw)
+  const VertexId xc = opposite(tris, tn_b, t);    // tn_b = (a, c, xc)
+  const VertexId xb = opposite(tris, un_a, u);    // un_a = (b, w, xb)
   set_vertex_triangle(c, t);
   set_vertex_triangle(a, t);
   set_vertex_triangle(b, t1);
   set_vertex_triangle(w, u);
   vertex_triangle_[p] = t;
-  push_edges({t, t1, u, u1}, {2, 1, 2, 1});
+  const geom::Point2* const pts = points_.data();
+  const unsigned ct = conflicts2(tris, pts, tn_b, a, c, xc, tn_a, c, b, xa, p);
+  const unsigned cu = conflicts2(tris, pts, un_a, b, w, xb, un_b, w, a, xw, p);
+  std::uint64_t* const stack = flip_room(4);
+  std::size_t top = flip_top_;
+  stack[top] = entry(t, 2);
+  top += ct & 1u;
+  stack[top] = entry(t1, 1);
+  top += ct >> 1;
+  stack[top] = entry(u, 2);
+  top += cu & 1u;
+  stack[top] = entry(u1, 1);
+  top += cu >> 1;
+  flip_top_ = top;
 }
 
-// t = (p, a, b) up to rotation with p = v[i]; u = (d, b, a) across ab. Afterwards
-// t = (p, a, d), u = (p, d, b): the diagonal ab becomes pd. Returns u. (Inline: its only
-// caller is legalize.)
-inline TriangleId Triangulation::flip(TriangleId t, int i) {
-  Triangle* const tris = triangles_.data();
-  // Scalars first (read through the array: a local copy of a Triangle indexed by i would
-  // go through the stack), then the writes.
-  const Triangle& tt = tris[t];
-  const int i_next = kNext[i];
-  const int i_prev = kPrev[i];
-  const VertexId p = tt.v[i];
-  const VertexId a = tt.v[i_next];
-  const VertexId b = tt.v[i_prev];
-  const TriangleId tn_a = tt.n[i_next];  // across (b, p)
-  const TriangleId tn_b = tt.n[i_prev];  // across (p, a)
-  const TriangleId u = tt.n[i];
-  const Triangle& ut = tris[u];
-  const int j = neighbour_index(ut, t);
-  const VertexId d = ut.v[j];
-  const TriangleId un_b = ut.n[kNext[j]];  // across (a, d)
-  const TriangleId un_a = ut.n[kPrev[j]];  // across (d, b)
-  log_touched(p, a, b, d);
-  tris[t] = {{p, a, d}, {un_b, u, tn_b}};
-  tris[u] = {{p, d, b}, {un_a, tn_a, t}};
-  relink(tris, un_b, u, t);
-  relink(tris, tn_a, t, u);
-  set_vertex_triangle(p, t);
-  set_vertex_triangle(a, t);
-  set_vertex_triangle(d, t);
-  set_vertex_triangle(b, u);
-  ++stats_.flips;
-  return u;
-}
-
-// Lawson: every queued entry names a triangle with p at that index; flip the edge
-// opposite p while p conflicts with the triangle across it. The stack is LIFO; on entry
-// it holds the entries of the split (below flip_top_).
+// Lawson: every entry on the stack names a triangle t = (p, a, b) (up to rotation, p at the
+// entry's index) and p lies in the circle of the triangle u = (d, b, a) across ab: flip
+// ab to pd, giving t = (p, a, d) and u = (p, d, b), and test their outer edges ad and db.
+// On entry the stack holds the edges the split found illegal (below flip_top_).
 void Triangulation::legalize(VertexId p) {
   const geom::Point2* const pts = points_.data();
-  const geom::Point2 pp = pts[p];
   std::size_t top = flip_top_;
   std::uint64_t* stack = flip_stack_.data();
+  Triangle* const tris = triangles_.data();
   while (top > 0) {
-    const std::uint64_t entry = stack[--top];
-    const TriangleId t = static_cast<TriangleId>(entry >> 2);
-    const int i = static_cast<int>(entry & 3);
-    const Triangle& tr = triangles_[t];
-    if (tr.v[i] != p) continue;
-    const TriangleId u = tr.n[i];
-    const Triangle& ut = triangles_[u];
-    const VertexId u0 = ut.v[0], u1 = ut.v[1], u2 = ut.v[2];
-    // conflict(u, p), with p's point in registers for the common (finite) case.
-    const bool in_conflict =
-        has_infinite_vertex(ut)
-            ? conflict(u, p)
-            : geom::fast::incircle_sos(pts[u0], u0, pts[u1], u1, pts[u2], u2, pp, p) > 0;
-    if (!in_conflict) continue;
-    flip(t, i);
+    const std::uint64_t e = stack[--top];
+    const TriangleId t = static_cast<TriangleId>(e >> 2);
+    const int i = static_cast<int>(e & 3);
+    // Scalars first (read through the array: a local copy of a Triangle indexed by i would
+    // go through the stack), then the writes.
+    const Triangle& tt = tris[t];
+    const int i_next = kNext[i];
+    const int i_prev = kPrev[i];
+    const VertexId a = tt.v[i_next];
+    const VertexId b = tt.v[i_prev];
+    const TriangleId tn_a = tt.n[i_next];  // across (b, p)
+    const TriangleId tn_b = tt.n[i_prev];  // across (p, a)
+    const TriangleId u = tt.n[i];
+    const Triangle& ut = tris[u];
+    const int j = neighbour_index(ut, t);
+    const VertexId d = ut.v[j];
+    const TriangleId un_b = ut.n[kNext[j]];  // across (a, d)
+    const TriangleId un_a = ut.n[kPrev[j]];  // across (d, b)
+    log_touched(p, a, b, d);
+    tris[t] = {{p, a, d}, {un_b, u, tn_b}};
+    tris[u] = {{p, d, b}, {un_a, tn_a, t}};
+    const VertexId xb = relink(tris, un_b, u, t);  // un_b = (d, a, xb)
+    relink(tris, tn_a, t, u);
+    const VertexId xa = opposite(tris, un_a, u);   // un_a = (b, d, xa)
+    vertex_triangle_[p] = t;
+    set_vertex_triangle(a, t);
+    set_vertex_triangle(d, t);
+    set_vertex_triangle(b, u);
+    ++stats_.flips;
+    const unsigned c = conflicts2(tris, pts, un_b, d, a, xb, un_a, b, d, xa, p);
     if (top + 2 > flip_stack_.size()) {
       flip_stack_.resize(2 * top + 2);
       stack = flip_stack_.data();
     }
-    stack[top++] = static_cast<std::uint64_t>(t) << 2;  // (t, 0): t = (p, a, d)
-    stack[top++] = static_cast<std::uint64_t>(u) << 2;  // (u, 0): u = (p, d, b)
+    stack[top] = entry(t, 0);  // t = (p, a, d)
+    top += c & 1u;
+    stack[top] = entry(u, 0);  // u = (p, d, b)
+    top += c >> 1;
   }
   flip_top_ = 0;
 }

@@ -16,6 +16,10 @@
 
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "strata/geom/point.hpp"
 
 namespace strata::geom {
@@ -60,6 +64,61 @@ inline int incircle_filter(const Point2& a, const Point2& b, const Point2& c, co
                            (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
                            (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
   return decide(det, kIncircleBound * permanent);
+}
+
+// Two incircle filters at once, for (a0, b0, c0, d) and (a1, b1, c1, d) (the triangulation
+// tests two edges after every flip). Lane k (k = 0, 1) is incircle_filter(ak, bk, ck, d):
+// bit k of the result is set iff that filter returns +1, bit k of *decided iff it returns
+// +1 or -1 (when it is clear the exact stage must decide). With SSE2 lane k evaluates the
+// filter's expression with the same operations in the same order (IEEE +, -, x on doubles
+// round the same in a vector lane as in a scalar register; no fused multiply-add: packed
+// multiplies and adds are separate instructions, and the library builds with
+// -ffp-contract=off), so each lane computes the same det and permanent, bit for bit, and
+// the error bound of incircle_filter (k = 10, kIncircleBound) holds unchanged. Without
+// SSE2, the two scalar filters.
+inline unsigned incircle_filter2(const Point2& a0, const Point2& b0, const Point2& c0,
+                                 const Point2& a1, const Point2& b1, const Point2& c1,
+                                 const Point2& d, unsigned* decided) {
+#if defined(__SSE2__)
+  const __m128d dx = _mm_set1_pd(d.x), dy = _mm_set1_pd(d.y);
+  const __m128d adx = _mm_sub_pd(_mm_setr_pd(a0.x, a1.x), dx);
+  const __m128d ady = _mm_sub_pd(_mm_setr_pd(a0.y, a1.y), dy);
+  const __m128d bdx = _mm_sub_pd(_mm_setr_pd(b0.x, b1.x), dx);
+  const __m128d bdy = _mm_sub_pd(_mm_setr_pd(b0.y, b1.y), dy);
+  const __m128d cdx = _mm_sub_pd(_mm_setr_pd(c0.x, c1.x), dx);
+  const __m128d cdy = _mm_sub_pd(_mm_setr_pd(c0.y, c1.y), dy);
+  const __m128d bdxcdy = _mm_mul_pd(bdx, cdy), cdxbdy = _mm_mul_pd(cdx, bdy);
+  const __m128d cdxady = _mm_mul_pd(cdx, ady), adxcdy = _mm_mul_pd(adx, cdy);
+  const __m128d adxbdy = _mm_mul_pd(adx, bdy), bdxady = _mm_mul_pd(bdx, ady);
+  const __m128d alift = _mm_add_pd(_mm_mul_pd(adx, adx), _mm_mul_pd(ady, ady));
+  const __m128d blift = _mm_add_pd(_mm_mul_pd(bdx, bdx), _mm_mul_pd(bdy, bdy));
+  const __m128d clift = _mm_add_pd(_mm_mul_pd(cdx, cdx), _mm_mul_pd(cdy, cdy));
+  // det = (alift (bdxcdy - cdxbdy) + blift (cdxady - adxcdy)) + clift (adxbdy - bdxady)
+  const __m128d det = _mm_add_pd(
+      _mm_add_pd(_mm_mul_pd(alift, _mm_sub_pd(bdxcdy, cdxbdy)),
+                 _mm_mul_pd(blift, _mm_sub_pd(cdxady, adxcdy))),
+      _mm_mul_pd(clift, _mm_sub_pd(adxbdy, bdxady)));
+  const __m128d sign = _mm_set1_pd(-0.0);
+  // permanent = ((|bdxcdy| + |cdxbdy|) alift + (|cdxady| + |adxcdy|) blift)
+  //             + (|adxbdy| + |bdxady|) clift
+  const __m128d permanent = _mm_add_pd(
+      _mm_add_pd(
+          _mm_mul_pd(_mm_add_pd(_mm_andnot_pd(sign, bdxcdy), _mm_andnot_pd(sign, cdxbdy)), alift),
+          _mm_mul_pd(_mm_add_pd(_mm_andnot_pd(sign, cdxady), _mm_andnot_pd(sign, adxcdy)), blift)),
+      _mm_mul_pd(_mm_add_pd(_mm_andnot_pd(sign, adxbdy), _mm_andnot_pd(sign, bdxady)), clift));
+  const __m128d bound = _mm_mul_pd(_mm_set1_pd(kIncircleBound), permanent);
+  // decide() per lane: +1 if det > bound, -1 if -det > bound, else 0.
+  const unsigned pos = static_cast<unsigned>(_mm_movemask_pd(_mm_cmpgt_pd(det, bound)));
+  const unsigned neg =
+      static_cast<unsigned>(_mm_movemask_pd(_mm_cmpgt_pd(_mm_xor_pd(det, sign), bound)));
+  *decided = pos | neg;
+  return pos;
+#else
+  const int s0 = incircle_filter(a0, b0, c0, d);
+  const int s1 = incircle_filter(a1, b1, c1, d);
+  *decided = static_cast<unsigned>(s0 != 0) | (static_cast<unsigned>(s1 != 0) << 1);
+  return static_cast<unsigned>(s0 > 0) | (static_cast<unsigned>(s1 > 0) << 1);
+#endif
 }
 
 // Out of line (predicates.cpp): the exact stages.

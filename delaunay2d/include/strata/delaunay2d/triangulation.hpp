@@ -191,7 +191,6 @@ class Triangulation {
   void split_face(TriangleId t, VertexId p);
   void split_edge(TriangleId t, int e, VertexId p);
   void legalize(VertexId p);
-  TriangleId flip(TriangleId t, int i);
   bool conflict(TriangleId t, VertexId p) const;
   int orient(VertexId a, VertexId b, VertexId c) const;
   TriangleId start_triangle(TriangleId start) const;
@@ -215,19 +214,11 @@ class Triangulation {
   VertexId last_ = kInfiniteVertex;
   int dimension_ = -1;
   TriangulationStats stats_;
-  // Edges to check after a split: (triangle << 2) | index of the new vertex, the entries
+  // Edges to flip (found illegal): (triangle << 2) | index of the new vertex, the entries
   // below flip_top_ (the vector's size is only room; see legalize).
   std::vector<std::uint64_t> flip_stack_ = std::vector<std::uint64_t>(16);
   std::size_t flip_top_ = 0;
-  template <std::size_t K>
-  void push_edges(const TriangleId (&t)[K], const int (&i)[K]) {
-    if (flip_top_ + K > flip_stack_.size()) flip_stack_.resize(2 * flip_top_ + K + 16);
-    std::uint64_t* const top = flip_stack_.data() + flip_top_;
-    for (std::size_t k = 0; k < K; ++k) {
-      top[k] = (static_cast<std::uint64_t>(t[k]) << 2) | static_cast<std::uint64_t>(i[k]);
-    }
-    flip_top_ += K;
-  }
+  std::uint64_t* flip_room(std::size_t k);  // room for k more entries; the stack's data
   std::vector<VertexId>* touched_ = nullptr;  // see log_touched
 };
 
