@@ -354,7 +354,9 @@ void Triangulation::legalize(VertexId p) {
   const geom::Point2* const pts = points_.data();
   std::size_t top = flip_top_;
   std::uint64_t* stack = flip_stack_.data();
+  std::size_t room = flip_stack_.size();
   Triangle* const tris = triangles_.data();
+  std::uint64_t flips = 0;
   while (top > 0) {
     const std::uint64_t e = stack[--top];
     const TriangleId t = static_cast<TriangleId>(e >> 2);
@@ -384,17 +386,19 @@ void Triangulation::legalize(VertexId p) {
     set_vertex_triangle(a, t);
     set_vertex_triangle(d, t);
     set_vertex_triangle(b, u);
-    ++stats_.flips;
+    ++flips;
     const unsigned c = conflicts2(tris, pts, un_b, d, a, xb, un_a, b, d, xa, p);
-    if (top + 2 > flip_stack_.size()) {
+    if (top + 2 > room) {
       flip_stack_.resize(2 * top + 2);
       stack = flip_stack_.data();
+      room = flip_stack_.size();
     }
     stack[top] = entry(t, 0);  // t = (p, a, d)
     top += c & 1u;
     stack[top] = entry(u, 0);  // u = (p, d, b)
     top += c >> 1;
   }
+  stats_.flips += flips;
   flip_top_ = 0;
 }
 
