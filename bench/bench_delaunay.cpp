@@ -22,7 +22,8 @@
 // step (a) only, e.g.
 //   valgrind --tool=callgrind build/bin/strata-bench delaunay --min 1e5 --max 1e5
 //       --orders contour --a-only
-// and divide the instructions of PlaneTriangulation::build by n.
+// and divide the instructions of PlaneTriangulation::build by 3n (with --repeat 1 each size
+// builds the plane three times: cold, then the reused object filled once and timed once).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -7,14 +7,15 @@
 // the open half-plane left of a->b plus the open segment ab.
 //
 // Speed (step (a) on contour-ordered input, ~9 incircle and ~5 orient2d tests, 3 flips per
-// vertex): the filters are inlined (geom::fast), legalize holds the incircle test and the
-// flip in one loop, and branches on as-good-as-random data (which neighbour, which
-// vertex, the filter's sign) are replaced by arithmetic. Measured with
+// vertex): the filters are inlined (geom::fast), the two incircle tests after a flip run
+// in one SSE2 filter (geom::detail::incircle_filter2), each edge is tested when it is made
+// (see legalize), and branches on as-good-as-random data (which neighbour, which vertex,
+// the filter's sign) are replaced by arithmetic. Measured with
 //   valgrind --tool=callgrind build/bin/strata-bench delaunay --min 1e5 --max 1e5
 //       --orders contour --a-only
-// (PlaneTriangulation::build, inclusive, per vertex): 3058 -> 2205 instructions and
-// 18.3 -> 10.0 mispredicted branches (--branch-sim=yes); the order of flips, the triangle
-// ids and every result are unchanged.
+// (PlaneTriangulation::build, inclusive, per vertex; the bench builds the plane 3 times):
+// 3058 -> 2205 -> 1901 instructions; the order of flips, the triangle ids and every result
+// are unchanged.
 #include <algorithm>
 #include <cstdint>
 #include <string>
