@@ -225,12 +225,16 @@ Location Triangulation::locate(const geom::Point2& p, TriangleId start) const {
 // so do their tests: geom::detail::incircle_filter2 runs both filters in the two lanes of
 // one vector), and only an edge found illegal goes on the stack, to be flipped when popped
 // (LIFO). This flips the same edges in the same order as testing each edge when it is
-// popped: while the edges created after it are processed, the triangle across an edge of
-// the star of p does not change (every flip rewrites one triangle of the star and the
-// outer triangle across its own edge; an outer triangle is adjacent to the star by one
-// edge only, as two star triangles sharing it would leave a vertex of degree 2). The
-// triangles' vertices are passed counter-clockwise but rotated from their stored order;
-// the perturbed incircle test is invariant under rotation, so the decisions are the same.
+// popped (the previous scheme): a test reads only the outer triangle O across the edge,
+// and O is rewritten only by a flip of one of its edges shared with the star of p, which
+// needs p in conflict with O. O conflicting with p is adjacent to the star by that one
+// edge: were it adjacent by two, (p, x, y), (p, y, z) and O = (x, z, y) would enclose y,
+// O would be in the final triangulation, and no (exact) test would find it in conflict.
+// So an edge's result does not change between its test and its pop. (Checked too: the
+// triangle arrays, ids included, are byte-identical to the previous scheme's on the
+// benchmark planes up to 10^6 vertices.) The triangles' vertices are passed
+// counter-clockwise but rotated from their stored order; the perturbed incircle test is
+// invariant under rotation, so the decisions are the same.
 
 namespace {
 // Replaces the neighbour `from` of triangle t by `to` (precondition: t has neighbour `from`).
@@ -254,10 +258,12 @@ inline std::uint64_t entry(TriangleId t, int i) {
 }
 }  // namespace
 
-std::uint64_t* Triangulation::flip_room(std::size_t k) {
-  if (flip_top_ + k > flip_stack_.size()) flip_stack_.resize(2 * flip_top_ + k + 16);
+inline std::uint64_t* Triangulation::flip_room(std::size_t k) {
+  if (flip_top_ + k > flip_stack_.size()) grow_flip_stack(k);  // (rare: kept out of line)
   return flip_stack_.data();
 }
+
+void Triangulation::grow_flip_stack(std::size_t k) { flip_stack_.resize(2 * flip_top_ + k + 16); }
 
 // (v0, v1, v2) -> (v0, v1, p), (v1, v2, p), (v2, v0, p), each with p at index 2.
 void Triangulation::split_face(TriangleId t, VertexId p) {

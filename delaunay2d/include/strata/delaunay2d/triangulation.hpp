@@ -219,6 +219,7 @@ class Triangulation {
   std::vector<std::uint64_t> flip_stack_ = std::vector<std::uint64_t>(16);
   std::size_t flip_top_ = 0;
   std::uint64_t* flip_room(std::size_t k);  // room for k more entries; the stack's data
+  void grow_flip_stack(std::size_t k);
   std::vector<VertexId>* touched_ = nullptr;  // see log_touched
 };
 
