@@ -14,7 +14,7 @@
 //   valgrind --tool=callgrind build/bin/strata-bench delaunay --min 1e5 --max 1e5
 //       --orders contour --a-only
 // (PlaneTriangulation::build, inclusive, per vertex; the bench builds the plane 3 times):
-// 3058 -> 2205 -> 1901 instructions; the order of flips, the triangle ids and every result
+// 3058 -> 2205 -> 1840 instructions; the order of flips, the triangle ids and every result
 // are unchanged.
 #include <algorithm>
 #include <cstdint>
@@ -179,6 +179,47 @@ Location Triangulation::locate(const geom::Point2& p, TriangleId start) const {
     // Finite triangle: step across the first edge that has p strictly on its far side.
     // After many steps (never seen on Delaunay triangulations, where the visibility walk
     // cannot cycle) the first edge tried is chosen pseudo-randomly.
+    if (steps <= 64) {
+      // The loop below with first = 0, unrolled (edges 0, 1, 2 in order): the common case.
+      const geom::Point2* const pts = points_.data();
+      const geom::Point2& p0 = pts[tr.v[0]];
+      const geom::Point2& p1 = pts[tr.v[1]];
+      const geom::Point2& p2 = pts[tr.v[2]];
+      int zeros = 0;
+      int zero_edges[3];
+      int o = tr.n[0] == previous ? 1 : geom::fast::orient2d(p1, p2, p);
+      if (o < 0) {
+        previous = t;
+        t = tr.n[0];
+        continue;
+      }
+      if (o == 0) zero_edges[zeros++] = 0;
+      o = tr.n[1] == previous ? 1 : geom::fast::orient2d(p2, p0, p);
+      if (o < 0) {
+        previous = t;
+        t = tr.n[1];
+        continue;
+      }
+      if (o == 0) zero_edges[zeros++] = 1;
+      o = tr.n[2] == previous ? 1 : geom::fast::orient2d(p0, p1, p);
+      if (o < 0) {
+        previous = t;
+        t = tr.n[2];
+        continue;
+      }
+      if (o == 0) zero_edges[zeros++] = 2;
+      loc.triangle = t;
+      if (zeros == 0) {
+        loc.kind = Location::Kind::Face;
+      } else if (zeros == 1) {
+        loc.kind = Location::Kind::Edge;
+        loc.index = zero_edges[0];
+      } else {
+        loc.kind = Location::Kind::Vertex;
+        loc.index = 3 - zero_edges[0] - zero_edges[1];
+      }
+      break;
+    }
     int first = 0;
     if (steps > 64) {
       random_state ^= random_state << 13;
