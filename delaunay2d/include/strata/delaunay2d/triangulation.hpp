@@ -112,6 +112,12 @@ class Triangulation {
   /// Reserves room for n vertices (and their triangles).
   void reserve(std::size_t n);
 
+  /// Removes every vertex and triangle and resets stats(): the triangulation is as if
+  /// default-constructed, but its arrays keep their capacity, so that filling it again
+  /// (many planes in a row) reuses memory already mapped instead of touching fresh
+  /// pages. Never throws.
+  void clear() noexcept;
+
   /// Inserts p, locating it by a walk that starts at the triangle of the previously
   /// inserted (or merged) vertex, so that points given in contour order cost O(1) each.
   /// Returns the new id, or the id of an equal existing vertex (inserted = false).
@@ -185,7 +191,6 @@ class Triangulation {
   void split_face(TriangleId t, VertexId p);
   void split_edge(TriangleId t, int e, VertexId p);
   void legalize(VertexId p);
-  TriangleId flip(TriangleId t, int i);
   bool conflict(TriangleId t, VertexId p) const;
   int orient(VertexId a, VertexId b, VertexId c) const;
   TriangleId start_triangle(TriangleId start) const;
@@ -209,19 +214,12 @@ class Triangulation {
   VertexId last_ = kInfiniteVertex;
   int dimension_ = -1;
   TriangulationStats stats_;
-  // Edges to check after a split: (triangle << 2) | index of the new vertex, the entries
+  // Edges to flip (found illegal): (triangle << 2) | index of the new vertex, the entries
   // below flip_top_ (the vector's size is only room; see legalize).
   std::vector<std::uint64_t> flip_stack_ = std::vector<std::uint64_t>(16);
   std::size_t flip_top_ = 0;
-  template <std::size_t K>
-  void push_edges(const TriangleId (&t)[K], const int (&i)[K]) {
-    if (flip_top_ + K > flip_stack_.size()) flip_stack_.resize(2 * flip_top_ + K + 16);
-    std::uint64_t* const top = flip_stack_.data() + flip_top_;
-    for (std::size_t k = 0; k < K; ++k) {
-      top[k] = (static_cast<std::uint64_t>(t[k]) << 2) | static_cast<std::uint64_t>(i[k]);
-    }
-    flip_top_ += K;
-  }
+  std::uint64_t* flip_room(std::size_t k);  // room for k more entries; the stack's data
+  void grow_flip_stack(std::size_t k);
   std::vector<VertexId>* touched_ = nullptr;  // see log_touched
 };
 
