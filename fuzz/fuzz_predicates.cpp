@@ -4,7 +4,10 @@
 //
 // Input layout (short inputs are padded with zero bytes):
 //   byte 0      exponent E = byte - 140, in [-140, 115] (for coordinate kind 1)
-//   byte 1      base B (kind 2) from a small table: 0.5, 12, 24, 1, 0.1, 2^-100, 3e40, -7
+//   byte 1      base B (kind 2) from a small table: 0.5, 12, 24, 1, 0.1, 2^-100, 3e40, -7;
+//               from byte 1 >= 224 on (a range no earlier corpus file uses) a table at the
+//               ends of the exact range: +-2^-150 (kMinMagnitude), 2^-149, 1.5 * 2^-150,
+//               the largest double below 2^150 (kMaxMagnitude) and its negative, 2^149, 2^-75
 //   byte 2      rank permutation of the six points (index into the 720 permutations, mod)
 //   byte 3      plane bit per point (bit i: point i on plane 1), for ranks (plane << 32) | i
 //   then 6 points x 3 coordinates x 2 bytes (b0, b1):
@@ -62,8 +65,11 @@ Decoded decode(const std::uint8_t* data, std::size_t size) {
   std::uint8_t buf[4 + 36] = {0};
   std::memcpy(buf, data, size < sizeof buf ? size : sizeof buf);
   static const double bases[8] = {0.5, 12.0, 24.0, 1.0, 0.1, 0x1p-100, 3e40, -7.0};
+  static const double limits[8] = {0x1p-150, -0x1p-150, 0x1p-149, 0x1.8p-150,
+                                   0x1.fffffffffffffp+149, -0x1.fffffffffffffp+149, 0x1p+149,
+                                   0x1p-75};
   const int e = buf[0] - 140;
-  const double base = bases[buf[1] % 8];
+  const double base = buf[1] >= 224 ? limits[buf[1] % 8] : bases[buf[1] % 8];
   Decoded d;
   for (int i = 0; i < 6; ++i) {
     double c[3];

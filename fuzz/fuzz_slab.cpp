@@ -4,7 +4,12 @@
 // exponents, coordinates at the ends of the exact range (geom::kMinMagnitude and
 // kMaxMagnitude), 1-ulp nudges of grid points, identical point sets on both planes (same
 // or reversed ranks), upper points vertically above lower points, and upper points at the
-// (rounded) Voronoi vertices of the lower plane.
+// (rounded) Voronoi vertices of the lower plane. Byte 0 in [96, 127] (a range no earlier
+// corpus file uses, so those decode as before) selects the extended styles: concentric
+// lattice circles (cocircular rings, whose common centre is a Voronoi vertex), lattice
+// lines (collinear runs), both also 1-ulp nudged and scaled to near kMaxMagnitude or
+// kMinMagnitude; and one more relation: the upper plane is the lower one translated so
+// that their bounding boxes touch along a side or at a corner.
 //
 // Checks: for the planes triangulated by delaunay2d, slab3d::check_slab_tiling (the tets
 // tile the convex hull once and are perturbed-Delaunay); for the planes triangulated by
@@ -21,6 +26,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "degenerate.hpp"
 #include "planes.hpp"
 #include "slab_check.hpp"
 #include "slab_graph.hpp"
@@ -71,6 +77,39 @@ double slab_height(int style, int b) {
   }
 }
 
+// Extended styles (byte 0 in [96, 127], style = byte 0 % 8): one point from two bytes.
+Point2 extended_point(int style, int a, int b) {
+  using strata::fuzz::nudge;
+  // Styles 0, 1, 4, 5: rings; 2, 3, 6, 7: lines; 1 and 3 with 1-ulp nudges; 4, 6 scaled
+  // by 2^140 (coordinates up to 41 * 2^140 < 2^146), 5, 7 by 2^-145 (down to 2^-146).
+  double x = 0, y = 0;
+  if (style % 4 < 2) {
+    const strata::fuzz::Ring& r = strata::fuzz::ring(a);
+    const int k = b % r.n;
+    const double half = (a & 0x10) ? 0.5 : 1.0;
+    x = 8.0 + half * r.x[k];
+    y = 8.0 + half * r.y[k];
+  } else {
+    int lx = 0, ly = 0;
+    strata::fuzz::line_point(a, b % 16 - 8, lx, ly);
+    x = lx;
+    y = ly;
+  }
+  const double scale = style == 4 || style == 6 ? 0x1p+140 : style == 5 || style == 7 ? 0x1p-145 : 1.0;
+  x *= scale;
+  y *= scale;
+  if (style == 1 || style == 3) {
+    x = nudge(x, a);
+    y = nudge(y, b);
+  }
+  return {x, y};
+}
+
+double extended_height(int style, int b) {
+  const double h = (1 + b % 4) * ((b & 4) ? 0.125 : 1.0);
+  return style == 4 || style == 6 ? h * 0x1p+140 : style == 5 || style == 7 ? h * 0x1p-145 : h;
+}
+
 void push_distinct(std::vector<Point2>& pts, Point2 p) {
   if (!strata::geom::in_exact_range(p)) return;
   if (std::find(pts.begin(), pts.end(), p) == pts.end()) pts.push_back(p);
@@ -79,14 +118,16 @@ void push_distinct(std::vector<Point2>& pts, Point2 p) {
 Decoded decode(const uint8_t* data, size_t size) {
   Decoded d;
   if (size < 4) return d;
+  const bool extended = data[0] >= 96 && data[0] < 128;
   const int style = data[0] % 8;
-  const int relation = data[1] % 5;
-  d.z1 = slab_height(style, data[2]);
+  const int relation = data[1] % (extended ? 6 : 5);
+  d.z1 = extended ? extended_height(style, data[2]) : slab_height(style, data[2]);
   const size_t n_lower = 3 + data[3] % 20;
   size_t i = 4;
   auto next_point = [&](Point2& p) {
     if (i + 1 >= size) return false;
-    p = {coordinate(style, data[i]), coordinate(style, data[i + 1])};
+    p = extended ? extended_point(style, data[i], data[i + 1])
+                 : Point2{coordinate(style, data[i]), coordinate(style, data[i + 1])};
     i += 2;
     return true;
   };
@@ -109,6 +150,21 @@ Decoded decode(const uint8_t* data, size_t size) {
         if (k % 8 == 7) ++i;
       }
       ++i;
+      while (d.upper.size() < 24 && next_point(p)) push_distinct(d.upper, p);
+      break;
+    }
+    case 5: {  // the lower points translated by the bounding box's width (bit 0 of the next
+               // byte) and/or height (bit 1; neither: both): the boxes touch, plus extras
+      double x0 = d.lower.empty() ? 0 : d.lower[0].x, x1 = x0;
+      double y0 = d.lower.empty() ? 0 : d.lower[0].y, y1 = y0;
+      for (const Point2& q : d.lower) {
+        x0 = std::min(x0, q.x), x1 = std::max(x1, q.x);
+        y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
+      }
+      const int how = i < size ? data[i++] % 4 : 0;
+      const double dx = (how & 1) || how == 0 ? x1 - x0 : 0.0;
+      const double dy = (how & 2) || how == 0 ? y1 - y0 : 0.0;
+      for (const Point2& q : d.lower) push_distinct(d.upper, {q.x + dx, q.y + dy});
       while (d.upper.size() < 24 && next_point(p)) push_distinct(d.upper, p);
       break;
     }
@@ -139,9 +195,14 @@ Decoded decode(const uint8_t* data, size_t size) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace strata;
   const Decoded d = decode(data, size);
-#ifdef STRATA_FUZZ_SLAB_TRACE  // to see what a corpus exercises
-  std::fprintf(stderr, "lower %zu upper %zu\n", d.lower.size(), d.upper.size());
-#endif
+  static const bool trace = std::getenv("STRATA_FUZZ_TRACE") != nullptr;  // what a seed builds
+  if (trace) {
+    std::fprintf(stderr, "z1 %a, lower %zu upper %zu:", d.z1, d.lower.size(), d.upper.size());
+    for (const Point2& q : d.lower) std::fprintf(stderr, " (%a, %a)", q.x, q.y);
+    std::fprintf(stderr, " /");
+    for (const Point2& q : d.upper) std::fprintf(stderr, " (%a, %a)", q.x, q.y);
+    std::fprintf(stderr, "\n");
+  }
   if (d.lower.size() < 3 || d.upper.size() < 3) return 0;
   if (test::all_collinear(d.lower) || test::all_collinear(d.upper)) return 0;
   const std::uint32_t section = size > 2 ? data[2] >> 4 : 0;
