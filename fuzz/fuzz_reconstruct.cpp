@@ -28,6 +28,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstdio>
+#include <string>
 
 #include "strata/geom/mesh_checks.hpp"
 #include "strata/io/input_error.hpp"
@@ -190,8 +191,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       }
     }
   }
-  // STRATA_FUZZ_TRACE set: say what each input exercises (to check a seed's intent).
-  static const bool trace = std::getenv("STRATA_FUZZ_TRACE") != nullptr;
+  // STRATA_FUZZ_TRACE set: say what each input exercises (to check a seed's intent); set
+  // to "cnt": also write the (valid) stack as a .cnt file to stdout, for `strata`, with
+  // the vertices in the generated order (io::write_cnt would reorient the contours, which
+  // changes the ranks, hence the symbolic perturbation, hence the output).
+  static const char* const trace_env = std::getenv("STRATA_FUZZ_TRACE");
+  static const bool trace = trace_env != nullptr;
   try {
     io::validate(stack);
   } catch (const io::InputError& e) {
@@ -204,6 +209,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       for (const auto& c : section.contours) ++contours, vertices += c.points.size();
     std::fprintf(stderr, "%zu sections, %zu contours, %zu vertices\n", stack.sections.size(),
                  contours, vertices);
+    if (std::string(trace_env) == "cnt") {
+      std::printf("s %zu\n", stack.sections.size());
+      for (const auto& section : stack.sections) {
+        std::size_t n = 0;
+        for (const auto& c : section.contours) n += c.points.size();
+        std::printf("v %zu z %.17g\n", n, section.z);
+        for (const auto& c : section.contours) {
+          std::printf("{\n");
+          for (const auto& q : c.points) std::printf("%.17g %.17g\n", q.x, q.y);
+          std::printf("}\n");
+        }
+      }
+    }
   }
   slab3d::ReconstructOptions options;
   options.threads = 1;
