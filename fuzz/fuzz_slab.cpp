@@ -80,8 +80,9 @@ double slab_height(int style, int b) {
 // Extended styles (byte 0 in [96, 127], style = byte 0 % 8): one point from two bytes.
 Point2 extended_point(int style, int a, int b) {
   using strata::fuzz::nudge;
-  // Styles 0, 1, 4, 5: rings; 2, 3, 6, 7: lines; 1 and 3 with 1-ulp nudges; 4, 6 scaled
-  // by 2^140 (coordinates up to 41 * 2^140 < 2^146), 5, 7 by 2^-145 (down to 2^-146).
+  // Styles 0, 1, 4, 5: rings; 2, 3, 6, 7: lines; 4, 6 scaled by 2^140 (coordinates up to
+  // 46 * 2^140 < 2^146), 5, 7 by 2^-145 (down to 2^-146); 1-ulp nudges (bits 0x40, 0x80 of
+  // a for x, of b for y) in styles 1 and 3, and in 4-7 when bit 0x20 of a is set.
   double x = 0, y = 0;
   if (style % 4 < 2) {
     const strata::fuzz::Ring& r = strata::fuzz::ring(a);
@@ -98,7 +99,7 @@ Point2 extended_point(int style, int a, int b) {
   const double scale = style == 4 || style == 6 ? 0x1p+140 : style == 5 || style == 7 ? 0x1p-145 : 1.0;
   x *= scale;
   y *= scale;
-  if (style == 1 || style == 3) {
+  if (style == 1 || style == 3 || (style >= 4 && (a & 0x20))) {
     x = nudge(x, a);
     y = nudge(y, b);
   }
