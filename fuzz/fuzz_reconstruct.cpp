@@ -22,8 +22,9 @@
 // boxes or vertices exactly above each other (on the same plane, such contours meet and
 // the input is skipped); a contour (also a repeated one) may have one vertex moved by
 // 1 ulp; and the whole stack may be scaled by 2^100, 2^-100, 2^135 or 2^-140, near the
-// ends of the exact range.
-#include <algorithm>
+// ends of the exact range. Its bytes: mode, scale; per cell: choice (as before), shift;
+// per section of the tube: shape kind and its bytes (unless repeated), nudge, hole (and
+// the hole's bytes; no hole in a centre triangle).
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
