@@ -408,10 +408,18 @@ VertexId PlaneTriangulation::split_missing_piece(VertexId a) {
                               "(contours cross or touch)",
                           contour_[a]);
   }
-  const VertexId id = insert_on_piece(a, m, VertexKind::Containment);
+  VertexId id = insert_on_piece(a, m, VertexKind::Containment);
+  // The rounded split point is an existing vertex: another contour passes within rounding
+  // of this piece (without touching it: the input was checked exactly). Other points of
+  // the piece, further from that vertex, are tried in a fixed order.
+  for (const double t : {0.25, 0.75, 0.375, 0.625, 0.125, 0.875}) {
+    if (id != kInfiniteVertex) break;
+    const geom::Point2 x = lerp(pa, pb, t);
+    if (x != pa && x != pb) id = insert_on_piece(a, x, VertexKind::Containment);
+  }
   if (id == kInfiniteVertex) {
     throw RefinementError("contour " + std::to_string(contour_[a]) +
-                              ": a split point falls on an existing vertex (contours touch)",
+                              ": every split point falls on an existing vertex (contours touch)",
                           contour_[a]);
   }
   if (stats_.added_containment + stats_.added_obtuse > 64 * stats_.contour_vertices + 100000) {
