@@ -51,8 +51,12 @@ TetCounts count_kept(const SlabTets& g, const std::vector<std::uint8_t>& keep) {
 void remove_outside(const PlaneMesh& lower, const PlaneMesh& upper, const SlabTets& g,
                     std::vector<std::uint8_t>& keep) {
   keep.assign(g.size(), 1);
-  for (std::uint32_t t = 0; t < g.t1_count; ++t) keep[t] = lower.inside[t];
-  for (std::uint32_t t = 0; t < g.t2_count; ++t) keep[g.t1_count + t] = upper.inside[t];
+  // A t1 / t2 meets the other plane in its apex: outside if the apex lies strictly
+  // outside that plane's region (only a Steiner point of the repair can).
+  const std::vector<std::uint8_t> lower_in = region_vertices(lower), upper_in = region_vertices(upper);
+  for (std::uint32_t t = 0; t < g.t1_count; ++t) keep[t] = lower.inside[t] && upper_in[g.v[t][3] - g.lower_vertices];
+  for (std::uint32_t t = 0; t < g.t2_count; ++t)
+    keep[g.t1_count + t] = upper.inside[t] && lower_in[g.v[g.t1_count + t][3]];
   const std::uint32_t first = g.first_t12();
   for (std::size_t k = 0; k < g.t12_lower_edge.size(); ++k) {
     if (lower.outside_edge(g.t12_lower_edge[k]) || upper.outside_edge(g.t12_upper_edge[k]))

@@ -1,6 +1,7 @@
 // Elimination (Boissonnat & Geiger section 4.3) on the tets of one slab:
 //   (b) remove every tet whose intersection with either plane has an outside part: an
-//       outside facet (a triangular hole included) or an outside edge;
+//       outside facet (a triangular hole included), an outside edge, or an apex strictly
+//       outside the region (a Steiner point the repair placed there);
 //   (c) non-solid connections: a tet that meets a plane only in an edge or a vertex sigma
 //       is kept only if, among the kept tets around sigma, it is connected across faces
 //       containing sigma to a tet that has a facet in that plane. Repeated to a fixed point.
@@ -17,7 +18,7 @@ namespace strata::slab3d {
 /// Counts the kept tets (keep[t] != 0) by kind.
 TetCounts count_kept(const SlabTets& g, const std::vector<std::uint8_t>& keep);
 
-/// Step (b): keep[t] = 0 for every tet with an outside facet or edge in either plane.
+/// Step (b): keep[t] = 0 for every tet with an outside facet, edge or apex in either plane.
 /// keep is resized to g.size() and starts all kept.
 void remove_outside(const PlaneMesh& lower, const PlaneMesh& upper, const SlabTets& g,
                     std::vector<std::uint8_t>& keep);

@@ -74,6 +74,8 @@ class Repairer {
     }
     for (std::size_t i = 0; i < planes.size(); ++i)
       offset_[i + 1] = offset_[i] + static_cast<std::uint32_t>(planes[i].vertex_count());
+    in_region_.reserve(planes.size());
+    for (const PlaneMesh& p : planes) in_region_.push_back(region_vertices(p));
     // Vertex -> tets incidence per slab (CSR over slab vertex ids).
     start_.resize(slabs.size());
     list_.resize(slabs.size());
@@ -175,8 +177,9 @@ class Repairer {
 
   bool admissible(std::uint32_t s, std::uint32_t t) const {
     const SlabTets& g = slabs_[s].g;
-    if (t < g.t1_count) return planes_[s].inside[t] != 0;
-    if (t < g.first_t12()) return planes_[s + 1].inside[t - g.t1_count] != 0;
+    if (t < g.t1_count) return planes_[s].inside[t] != 0 && in_region_[s + 1][g.v[t][3] - g.lower_vertices] != 0;
+    if (t < g.first_t12())
+      return planes_[s + 1].inside[t - g.t1_count] != 0 && in_region_[s][g.v[t][3]] != 0;
     const std::size_t k = t - g.first_t12();
     return !planes_[s].outside_edge(g.t12_lower_edge[k]) && !planes_[s + 1].outside_edge(g.t12_upper_edge[k]);
   }
@@ -626,7 +629,8 @@ class Repairer {
   // triangle is then covered from the other side instead.
   bool leavable(const Node& n, bool swap) const {
     if (!is_facet_tet(n.slab, n.tet) || twin_kept(n.slab, n.tet)) return true;
-    return swap && twin(n.slab, n.tet).first != kNone;
+    const auto w = twin(n.slab, n.tet);
+    return swap && w.first != kNone && admissible(w.first, w.second);  // the twin's apex in the region
   }
   void add_removal(Move& m, const Node& n) const {
     m.push_back(set(n, false));
@@ -848,7 +852,7 @@ class Repairer {
           if (side == 0 ? !has(i) : (i == 0 || !has(i - 1))) continue;
           const std::uint32_t s = side == 0 ? i : i - 1;
           const std::uint32_t tet = side == 0 ? t : slabs_[s].g.t1_count + t;
-          moves.push_back({Toggle{s, tet, 1}});
+          if (admissible(s, tet)) moves.push_back({Toggle{s, tet, 1}});  // not over an outside apex
         }
         const std::size_t singles = moves.size();
         for (std::size_t k = 0; k < singles; ++k) {
@@ -1056,6 +1060,7 @@ class Repairer {
   std::vector<std::array<std::uint32_t, 2>> boundary_;
   std::vector<std::uint32_t> ends_;
   std::uint32_t pinch_ = kNone;
+  std::vector<std::vector<std::uint8_t>> in_region_;  // per plane: region_vertices()
   bool deep_ = false;  // phase 2 of run()
   std::size_t search_budget_ = kSearchEvaluations;  // phase 3's moves left to evaluate
   std::vector<std::uint8_t> queued_, failed_;

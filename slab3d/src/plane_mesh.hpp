@@ -40,6 +40,17 @@ struct PlaneMesh {
   bool outside_edge(std::uint32_t e) const { return !contour[e] && !inside[e / 3]; }
 };
 
+/// Per vertex of m: 1 if it lies in the closed region (some triangle around it is inside:
+/// contour vertices and points inside), 0 if strictly outside (a Steiner point the
+/// repair placed outside the region).
+inline std::vector<std::uint8_t> region_vertices(const PlaneMesh& m) {
+  std::vector<std::uint8_t> in(m.vertex_count(), 0);
+  for (std::size_t t = 0; t < m.triangle_count(); ++t)
+    if (m.inside[t])
+      for (int k = 0; k < 3; ++k) in[m.corner[3 * t + k]] = 1;
+  return in;
+}
+
 inline std::uint32_t next_he(std::uint32_t e) { return e % 3 == 2 ? e - 2 : e + 1; }
 inline std::uint32_t prev_he(std::uint32_t e) { return e % 3 == 0 ? e + 2 : e - 1; }
 
