@@ -16,6 +16,16 @@ constexpr std::int32_t kVoid = -1;
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 /// A move that leaves more than this many vertices non-manifold is not followed by fixes.
 constexpr std::size_t kDeepVertices = 6;
+/// Phase 3 (chain_search) skips a vertex with more candidate tets than this, and stops
+/// after this many rounds.
+constexpr std::size_t kPairSearchNodes = 48;
+constexpr int kPairSearchRounds = 3;
+/// Phase 3's search: up to this many toggles per move, the best this many kept per level.
+constexpr int kSearchDepth = 8;
+constexpr std::size_t kBeamWidth = 32;
+/// Phase 3 evaluates at most this many moves per repair (all vertices, all rounds): it
+/// costs at most a few hundred milliseconds whatever the input.
+constexpr std::size_t kSearchEvaluations = 4000;
 
 struct Node {
   std::uint32_t slab = 0;
@@ -110,33 +120,7 @@ class Repairer {
             queue_.push_back(v);
           }
       }
-      for (;;) {
-        while (!queue_.empty()) {
-          const std::uint32_t v = queue_.front();
-          queue_.pop_front();
-          queued_[v] = 0;
-          if (quick_manifold(v)) {
-            failed_[v] = 0;
-            continue;
-          }
-          gather(v);
-          manifold();  // sets pinch_ for vertex_moves()
-          const std::vector<Move> moves = vertex_moves();
-          bool done = false;
-          for (const Move& m : moves)
-            if (try_move(m)) {
-              done = true;
-              break;
-            }
-          failed_[v] = done ? 0 : 1;
-          if (done && !queued_[v]) {  // look again: one repair may leave a second defect at v
-            queued_[v] = 1;
-            queue_.push_back(v);
-          }
-        }
-        cover_pass();
-        if (queue_.empty()) break;
-      }
+      settle();
       // Phase 2 is kept only if it leaves no defect: otherwise phase 1's result stands
       // (its defects are the ones the Steiner points and section copies are made for).
       if (deep_ && (std::find(failed_.begin(), failed_.end(), 1) != failed_.end() || uncovered_count() > 0)) {
@@ -145,6 +129,7 @@ class Repairer {
         result_ = saved_result;
       }
     }
+    chain_search();
     for (std::uint8_t f : failed_) result_.unrepaired_vertices += f;
     result_.steiner.assign(planes_.size(), {});
     result_.copy_above.assign(planes_.size(), 0);
@@ -163,7 +148,11 @@ class Repairer {
       }
       if (above && !below && i + 1 < planes_.size()) result_.copy_above[i] = 1;
       else if (below && !above && i >= 1) result_.copy_below[i] = 1;
-      else propose_steiner(v);
+      else {
+        const std::size_t before = result_.steiner[i].size();
+        propose_steiner(v);
+        if (result_.steiner[i].size() == before) propose_slit_split(v);  // no hole to move
+      }
       propose_cone_copies(v);
       propose_hole_copies(v);
     }
@@ -272,6 +261,121 @@ class Repairer {
 
   bool bad(std::uint32_t u) { return !quick_manifold(u); }
 
+  // Phase 1's loop: each queued vertex takes the first of its moves that helps, then the
+  // cover pass; until nothing is queued.
+  void settle() {
+    for (;;) {
+      while (!queue_.empty()) {
+        const std::uint32_t v = queue_.front();
+        queue_.pop_front();
+        queued_[v] = 0;
+        if (quick_manifold(v)) {
+          failed_[v] = 0;
+          continue;
+        }
+        gather(v);
+        manifold();  // sets pinch_ for vertex_moves()
+        const std::vector<Move> moves = vertex_moves();
+        bool done = false;
+        for (const Move& m : moves)
+          if (try_move(m)) {
+            done = true;
+            break;
+          }
+        failed_[v] = done ? 0 : 1;
+        if (done && !queued_[v]) {  // look again: one repair may leave a second defect at v
+          queued_[v] = 1;
+          queue_.push_back(v);
+        }
+      }
+      cover_pass();
+      if (queue_.empty()) break;
+    }
+  }
+
+  // Phase 3, for the vertices still failing: chains of toggles (toggles_at), the first
+  // at the vertex, each next one at a vertex the chain leaves non-manifold, judged like
+  // any move; the best strictly improving chain is applied and phase 1 runs again. Rare
+  // (a few vertices per thousand inputs), and bounded: kSearchEvaluations chains per
+  // repair, and a vertex with more than kPairSearchNodes toggles is skipped.
+  // The toggles chain_search may make at vertex u: its kept tets that may leave without
+  // uncovering a region triangle, removed; its admissible tets not kept, added. A kept
+  // t1 / t2 whose twin is not kept may also be swapped for its twin.
+  std::vector<Move> toggles_at(std::uint32_t u) {
+    gather(u);
+    std::vector<Move> options;
+    for (const Node& node : nodes_) {
+      if (!node.kept) {
+        if (node.admissible) options.push_back(Move{set(node, true)});
+      } else if (leavable(node, true)) {
+        Move m;
+        add_removal(m, node);
+        options.push_back(std::move(m));
+      }
+    }
+    return options;
+  }
+
+  void chain_search() {
+    deep_ = false;
+    for (int round = 0; round < kPairSearchRounds; ++round) {
+      bool applied = false;
+      for (std::uint32_t v = 0; v < failed_.size(); ++v) {
+        if (!failed_[v]) continue;
+        if (quick_manifold(v)) {
+          failed_[v] = 0;
+          continue;
+        }
+        // Beam search: level k extends each of the best kBeamWidth moves of level k-1 by
+        // one toggle at a vertex it leaves non-manifold (at level 1: v).
+        struct Candidate {
+          Move move;
+          long d;
+          std::vector<std::uint32_t> bad_after;
+        };
+        std::vector<Candidate> beam{{Move{}, 0, {v}}};
+        long best = 0;
+        Move best_move;
+        for (int level = 0; level < kSearchDepth && best == 0 && !beam.empty(); ++level) {
+          std::vector<Candidate> next;
+          for (const Candidate& c : beam) {
+            if (c.bad_after.size() > kDeepVertices) continue;
+            for (std::uint32_t u : c.bad_after) {
+              const std::vector<Move> options = toggles_at(u);
+              if (options.size() > kPairSearchNodes) continue;
+              for (const Move& o : options) {
+                bool repeat = false;  // a tet toggled twice undoes itself
+                for (const Toggle& t : c.move) repeat = repeat || (t.slab == o[0].slab && t.tet == o[0].tet);
+                if (repeat) continue;
+                if (search_budget_ == 0) break;
+                --search_budget_;
+                Move m = c.move;
+                m.insert(m.end(), o.begin(), o.end());
+                Transaction x;
+                apply(x, m);
+                Candidate e{std::move(m), delta(x), {}};
+                for (const auto& w : x.vertices)
+                  if (bad(w.first)) e.bad_after.push_back(w.first);
+                rollback(x);
+                if (e.d < best) {
+                  best = e.d;
+                  best_move = e.move;
+                }
+                next.push_back(std::move(e));
+              }
+            }
+          }
+          std::stable_sort(next.begin(), next.end(), [](const Candidate& l, const Candidate& r) { return l.d < r.d; });
+          if (next.size() > kBeamWidth) next.resize(kBeamWidth);
+          beam = std::move(next);
+        }
+        if (best < 0 && try_move(best_move)) applied = true;
+      }
+      if (!applied) break;
+      settle();
+    }
+  }
+
   // manifold() for vertex v without building its link: the boundary edges of the kept
   // link straight from the tets' neighbour arrays (a face containing v separates two
   // tets around v, or lies on the hull or in a plane: then the twin across the plane).
@@ -333,6 +437,29 @@ class Repairer {
       k = m;
     }
     if (pinch_ != kNone) return false;
+    // Every link vertex has two boundary edges: the edges form disjoint cycles; one
+    // cycle iff following it from the first edge meets them all. Links are small, so
+    // the scan for the next edge is cheaper than a union-find; large ones use it.
+    const std::size_t k = boundary_.size();
+    if (k <= 64) {
+      std::uint64_t used = 1;
+      std::uint32_t at = boundary_[0][1];
+      std::size_t length = 1;
+      for (std::size_t prev = 0;;) {
+        std::size_t next = k;
+        for (std::size_t j = 0; j < k; ++j)
+          if (j != prev && !((used >> j) & 1u) && (boundary_[j][0] == at || boundary_[j][1] == at)) {
+            next = j;
+            break;
+          }
+        if (next == k) break;  // back at the first edge
+        used |= std::uint64_t{1} << next;
+        ++length;
+        at = boundary_[next][0] == at ? boundary_[next][1] : boundary_[next][0];
+        prev = next;
+      }
+      return length == k;
+    }
     ends_.erase(std::unique(ends_.begin(), ends_.end()), ends_.end());
     UnionFind uf(ends_.size());
     auto id = [&](std::uint32_t a) {
@@ -808,6 +935,22 @@ class Repairer {
   // tet no longer has v as a vertex. Projected centre of a t1 / t2: the circumcentre of
   // its facet; of a t12 ab-cd: where the bisectors of ab and of cd cross. Placement only
   // (rounded); decisions about the new point are exact later.
+  // A vertex with solid on both sides pinched at a vertex w of its own plane: the solid
+  // is slit along the region edge vw (the t12 over it removed below and above). A
+  // Steiner point at the middle of vw replaces that edge. Placement only: the point is
+  // located exactly when inserted, and skipped if it falls on a contour.
+  void propose_slit_split(std::uint32_t v) {
+    gather(v);
+    manifold();  // sets pinch_
+    if (pinch_ == kNone) return;
+    const std::uint32_t i = plane_of(v);
+    if (plane_of(pinch_) != i) return;
+    const geom::Point2& a = planes_[i].points[v - offset_[i]];
+    const geom::Point2& b = planes_[i].points[pinch_ - offset_[i]];
+    const geom::Point2 x{a.x * 0.5 + b.x * 0.5, a.y * 0.5 + b.y * 0.5};
+    if (geom::in_exact_range(x)) result_.steiner[i].push_back(x);
+  }
+
   void propose_steiner(std::uint32_t v) {
     gather(v);
     const std::uint32_t i = plane_of(v);
@@ -914,6 +1057,7 @@ class Repairer {
   std::vector<std::uint32_t> ends_;
   std::uint32_t pinch_ = kNone;
   bool deep_ = false;  // phase 2 of run()
+  std::size_t search_budget_ = kSearchEvaluations;  // phase 3's moves left to evaluate
   std::vector<std::uint8_t> queued_, failed_;
   std::deque<std::uint32_t> queue_;
   ManifoldRepair result_;

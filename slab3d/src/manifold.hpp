@@ -26,12 +26,20 @@
 // triangles) over everything it changes (the vertices of its tets, their facets) and
 // uncovers no region triangle; so the repair never makes the result worse, and it
 // terminates. A second phase lets each failing vertex take a move followed by one fix at
-// every vertex it breaks; it is kept only if it leaves no defect at all. Deterministic:
+// every vertex it breaks; it is kept only if it leaves no defect at all. A third phase,
+// for the vertices still failing, searches: a move is a chain of toggles (an admissible
+// tet added, a leavable one removed or swapped for its twin), the first at the vertex,
+// each next one at a vertex the chain so far leaves non-manifold; a beam search over
+// chains of up to 8 toggles (the best 32 kept per length) applies the best chain that
+// strictly lowers the count, and phase 1 runs again (up to 3 rounds). It evaluates at
+// most 4000 chains per repair, so its cost is bounded whatever the input. Deterministic:
 // vertices are examined sequentially in a fixed order (a FIFO queue seeded in global
 // vertex order), independent of the thread count. When no move helps, the vertex stays
 // non-manifold and is counted, and the repair proposes (reconstruct.cpp acts on them):
 //   - Steiner points under the notches of a vertex with solid on both sides (the
-//     projected sphere centres of the tets of each hole);
+//     projected sphere centres of the tets of each hole), or, where it has no hole but
+//     is pinched at a vertex w of its own plane (the solid slit along the region edge
+//     vw, the t12 over it gone below and above), the middle of vw;
 //   - a copy of its plane on the solid side for a vertex of a cap (solid on one side);
 //   - a copy of the next plane for a cone of t1 / t2 hanging from the vertex;
 //   - a copy of its plane for holes reaching the vertex from both sides.
