@@ -222,6 +222,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
           std::printf("}\n");
         }
       }
+      std::fflush(stdout);  // before a possible abort
     }
   }
   slab3d::ReconstructOptions options;
