@@ -343,33 +343,53 @@ class Repairer {
           std::vector<Candidate> next;
           for (const Candidate& c : beam) {
             if (c.bad_after.size() > kDeepVertices) continue;
+            // The extensions, as toggles_at() sees the state before the chain.
+            std::vector<Move> options;
             for (std::uint32_t u : c.bad_after) {
-              const std::vector<Move> options = toggles_at(u);
-              if (options.size() > kPairSearchNodes) continue;
-              for (const Move& o : options) {
+              std::vector<Move> at = toggles_at(u);
+              if (at.size() > kPairSearchNodes) continue;
+              for (Move& o : at) {
                 bool repeat = false;  // a tet toggled twice undoes itself
                 for (const Toggle& t : c.move) repeat = repeat || (t.slab == o[0].slab && t.tet == o[0].tet);
-                if (repeat) continue;
-                if (search_budget_ == 0) break;
-                --search_budget_;
-                Move m = c.move;
-                m.insert(m.end(), o.begin(), o.end());
-                Transaction x;
-                apply(x, m);
-                Candidate e{std::move(m), delta(x), {}};
-                for (const auto& w : x.vertices)
-                  if (bad(w.first)) e.bad_after.push_back(w.first);
-                rollback(x);
-                if (e.d < best) {
-                  best = e.d;
-                  best_move = e.move;
-                }
-                next.push_back(std::move(e));
+                if (!repeat) options.push_back(std::move(o));
               }
             }
+            // The chain is applied once; each extension is judged by what it changes on
+            // top of it (the two changes add up: each counts from the state it starts in).
+            Transaction xc;
+            apply(xc, c.move);
+            long dv_c = 0, du_c = 0;
+            delta_parts(xc, dv_c, du_c);
+            for (const Move& o : options) {
+              if (search_budget_ == 0) break;
+              --search_budget_;
+              Transaction y;
+              apply(y, o);
+              long dv = 0, du = 0;
+              delta_parts(y, dv, du);
+              rollback(y);
+              dv += dv_c;
+              du += du_c;
+              Move m = c.move;
+              m.insert(m.end(), o.begin(), o.end());
+              Candidate e{std::move(m), du > 0 ? 1 : dv + du, {}};
+              if (e.d < best) {
+                best = e.d;
+                best_move = e.move;
+              }
+              next.push_back(std::move(e));
+            }
+            rollback(xc);
           }
           std::stable_sort(next.begin(), next.end(), [](const Candidate& l, const Candidate& r) { return l.d < r.d; });
           if (next.size() > kBeamWidth) next.resize(kBeamWidth);
+          for (Candidate& e : next) {  // where the survivors leave the surface non-manifold
+            Transaction x;
+            apply(x, e.move);
+            for (const auto& w : x.vertices)
+              if (bad(w.first)) e.bad_after.push_back(w.first);
+            rollback(x);
+          }
           beam = std::move(next);
         }
         if (best < 0 && try_move(best_move)) applied = true;
@@ -569,9 +589,14 @@ class Repairer {
   // non-manifold can still get a section copy).
   long delta(const Transaction& x) {
     long dv = 0, du = 0;
+    delta_parts(x, dv, du);
+    return du > 0 ? 1 : dv + du;
+  }
+  // The change in non-manifold vertices (dv) and in uncovered region triangles (du).
+  void delta_parts(const Transaction& x, long& dv, long& du) {
+    dv = du = 0;
     for (const auto& e : x.vertices) dv += (bad(e.first) ? 1 : 0) - e.second;
     for (const auto& e : x.triangles) du += (uncovered(e.first) ? 1 : 0) - e.second;
-    return du > 0 ? 1 : dv + du;
   }
 
   // Applies m if it strictly lowers (non-manifold vertices + uncovered region triangles),

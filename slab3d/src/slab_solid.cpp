@@ -79,14 +79,18 @@ SlabOutput finish_slab(const PlaneMesh& lower, const PlaneMesh& upper, std::uint
   out.surface_seconds = seconds_since(clock);
 
   if (verify) {  // slice consistency, this slab's side: kept tets meet planes in the region
+    // (a facet inside, an edge not outside, every vertex in the closed region)
+    const std::vector<std::uint8_t> lower_in = region_vertices(lower), upper_in = region_vertices(upper);
     for (std::uint32_t t = 0; t < g.size(); ++t) {
       if (!keep[t]) continue;
       bool bad = false;
-      if (t < g.t1_count) bad = !lower.inside[t];
-      else if (t < g.first_t12()) bad = !upper.inside[t - g.t1_count];
+      for (const std::uint32_t x : g.v[t])
+        bad = bad || !(x < g.lower_vertices ? lower_in[x] : upper_in[x - g.lower_vertices]);
+      if (t < g.t1_count) bad = bad || !lower.inside[t];
+      else if (t < g.first_t12()) bad = bad || !upper.inside[t - g.t1_count];
       else {
         const std::size_t k = t - g.first_t12();
-        bad = lower.outside_edge(g.t12_lower_edge[k]) || upper.outside_edge(g.t12_upper_edge[k]);
+        bad = bad || lower.outside_edge(g.t12_lower_edge[k]) || upper.outside_edge(g.t12_upper_edge[k]);
       }
       if (bad) {
         out.verification.push_back("a kept tet meets a plane outside its region (slab tet " +
