@@ -16,10 +16,11 @@ constexpr const char* kUsage =
     "usage: strata convert IN.(cnt|dcm) OUT.cnt [--roi NAME]\n"
     "\n"
     "Writes the contours of IN as a NUAGES .cnt file (outer contours clockwise, holes\n"
-    "counter-clockwise, 17 significant digits). For a DICOM RT Structure Set, --roi names\n"
-    "the structure (required when it has more than one with closed planar contours); its\n"
-    "contours are prepared as `strata reconstruct` does (keyholes and pinches split, tiny\n"
-    "contours dropped) and rotated so that its planes are z = const.\n"
+    "counter-clockwise, each coordinate the shortest decimal that reads back exactly). For\n"
+    "a DICOM RT Structure Set, --roi names the structure (required when it has more than\n"
+    "one with closed planar contours); its contours are prepared as `strata reconstruct`\n"
+    "does (keyholes and pinches split, tiny contours dropped) and rotated so that its\n"
+    "planes are z = const.\n"
     "\n"
     "Exit status: 0 success, 2 invalid input or usage, 1 internal failure.\n";
 
