@@ -9,6 +9,8 @@
 #include <cstdio>
 #endif
 
+#include "elimination.hpp"
+
 namespace strata::slab3d {
 namespace {
 
@@ -16,10 +18,10 @@ constexpr std::int32_t kVoid = -1;
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 /// A move that leaves more than this many vertices non-manifold is not followed by fixes.
 constexpr std::size_t kDeepVertices = 6;
-/// Phase 3 (chain_search) skips a vertex with more candidate tets than this, and stops
-/// after this many rounds.
-constexpr std::size_t kPairSearchNodes = 48;
-constexpr int kPairSearchRounds = 3;
+/// Phase 3 (chain_search) skips a vertex with more toggles than this, and stops after
+/// this many rounds.
+constexpr std::size_t kChainSearchToggles = 48;
+constexpr int kChainSearchRounds = 3;
 /// Phase 3's search: up to this many toggles per move, the best this many kept per level.
 constexpr int kSearchDepth = 8;
 constexpr std::size_t kBeamWidth = 32;
@@ -74,12 +76,11 @@ class Repairer {
     }
     for (std::size_t i = 0; i < planes.size(); ++i)
       offset_[i + 1] = offset_[i] + static_cast<std::uint32_t>(planes[i].vertex_count());
-    in_region_.reserve(planes.size());
-    for (const PlaneMesh& p : planes) in_region_.push_back(region_vertices(p));
     // Vertex -> tets incidence per slab (CSR over slab vertex ids).
     start_.resize(slabs.size());
     list_.resize(slabs.size());
     slot_of_.resize(slabs.size());
+    admissible_.resize(slabs.size());
     for (std::size_t s = 0; s < slabs.size(); ++s) {
       const SlabTets& g = slabs[s].g;
       if (g.size() == 0) continue;
@@ -94,6 +95,7 @@ class Repairer {
       for (std::uint32_t t = 0; t < g.size(); ++t)
         for (std::uint32_t x : g.v[t]) list_[s][fill[x]++] = t;
       slot_of_[s].assign(g.size(), -1);
+      remove_outside(planes[s], planes[s + 1], g, admissible_[s]);  // passes (b)
     }
   }
 
@@ -175,14 +177,7 @@ class Repairer {
     return static_cast<std::uint32_t>(std::upper_bound(offset_.begin(), offset_.end(), v) - offset_.begin()) - 1;
   }
 
-  bool admissible(std::uint32_t s, std::uint32_t t) const {
-    const SlabTets& g = slabs_[s].g;
-    if (t < g.t1_count) return planes_[s].inside[t] != 0 && in_region_[s + 1][g.v[t][3] - g.lower_vertices] != 0;
-    if (t < g.first_t12())
-      return planes_[s + 1].inside[t - g.t1_count] != 0 && in_region_[s][g.v[t][3]] != 0;
-    const std::size_t k = t - g.first_t12();
-    return !planes_[s].outside_edge(g.t12_lower_edge[k]) && !planes_[s + 1].outside_edge(g.t12_upper_edge[k]);
-  }
+  bool admissible(std::uint32_t s, std::uint32_t t) const { return admissible_[s][t] != 0; }
 
   // The tet of the adjacent slab across the plane facet of a t1 / t2 (kNone: none).
   std::pair<std::uint32_t, std::uint32_t> twin(std::uint32_t s, std::uint32_t t) const {
@@ -296,11 +291,6 @@ class Repairer {
     }
   }
 
-  // Phase 3, for the vertices still failing: chains of toggles (toggles_at), the first
-  // at the vertex, each next one at a vertex the chain leaves non-manifold, judged like
-  // any move; the best strictly improving chain is applied and phase 1 runs again. Rare
-  // (a few vertices per thousand inputs), and bounded: kSearchEvaluations chains per
-  // repair, and a vertex with more than kPairSearchNodes toggles is skipped.
   // The toggles chain_search may make at vertex u: its kept tets that may leave without
   // uncovering a region triangle, removed; its admissible tets not kept, added. A kept
   // t1 / t2 whose twin is not kept may also be swapped for its twin.
@@ -319,9 +309,14 @@ class Repairer {
     return options;
   }
 
+  // Phase 3, for the vertices still failing: chains of toggles (toggles_at), the first
+  // at the vertex, each next one at a vertex the chain leaves non-manifold, judged like
+  // any move; the best strictly improving chain is applied and phase 1 runs again. Rare
+  // (a few vertices per thousand inputs), and bounded: kSearchEvaluations chains per
+  // repair, and a vertex with more than kChainSearchToggles toggles is skipped.
   void chain_search() {
     deep_ = false;
-    for (int round = 0; round < kPairSearchRounds; ++round) {
+    for (int round = 0; round < kChainSearchRounds; ++round) {
       bool applied = false;
       for (std::uint32_t v = 0; v < failed_.size(); ++v) {
         if (!failed_[v]) continue;
@@ -347,7 +342,7 @@ class Repairer {
             std::vector<Move> options;
             for (std::uint32_t u : c.bad_after) {
               std::vector<Move> at = toggles_at(u);
-              if (at.size() > kPairSearchNodes) continue;
+              if (at.size() > kChainSearchToggles) continue;
               for (Move& o : at) {
                 bool repeat = false;  // a tet toggled twice undoes itself
                 for (const Toggle& t : c.move) repeat = repeat || (t.slab == o[0].slab && t.tet == o[0].tet);
@@ -1085,7 +1080,7 @@ class Repairer {
   std::vector<std::array<std::uint32_t, 2>> boundary_;
   std::vector<std::uint32_t> ends_;
   std::uint32_t pinch_ = kNone;
-  std::vector<std::vector<std::uint8_t>> in_region_;  // per plane: region_vertices()
+  std::vector<std::vector<std::uint8_t>> admissible_;  // per slab, per tet: passes elimination (b)
   bool deep_ = false;  // phase 2 of run()
   std::size_t search_budget_ = kSearchEvaluations;  // phase 3's moves left to evaluate
   std::vector<std::uint8_t> queued_, failed_;
