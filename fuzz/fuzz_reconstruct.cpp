@@ -47,6 +47,21 @@ struct Bytes {
   int next() { return at < size ? data[at++] : 0; }
 };
 
+// The run of sections a cell's tube spans, from the cell's choice byte (both generators):
+// no tube when choice % 3 == 0, else sections first..last (at least two), and whether
+// the tube repeats one contour on all of them.
+struct TubeRun {
+  bool used;
+  int first, last;
+  bool repeat;
+};
+TubeRun tube_run(int choice, int sections) {
+  if (choice % 3 == 0) return {false, 0, 0, false};
+  const int first = (choice / 3) % (sections - 1);
+  const int last = first + 1 + (choice / 7) % (sections - first - 1);
+  return {true, first, last, (choice & 0x40) != 0};
+}
+
 strata::geom::Contour star(double cx, double cy, double scale, int k, Bytes& in) {
   strata::geom::Contour c;
   for (int i = 0; i < k; ++i) {
@@ -121,11 +136,10 @@ strata::geom::ContourStack extended_stack(int sections, Bytes& in) {
   stack.sections.resize(sections);
   for (int s = 0; s < sections; ++s) stack.sections[s].z = 5.0 * s;
   for (int cell = 0; cell < 9; ++cell) {
-    const int choice = in.next();
-    if (choice % 3 == 0) continue;
-    const int first = (choice / 3) % (sections - 1);
-    const int last = first + 1 + (choice / 7) % (sections - first - 1);
-    const bool repeat = (choice & 0x40) != 0;  // identical contours (up to 1 ulp)
+    const TubeRun run = tube_run(in.next(), sections);
+    if (!run.used) continue;
+    const int first = run.first, last = run.last;
+    const bool repeat = run.repeat;  // identical contours (up to 1 ulp)
     const int shift = in.next();
     const double cx = 10.0 * (cell % 3) + 5.0 + (shift % 5 - 2) * 0.5;
     const double cy = 10.0 * (cell / 3) + 5.0 + (shift / 5 % 5 - 2) * 0.5;
@@ -175,12 +189,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // Each used cell holds a tube: a contour on a run of at least two consecutive
     // sections, so every contour has a partner across at least one slab.
     for (int cell = 0; cell < 9; ++cell) {
-      const int choice = in.next();
-      if (choice % 3 == 0) continue;
-      const int first = (choice / 3) % (sections - 1);
-      const int last = first + 1 + (choice / 7) % (sections - first - 1);
+      const TubeRun run = tube_run(in.next(), sections);
+      if (!run.used) continue;
+      const int first = run.first, last = run.last;
       const double cx = 10.0 * (cell % 3) + 5.0, cy = 10.0 * (cell / 3) + 5.0;
-      const bool repeat = (choice & 0x40) != 0;  // identical contours on all its sections
+      const bool repeat = run.repeat;  // identical contours on all its sections
       const int k = 3 + in.next() % 4;
       geom::Contour previous;
       for (int s = first; s <= last && s < sections; ++s) {

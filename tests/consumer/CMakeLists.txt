@@ -8,7 +8,7 @@ set(CMAKE_CXX_STANDARD 17)
 if(STRATA_SOURCE_DIR)
   add_subdirectory(${STRATA_SOURCE_DIR} strata)
 else()
-  find_package(strata 0.1 REQUIRED)
+  find_package(strata 0.1 REQUIRED)  # strata's own installed package: the thing under test
 endif()
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE strata::strata)
