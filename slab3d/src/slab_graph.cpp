@@ -84,20 +84,67 @@ void link_around_edge(SlabTets& g, std::vector<ChainEnd>& ends, bool hull_edge) 
   if (hull_faces != (hull_edge ? 1 : 0)) inconsistent("a chain around an edge is not closed");
 }
 
+/// The Voronoi cells of the upper plane as rings: for each site s, its outgoing
+/// half-edges counter-clockwise from out_edge[s] (ring(s)), and whether s is on the hull.
+/// Built once per slab: every walk visits a cell several times.
+class CellRings {
+ public:
+  explicit CellRings(const PlaneMesh& m) : begin_(m.vertex_count() + 1, 0), edges_(m.corner.size()) {
+    for (std::uint32_t e = 0; e < m.corner.size(); ++e) ++begin_[m.corner[e] + 1];
+    for (std::size_t v = 1; v < begin_.size(); ++v) begin_[v] += begin_[v - 1];
+    hull_.assign(m.vertex_count(), 0);
+    for (std::uint32_t s = 0; s < m.vertex_count(); ++s) {
+      std::uint32_t* out = &edges_[begin_[s]];
+      const std::uint32_t* const last = &edges_[0] + begin_[s + 1];
+      const std::uint32_t start = m.out_edge[s];
+      std::uint32_t e = start;
+      for (;;) {
+        if (out == last) inconsistent("a vertex ring is longer than its degree");
+        *out++ = e;
+        const std::int32_t t = m.twin[prev_he(e)];
+        if (t < 0) {
+          hull_[s] = 1;
+          break;
+        }
+        e = static_cast<std::uint32_t>(t);
+        if (e == start) break;
+      }
+      if (out != last) inconsistent("a vertex ring is shorter than its degree");
+    }
+  }
+  const std::uint32_t* ring(std::uint32_t s) const { return &edges_[begin_[s]]; }
+  std::size_t size(std::uint32_t s) const { return begin_[s + 1] - begin_[s]; }
+  bool hull(std::uint32_t s) const { return hull_[s] != 0; }
+
+ private:
+  std::vector<std::uint32_t> begin_;
+  std::vector<std::uint32_t> edges_;
+  std::vector<std::uint8_t> hull_;
+};
+
 /// Walks the Voronoi edge of one lower edge ab across the upper Voronoi cells.
 ///
 /// The cell of upper site s is bounded by the Voronoi vertices of the triangles around s
-/// (circumcentres; two rays at a hull vertex). The bisector of ab crosses the cell
-/// boundary where consecutive Voronoi vertices lie on different sides of it, and the side
-/// of the circumcentre of a triangle T is one exact predicate:
-/// nearer_to_circumcenter_sos(T, a, b). So from the entry edge we scan around s to the
-/// next side change (the exit), then check with crossing_excludes_sos that the crossing
-/// still lies on the Voronoi edge of ab (else the edge ends inside this cell). Sides are
-/// cached per upper triangle for the current lower edge.
+/// (circumcentres, counter-clockwise; two rays at a hull vertex). The bisector of ab
+/// crosses the cell boundary where consecutive Voronoi vertices lie on different sides of
+/// it, and the side of the circumcentre of a triangle T is one exact predicate:
+/// nearer_to_circumcenter_sos(T, a, b), cached per upper triangle for the current edge.
+///
+/// The Voronoi edge of ab runs from the circumcentre of ab's triangle (a, b, o1) away
+/// from o1, in direction d = (b - a) turned clockwise; it has the sites nearer to a on its
+/// right and those nearer to b on its left. Going counter-clockwise around a convex cell,
+/// the boundary passes from the right of that line to its left where the line leaves the
+/// cell forwards: the exit is the cell edge whose earlier vertex is nearer to a and whose
+/// later one is nearer to b. In the first cell (which holds the start) that rule picks
+/// the exit without testing the other crossing; in later cells the entry is the other
+/// change of side. Every crossing found lies ahead of the start, hence nearer to a and b
+/// than to o1, so only the far end o2 (the circumcentre of the triangle across ab) can
+/// end the edge inside a cell: crossing_excludes_sos(o2).
 class EdgeWalker {
  public:
   EdgeWalker(const PlaneMesh& lower, const PlaneMesh& upper)
-      : lower_(lower), upper_(upper), side_(upper.triangle_count(), 0), stamp_(upper.triangle_count(), 0) {}
+      : lower_(lower), upper_(upper), rings_(upper), side_(upper.triangle_count(), 0),
+        stamp_(upper.triangle_count(), 0) {}
 
   /// Starts the walk of lower half-edge e (its twin, if any, gives the other end).
   void begin(std::uint32_t e) {
@@ -108,7 +155,6 @@ class EdgeWalker {
     b_ = lower_.points[ib_];
     ra_ = lower_.rank(ia_);
     rb_ = lower_.rank(ib_);
-    io1_ = lower_.corner[prev_he(e)];
     const std::int32_t te = lower_.twin[e];
     io2_ = te >= 0 ? lower_.corner[prev_he(static_cast<std::uint32_t>(te))] : kNone;
   }
@@ -117,44 +163,11 @@ class EdgeWalker {
   /// with `came`, or starting inside the cell when came == kNone), leaves the cell across
   /// the upper Voronoi edge of sw: returns true with w and a half-edge h of sw.
   bool exit(std::uint32_t s, std::uint32_t came, std::uint32_t& w, std::uint32_t& h) {
-    out_.clear();
-    const std::uint32_t start = upper_.out_edge[s];
-    std::uint32_t e = start;
-    bool hull = false;
-    for (;;) {
-      out_.push_back(e);
-      const std::int32_t t = upper_.twin[prev_he(e)];
-      if (t < 0) {
-        hull = true;
-        break;
-      }
-      e = static_cast<std::uint32_t>(t);
-      if (e == start) break;
-    }
+    out_ = rings_.ring(s);
+    m_ = rings_.size(s);
     s_ = s;
-    m_ = out_.size();
-    hull_ = hull;
-    const std::size_t edges = hull ? m_ + 1 : m_;
-    std::size_t k = kNoEdge;
-    if (came == kNone) {
-      for (std::size_t i = 0; i < edges && k == kNoEdge; ++i)
-        if (crosses(i) && on_lower_edge(neighbour(i))) k = i;
-      if (k == kNoEdge) return false;
-    } else {
-      std::size_t j = 0;
-      while (j < edges && neighbour(j) != came) ++j;
-      if (j == edges) inconsistent("a walk entered a cell from a non-neighbour");
-      if (!hull) {
-        for (std::size_t d = 1; d < m_ && k == kNoEdge; ++d)
-          if (crosses((j + d) % m_)) k = (j + d) % m_;
-      } else {
-        for (std::size_t i = j + 1; i < edges && k == kNoEdge; ++i)
-          if (crosses(i)) k = i;
-        for (std::size_t i = j; i-- > 0 && k == kNoEdge;)
-          if (crosses(i)) k = i;
-      }
-      if (k == kNoEdge || !on_lower_edge(neighbour(k))) return false;
-    }
+    const std::size_t k = rings_.hull(s) ? exit_hull_cell(came) : exit_cell(came);
+    if (k == kNoEdge || !ends_later(neighbour(k))) return false;
     w = neighbour(k);
     h = k < m_ ? out_[k] : prev_he(out_[m_ - 1]);
     return true;
@@ -179,17 +192,61 @@ class EdgeWalker {
   std::uint32_t neighbour(std::size_t i) const {
     return i < m_ ? upper_.corner[next_he(out_[i])] : upper_.corner[prev_he(out_[m_ - 1])];
   }
-  bool crosses(std::size_t i) {
-    int before, after;
-    if (hull_) {
-      before = i == 0 ? ray_side(true) : tri_side(out_[i - 1] / 3);
-      after = i == m_ ? ray_side(false) : tri_side(out_[i] / 3);
-    } else {
-      before = tri_side(out_[(i + m_ - 1) % m_] / 3);
-      after = tri_side(out_[i] / 3);
+  // Side of the circumcentre of the triangle of ring edge i.
+  int vertex_side(std::size_t i) { return tri_side(out_[i] / 3); }
+
+  // The exit edge of an interior cell, or kNoEdge if the line misses it (the sides never
+  // change: not possible for consistent predicates, and then the walk stops here).
+  std::size_t exit_cell(std::uint32_t came) {
+    if (came == kNone) {
+      // Scan from vertex 0 towards the a-to-b change: forwards through a run nearer to
+      // a, backwards through a run nearer to b.
+      if (vertex_side(0) > 0) {
+        for (std::size_t i = 1; i < m_; ++i)
+          if (vertex_side(i) < 0) return i;
+      } else {
+        for (std::size_t i = m_ - 1; i > 0; --i)
+          if (vertex_side(i) > 0) return i + 1 == m_ ? 0 : i + 1;
+      }
+      return kNoEdge;
     }
-    return before != after;
+    std::size_t j = 0;
+    while (j < m_ && neighbour(j) != came) ++j;
+    if (j == m_) inconsistent("a walk entered a cell from a non-neighbour");
+    // Entered across edge j (vertex j-1 nearer to b, vertex j nearer to a): the exit is
+    // where the run nearer to a that starts at vertex j ends.
+    const int entry = vertex_side(j);
+    for (std::size_t d = 1, i = j + 1; d < m_; ++d, ++i) {
+      if (i == m_) i = 0;
+      if (vertex_side(i) != entry) return i;
+    }
+    return kNoEdge;
   }
+
+  // The same at a hull vertex: the cell boundary is the chain ray 0, vertices 0 .. m-1,
+  // ray m (edge i joins chain positions i and i + 1; positions 0 and m + 1 are the far
+  // ends of the rays). A walk entering such a cell may also leave it to infinity.
+  int chain_side(std::size_t p) {
+    if (p == 0) return ray_side(true);
+    if (p == m_ + 1) return ray_side(false);
+    return vertex_side(p - 1);
+  }
+  std::size_t exit_hull_cell(std::uint32_t came) {
+    if (came == kNone) {
+      for (std::size_t i = 0; i <= m_; ++i)
+        if (chain_side(i) > 0 && chain_side(i + 1) < 0) return i;
+      return kNoEdge;
+    }
+    std::size_t j = 0;
+    while (j <= m_ && neighbour(j) != came) ++j;
+    if (j > m_) inconsistent("a walk entered a cell from a non-neighbour");
+    for (std::size_t i = j + 1; i <= m_; ++i)
+      if (chain_side(i) != chain_side(i + 1)) return i;
+    for (std::size_t i = j; i-- > 0;)
+      if (chain_side(i) != chain_side(i + 1)) return i;
+    return kNoEdge;
+  }
+
   // +1 if a is nearer than b to the circumcentre of upper triangle t, else -1.
   int tri_side(std::uint32_t t) {
     if (stamp_[t] == walk_) return side_[t];
@@ -214,32 +271,30 @@ class EdgeWalker {
     if (c != 0) return -c;
     return tri_side(out_[first ? 0 : m_ - 1] / 3);
   }
-  // The crossing of the bisectors of ab and sw lies on the Voronoi edge of ab. (Both
-  // questions are about one crossing: the direction of the two bisectors is asked once.)
-  bool on_lower_edge(std::uint32_t w) {
+  // The crossing of the bisectors of ab and sw, which lies ahead of the start (see the
+  // class comment), is before the end of ab's Voronoi edge: nearer to a and b than to o2.
+  // Parallel bisectors do not cross.
+  bool ends_later(std::uint32_t w) {
     const geom::Point2 &ps = upper_.points[s_], &pw = upper_.points[w];
-    const geom::Rank rs = upper_.rank(s_), rw = upper_.rank(w);
     const int direction = geom::fast::cross_of_differences(a_, b_, ps, pw);
     direction_ = direction;
-    if (direction == 0) return false;  // parallel bisectors: no crossing
-    if (geom::fast::crossing_excludes_sos(direction, a_, ra_, b_, rb_, ps, rs, pw, rw, lower_.points[io1_],
-                                          lower_.rank(io1_)) <= 0)
-      return false;
-    return io2_ == kNone || geom::fast::crossing_excludes_sos(direction, a_, ra_, b_, rb_, ps, rs, pw, rw,
-                                                              lower_.points[io2_], lower_.rank(io2_)) > 0;
+    if (direction == 0) return false;
+    return io2_ == kNone ||
+           geom::fast::crossing_excludes_sos(direction, a_, ra_, b_, rb_, ps, upper_.rank(s_), pw,
+                                             upper_.rank(w), lower_.points[io2_], lower_.rank(io2_)) > 0;
   }
 
   const PlaneMesh& lower_;
   const PlaneMesh& upper_;
+  const CellRings rings_;
   std::vector<std::int8_t> side_;
   std::vector<std::uint32_t> stamp_;
   std::uint32_t walk_ = 0;
   std::uint32_t end_ = 0;
-  std::vector<std::uint32_t> out_;
+  const std::uint32_t* out_ = nullptr;
   std::uint32_t s_ = 0;
   std::size_t m_ = 0;
-  bool hull_ = false;
-  std::uint32_t ia_ = 0, ib_ = 0, io1_ = 0, io2_ = 0;
+  std::uint32_t ia_ = 0, ib_ = 0, io2_ = 0;
   geom::Point2 a_, b_;
   geom::Rank ra_ = 0, rb_ = 0;
   int direction_ = 0;
