@@ -62,28 +62,6 @@ struct ChainEnd {
   }
 };
 
-/// Links the tets around one edge of a plane, given for each tet the face containing that
-/// edge and one vertex x of the other plane: tets that share x are neighbours; a vertex
-/// held by one tet only is a hull face (allowed only when the edge is a hull edge).
-void link_around_edge(SlabTets& g, std::vector<ChainEnd>& ends, bool hull_edge) {
-  std::sort(ends.begin(), ends.end());
-  int hull_faces = 0;
-  for (std::size_t i = 0; i < ends.size();) {
-    std::size_t j = i + 1;
-    while (j < ends.size() && ends[j].vertex == ends[i].vertex) ++j;
-    if (j - i == 2) {
-      link(g, ends[i].tet, ends[i].slot, ends[i + 1].tet, ends[i + 1].slot);
-    } else if (j - i == 1) {
-      g.n[ends[i].tet][ends[i].slot] = kHullFace;
-      ++hull_faces;
-    } else {
-      inconsistent("three tets share a face");
-    }
-    i = j;
-  }
-  if (hull_faces != (hull_edge ? 1 : 0)) inconsistent("a chain around an edge is not closed");
-}
-
 /// The Voronoi cells of the upper plane as rings: for each site s, its outgoing
 /// half-edges counter-clockwise from out_edge[s] (ring(s)), and whether s is on the hull.
 /// Built once per slab: every walk visits a cell several times.
@@ -419,9 +397,7 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
     }
   }
 
-  // Around every upper edge cd: its t2s and the t12 that hold it, linked through the
-  // lower vertex of their shared faces (the walk along cd's Voronoi edge would meet them
-  // in that order).
+  // The t12 of every upper edge (its half-edge of smaller index).
   const std::uint32_t first_t12 = g.t1_count + g.t2_count;
   const std::size_t t12_count = g.v.size() - first_t12;
   std::vector<std::uint32_t> offset(upper.corner.size() + 1, 0);
@@ -432,10 +408,11 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
     std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
     for (std::uint32_t k = 0; k < t12_count; ++k) by_edge[fill[g.t12_upper_edge[k]]++] = first_t12 + k;
   }
-  // The t2 apexes. The chain of t12 around upper edge cd runs along cd's Voronoi edge
-  // across the lower cells u0 ... uk: u0 is the apex of the triangle on one side, uk of
-  // the other; a vertex held by one t12 only is such an end, and near_left tells which.
-  // An edge without t12 lies in one lower cell: both triangles share their apex.
+  // Around every upper edge cd: the chain of t12 holding it runs along cd's Voronoi edge
+  // across the lower cells u0 ... uk, consecutive t12 sharing the face c d u_i. The ends
+  // u0 and uk (a vertex held by one t12 only) are the apexes of the two t2 across cd, and
+  // near_left tells which is which: that t2 shares the face c d u with the chain's end.
+  // Without t12, cd lies in one lower cell and its two t2 share their apex and the face.
   std::vector<ChainEnd> ends;
   auto set_apex = [&](std::uint32_t t, std::uint32_t x) {
     if (apex_upper[t] == kNone) apex_upper[t] = x;
@@ -443,24 +420,52 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
   };
   for (std::uint32_t f = 0; f < upper.corner.size(); ++f) {
     const std::int32_t tf = upper.twin[f];
-    if ((tf >= 0 && static_cast<std::uint32_t>(tf) < f) || offset[f] == offset[f + 1]) continue;
+    if (tf >= 0 && static_cast<std::uint32_t>(tf) < f) continue;
+    const std::uint32_t t2_left = g.t1_count + f / 3;
+    const int slot_left = kT2Slot[f % 3];
+    if (offset[f] == offset[f + 1]) {
+      if (tf >= 0) {
+        const std::uint32_t ft = static_cast<std::uint32_t>(tf);
+        link(g, t2_left, slot_left, g.t1_count + ft / 3, kT2Slot[ft % 3]);
+      } else {
+        g.n[t2_left][slot_left] = kHullFace;
+      }
+      continue;
+    }
     ends.clear();
     for (std::uint32_t k = offset[f]; k < offset[f + 1]; ++k) {
       const std::uint32_t t = by_edge[k];
-      ends.push_back({g.v[t][0], t, 0});
-      ends.push_back({g.v[t][1], t, 0});
+      ends.push_back({g.v[t][0], t, 1});  // face c d v0, opposite v1
+      ends.push_back({g.v[t][1], t, 0});  // face c d v1, opposite v0
     }
     std::sort(ends.begin(), ends.end());
-    for (std::size_t i = 0; i < ends.size(); ++i) {
-      const bool single = (i == 0 || ends[i - 1].vertex != ends[i].vertex) &&
-                          (i + 1 == ends.size() || ends[i + 1].vertex != ends[i].vertex);
-      if (!single) continue;
-      if (near_left[ends[i].tet - first_t12] == ends[i].vertex) {
-        set_apex(f / 3, ends[i].vertex);
-      } else if (tf >= 0) {
-        set_apex(static_cast<std::uint32_t>(tf) / 3, ends[i].vertex);
+    bool end_found[2] = {false, false};
+    for (std::size_t i = 0; i < ends.size();) {
+      std::size_t j = i + 1;
+      while (j < ends.size() && ends[j].vertex == ends[i].vertex) ++j;
+      if (j - i == 2) {
+        link(g, ends[i].tet, ends[i].slot, ends[i + 1].tet, ends[i + 1].slot);
+      } else if (j - i == 1) {
+        const ChainEnd& x = ends[i];
+        const int side = near_left[x.tet - first_t12] == x.vertex ? 0 : 1;
+        if (end_found[side]) inconsistent("a chain around an edge has two ends on one side");
+        end_found[side] = true;
+        if (side == 0) {
+          set_apex(f / 3, x.vertex);
+          link(g, x.tet, x.slot, t2_left, slot_left);
+        } else if (tf >= 0) {
+          const std::uint32_t ft = static_cast<std::uint32_t>(tf);
+          set_apex(ft / 3, x.vertex);
+          link(g, x.tet, x.slot, g.t1_count + ft / 3, kT2Slot[ft % 3]);
+        } else {
+          g.n[x.tet][x.slot] = kHullFace;
+        }
+      } else {
+        inconsistent("three tets share a face");
       }
+      i = j;
     }
+    if (!end_found[0] || !end_found[1]) inconsistent("a chain around an edge is not closed");
   }
   {  // Spread across edges without t12; a region of such edges with no apex yet (the
      // upper plane within one lower cell) gets one by a greedy walk.
@@ -493,22 +498,6 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
     for (std::uint32_t t = 0; t < g.t2_count; ++t) g.v[g.t1_count + t][3] = apex_upper[t];
   }
 
-  for (std::uint32_t f = 0; f < upper.corner.size(); ++f) {
-    const std::int32_t tf = upper.twin[f];
-    if (tf >= 0 && static_cast<std::uint32_t>(tf) < f) continue;
-    ends.clear();
-    ends.push_back({apex_upper[f / 3], g.t1_count + f / 3, kT2Slot[f % 3]});
-    if (tf >= 0) {
-      const std::uint32_t ft = static_cast<std::uint32_t>(tf);
-      ends.push_back({apex_upper[ft / 3], g.t1_count + ft / 3, kT2Slot[ft % 3]});
-    }
-    for (std::uint32_t k = offset[f]; k < offset[f + 1]; ++k) {
-      const std::uint32_t t = by_edge[k];
-      ends.push_back({g.v[t][0], t, 1});  // face c d v0, opposite v1
-      ends.push_back({g.v[t][1], t, 0});  // face c d v1, opposite v0
-    }
-    link_around_edge(g, ends, tf < 0);
-  }
   for (const auto& nb : g.n) {
     for (std::int32_t x : nb) {
       if (x == kUnlinked) inconsistent("a face has no neighbour");
