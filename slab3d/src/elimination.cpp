@@ -5,9 +5,11 @@
 namespace strata::slab3d {
 namespace {
 
-// Whether slab vertex x lies in plane p (0 lower, 1 upper).
-inline bool in_plane(const SlabTets& g, std::uint32_t x, int p) {
-  return (x < g.lower_vertices) == (p == 0);
+// How many vertices a tet of kind `kind` has in the plane where the tets of kind
+// facet_kind have their facet (T1: the lower plane, T2: the upper): 3, 2 for a t12, or 1
+// (the apex of the other single-plane kind). Where they are: see SlabTets.
+inline int meets_in(geom::TetKind kind, geom::TetKind facet_kind) {
+  return kind == facet_kind ? 3 : kind == geom::TetKind::T12 ? 2 : 1;
 }
 
 /// A quick sufficient test: a kept tet with a facet in plane p is reachable from t
@@ -85,13 +87,11 @@ std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::vector<std::uint
       for (int p = 0; p < 2; ++p) {
         if (decided[2 * t + p] == pass) continue;
         // sigma = the vertices of t in plane p; a facet there needs no test.
-        std::uint32_t sigma[3];
-        int size = 0;
-        for (std::uint32_t x : g.v[t])
-          if (in_plane(g, x, p)) sigma[size++] = x;
-        if (size == 3) continue;
-        if (pass > 1 && (dirty[sigma[0]] != pass || (size == 2 && dirty[sigma[1]] != pass))) continue;
         const geom::TetKind facet_kind = p == 0 ? geom::TetKind::T1 : geom::TetKind::T2;
+        if (g.kind[t] == facet_kind) continue;
+        const int size = meets_in(g.kind[t], facet_kind);
+        const std::uint32_t sigma[2] = {g.v[t][size == 1 ? 3 : 2 * p], g.v[t][size == 1 ? 3 : 2 * p + 1]};
+        if (pass > 1 && (dirty[sigma[0]] != pass || (size == 2 && dirty[sigma[1]] != pass))) continue;
         if (touches_facet_tet(g, keep, t, p, size, facet_kind)) continue;  // the common case
         // The kept tets around sigma reachable across faces containing sigma.
         ++search;
@@ -115,9 +115,7 @@ std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::vector<std::uint
         }
         // Every tet of the component meeting plane p exactly in sigma gets the same verdict.
         for (std::uint32_t u : component) {
-          int in = 0;
-          for (std::uint32_t x : g.v[u]) in += in_plane(g, x, p) ? 1 : 0;
-          if (in != size) continue;
+          if (meets_in(g.kind[u], facet_kind) != size) continue;
           decided[2 * u + p] = pass;
           if (!solid) removed.push_back(u);
         }

@@ -30,7 +30,10 @@ struct SlabTets {
   std::uint32_t lower_vertices = 0;  ///< vertices below are [0, lower_vertices)
   std::uint32_t t1_count = 0;
   std::uint32_t t2_count = 0;
-  /// v[t]: four slab vertex ids, positively oriented (geom::orient3d > 0).
+  /// v[t]: four slab vertex ids, positively oriented (geom::orient3d > 0). A t1 has its
+  /// lower triangle in slots 0-2 and its upper apex in slot 3; a t2 its upper triangle in
+  /// slots 0-2 and its lower apex in slot 3; a t12 its lower edge in slots 0-1 and its
+  /// upper edge in slots 2-3 (elimination relies on this layout).
   std::vector<std::array<std::uint32_t, 4>> v;
   /// n[t][k]: the tet across the face opposite v[t][k], or kHullFace / kPlaneFace.
   std::vector<std::array<std::int32_t, 4>> n;
