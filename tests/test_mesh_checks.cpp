@@ -75,6 +75,13 @@ STRATA_TEST(two_tori_and_a_cube_are_three_components) {
   CHECK_EQ(c.topology.genus(), 2);
   CHECK_EQ(c.topology.euler(), 2);
   CHECK_EQ(c.topology.components[2].genus, 0);
+  // Each appended piece is one component, in the order of its triangles.
+  const std::size_t torus_triangles = 2 * 16 * 8;
+  REQUIRE(c.topology.component_of_triangle.size() == m.triangles.size());
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const std::uint32_t want = t < torus_triangles ? 0u : t < 2 * torus_triangles ? 1u : 2u;
+    CHECK_EQ(c.topology.component_of_triangle[t], want);
+  }
 }
 
 STRATA_TEST(cube_with_a_missing_triangle_is_not_closed) {

@@ -123,7 +123,7 @@ MeshTopology analyze_topology(const SurfaceMesh& mesh) {
     uf.unite(f[1], f[2]);
     for (const auto v : f) used[v] = true;
   }
-  constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+  constexpr std::uint32_t kNone = MeshTopology::kNoComponent;
   std::vector<std::uint32_t> comp_of_root(nv, kNone);
   std::vector<std::uint32_t> comp_of_tri(tris.size(), kNone);
   for (std::size_t t = 0; t < tris.size(); ++t) {
@@ -226,6 +226,7 @@ MeshTopology analyze_topology(const SurfaceMesh& mesh) {
     comp.closed_orientable_manifold = !comp_bad[c];
     comp.genus = comp.closed_orientable_manifold ? (2 - comp.euler) / 2 : -1;
   }
+  topo.component_of_triangle = std::move(comp_of_tri);
   return topo;
 }
 

@@ -4,29 +4,17 @@
 #include <array>
 #include <cstdint>
 #include <numeric>
+#include <string>
 #include <tuple>
 
 #include "slab_solid.hpp"
+#include "strata/geom/mesh_checks.hpp"
 #include "strata/geom/predicates.hpp"
 
 namespace strata::slab3d {
 namespace {
 
 using Tri = std::array<std::uint32_t, 3>;
-
-struct UnionFind {
-  std::vector<std::uint32_t> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 double det3(const geom::Point3& a, const geom::Point3& b, const geom::Point3& c, const geom::Point3& o) {
   const double ax = a.x - o.x, ay = a.y - o.y, az = a.z - o.z;
@@ -43,112 +31,56 @@ bool less_point(const geom::Point3& a, const geom::Point3& b) {
 
 SurfaceReport check_surface(const geom::SurfaceMesh& s) {
   SurfaceReport rep;
-  const std::size_t nv = s.vertices.size();
-  auto problem = [&](const std::string& m) {
-    if (rep.problems.size() < 20) rep.problems.push_back(m);
+  geom::MeshTopology topo;
+  try {
+    topo = geom::analyze_topology(s);
+  } catch (const geom::MeshCheckError& e) {
+    rep.problems.push_back(e.what());
+    return rep;
+  }
+  auto count = [&](std::size_t n, const char* what) {
+    if (n > 0) rep.problems.push_back(std::to_string(n) + " " + what);
   };
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> directed;  // (a << 32 | b, triangle)
-  directed.reserve(3 * s.triangles.size());
-  std::vector<char> used(nv, 0);
-  for (std::uint32_t t = 0; t < s.triangles.size(); ++t) {
+  count(topo.index_degenerate_triangles, "triangle(s) repeat a vertex");
+  count(s.vertices.size() - topo.used_vertices, "vertex(es) in no triangle");
+  count(topo.boundary_edges, "edge(s) with no opposite half (a hole)");
+  count(topo.nonmanifold_edges, "edge(s) in three triangles or more");
+  count(topo.misoriented_edges, "edge(s) traversed twice in one direction (inconsistent orientation)");
+  count(topo.nonmanifold_vertices, "vertex(es) whose link is not one cycle (not manifold)");
+
+  // Components with their Euler characteristic, and the volume each one encloses
+  // (relative to its smallest vertex, for accuracy).
+  constexpr std::uint32_t kNoVertex = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> origin(topo.components.size(), kNoVertex);
+  for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+    const std::uint32_t c = topo.component_of_triangle[t];
+    if (c == geom::MeshTopology::kNoComponent) continue;
+    for (std::uint32_t x : s.triangles[t]) origin[c] = std::min(origin[c], x);
+  }
+  std::vector<double> volume(topo.components.size(), 0.0);
+  for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+    const std::uint32_t c = topo.component_of_triangle[t];
+    if (c == geom::MeshTopology::kNoComponent) continue;
     const Tri& f = s.triangles[t];
-    if (f[0] >= nv || f[1] >= nv || f[2] >= nv) {
-      problem("triangle " + std::to_string(t) + " has a vertex out of range");
-      return rep;
-    }
-    if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2])
-      problem("triangle " + std::to_string(t) + " repeats a vertex");
-    for (int k = 0; k < 3; ++k) {
-      used[f[k]] = 1;
-      directed.push_back({(std::uint64_t{f[k]} << 32) | f[(k + 1) % 3], t});
-    }
+    volume[c] += det3(s.vertices[f[0]], s.vertices[f[1]], s.vertices[f[2]], s.vertices[origin[c]]) / 6.0;
   }
-  for (std::size_t x = 0; x < nv; ++x)
-    if (!used[x]) {
-      problem("vertex " + std::to_string(x) + " is in no triangle");
-      break;
-    }
-  std::sort(directed.begin(), directed.end());
-  for (std::size_t i = 0; i < directed.size(); ++i) {
-    const std::uint64_t key = directed[i].first;
-    if (i + 1 < directed.size() && directed[i + 1].first == key) {
-      problem("directed edge " + std::to_string(key >> 32) + "->" + std::to_string(key & 0xFFFFFFFFu) +
-              " used twice (non-manifold or inconsistent orientation)");
-      continue;
-    }
-    const std::uint64_t reverse = (key << 32) | (key >> 32);
-    if (!std::binary_search(directed.begin(), directed.end(), std::pair<std::uint64_t, std::uint32_t>{reverse, 0},
-                            [](const auto& a, const auto& b) { return a.first < b.first; }))
-      problem("edge " + std::to_string(key >> 32) + "-" + std::to_string(key & 0xFFFFFFFFu) +
-              " has no opposite half (hole or inconsistent orientation)");
-  }
-
-  // Vertex links: the triangles around v, as arcs b -> c for each (v, b, c), form one cycle.
-  std::vector<std::uint32_t> start(nv + 1, 0);
-  for (const Tri& f : s.triangles)
-    for (std::uint32_t x : f) ++start[x + 1];
-  for (std::size_t i = 1; i <= nv; ++i) start[i] += start[i - 1];
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs(start[nv]);
-  {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (const Tri& f : s.triangles)
-      for (int k = 0; k < 3; ++k) arcs[fill[f[k]]++] = {f[(k + 1) % 3], f[(k + 2) % 3]};
-  }
-  for (std::uint32_t v = 0; v < nv; ++v) {
-    auto first = arcs.begin() + start[v], last = arcs.begin() + start[v + 1];
-    if (first == last) continue;
-    std::sort(first, last);
-    std::size_t steps = 0;
-    std::uint32_t at = first->first;
-    const std::uint32_t origin = at;
-    do {
-      auto it = std::lower_bound(first, last, std::pair<std::uint32_t, std::uint32_t>{at, 0});
-      if (it == last || it->first != at) break;
-      at = it->second;
-      ++steps;
-    } while (at != origin && steps <= static_cast<std::size_t>(last - first));
-    if (at != origin || steps != static_cast<std::size_t>(last - first)) {
-      problem("vertex " + std::to_string(v) + " is not manifold (its link is not one cycle)");
-    }
-  }
-
-  // Components, Euler characteristic, volume.
-  UnionFind uf(nv);
-  for (const Tri& f : s.triangles) {
-    uf.unite(f[0], f[1]);
-    uf.unite(f[1], f[2]);
-  }
-  std::vector<std::int64_t> comp_of(nv, -1);
-  for (std::uint32_t v = 0; v < nv; ++v) {
-    if (!used[v]) continue;
-    const std::uint32_t root = uf.find(v);
-    if (comp_of[root] < 0) {
-      comp_of[root] = static_cast<std::int64_t>(rep.components.size());
-      rep.components.push_back({});
-    }
-    comp_of[v] = comp_of[root];
-    ++rep.components[comp_of[v]].vertices;
-  }
-  std::vector<geom::Point3> origin(rep.components.size());
-  for (std::uint32_t v = nv; v-- > 0;)
-    if (used[v]) origin[comp_of[v]] = s.vertices[v];
-  for (const Tri& f : s.triangles) {
-    SurfaceComponent& c = rep.components[comp_of[f[0]]];
-    ++c.triangles;
-    c.volume += det3(s.vertices[f[0]], s.vertices[f[1]], s.vertices[f[2]], origin[comp_of[f[0]]]) / 6.0;
-  }
-  for (const auto& d : directed) {
-    const std::uint32_t a = static_cast<std::uint32_t>(d.first >> 32), b = static_cast<std::uint32_t>(d.first);
-    if (a < b) ++rep.components[comp_of[a]].edges;  // each undirected edge once (if manifold)
-  }
+  std::vector<std::size_t> order(topo.components.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return origin[i] < origin[j]; });
   double total = 0.0;
-  for (std::size_t i = 0; i < rep.components.size(); ++i) {
-    SurfaceComponent& c = rep.components[i];
-    c.euler = static_cast<long>(c.vertices) - static_cast<long>(c.edges) + static_cast<long>(c.triangles);
+  for (std::size_t i : order) {
+    const geom::ComponentTopology& t = topo.components[i];
+    SurfaceComponent c;
+    c.vertices = t.vertices;
+    c.edges = t.edges;
+    c.triangles = t.triangles;
+    c.euler = static_cast<long>(t.euler);
     c.genus = (2 - c.euler) / 2;
+    c.volume = volume[i];
     total += c.volume;
+    rep.components.push_back(c);
   }
-  if (!s.triangles.empty() && !(total > 0.0)) problem("the enclosed volume is not positive (inward or flat)");
+  if (!s.triangles.empty() && !(total > 0.0)) rep.problems.push_back("the enclosed volume is not positive (inward or flat)");
   return rep;
 }
 
@@ -202,7 +134,7 @@ double tets_volume(const geom::TetMesh& m) {
 
 std::vector<std::string> check_reconstruction(const Reconstruction& r) {
   std::vector<std::string> problems = r.stats.verification;
-  for (auto& p : check_surface(r.surface).problems) problems.push_back("surface: " + p);
+  for (auto& p : slab3d::check_surface(r.surface).problems) problems.push_back("surface: " + p);
   for (auto& p : check_tets(r.tets)) problems.push_back("tets: " + p);
   // The surface is the boundary of the tets: faces held by one tet, outward, compared as
   // point triples (a point is a unique key: one plane never repeats a point).

@@ -55,6 +55,9 @@ struct MeshTopology {
   std::size_t nonmanifold_vertices = 0;      // link not a single cycle (or single path)
   std::size_t misoriented_edges = 0;         // an edge traversed twice in one direction
   std::vector<ComponentTopology> components;  // ordered by first_triangle
+  /// Per triangle: its index in components, or kNoComponent for an index-degenerate one.
+  std::vector<std::uint32_t> component_of_triangle;
+  static constexpr std::uint32_t kNoComponent = 0xFFFFFFFFu;
 
   /// Every edge in exactly two triangles.
   bool closed() const { return boundary_edges == 0 && nonmanifold_edges == 0; }

@@ -27,12 +27,13 @@ struct SurfaceReport {
   bool ok() const { return problems.empty(); }
 };
 
-/// Closed, edge-manifold and consistently oriented (every directed edge used by exactly
-/// one triangle, and its reverse by exactly one), vertex-manifold (the link of every
-/// vertex is one cycle), no degenerate triangle (repeated vertex), every vertex used,
-/// positive total enclosed volume (a component bounding a cavity has negative volume;
-/// that each face points out of the solid is checked exactly by check_reconstruction).
-/// Components by edge connectivity. O(n log n).
+/// Closed, edge-manifold and consistently oriented (every edge in exactly two triangles,
+/// which traverse it in opposite directions), vertex-manifold (the link of every vertex
+/// is one cycle), no degenerate triangle (repeated vertex), every vertex used, positive
+/// total enclosed volume (a component bounding a cavity has negative volume; that each
+/// face points out of the solid is checked exactly by check_reconstruction). The topology
+/// is geom::analyze_topology's (components: triangles connected through shared vertices);
+/// each problem says how many edges, vertices or triangles have it. O(n log n).
 SurfaceReport check_surface(const geom::SurfaceMesh& surface);
 
 /// Every tet positively oriented (exact geom::orient3d), a face is held by at most two
