@@ -49,7 +49,8 @@ constexpr const char* kUsage =
     "  --threads N         worker threads (default: all cores); the output is the same\n"
     "  --no-skeleton       skip the points on the neighbours' external skeletons (step d)\n"
     "  --verify            also run the exact internal checks (tiling of every slab, slice\n"
-    "                      consistency of every plane; slower) and report slice_consistent\n"
+    "                      consistency of every plane) and search the surface for\n"
+    "                      self-intersections (slower); report slice_consistent\n"
     "  --quiet             no warnings or progress on stderr\n"
     "\n"
     "Exit status: 0 success, 2 invalid input or usage, 1 internal failure.\n";
@@ -188,7 +189,9 @@ void reconstruct_one(const std::string& name, const geom::ContourStack& stack,
     for (auto& p : r.surface.vertices) p = frame->to_patient(p);
     for (auto& p : r.tets.vertices) p = frame->to_patient(p);
   }
-  const geom::SurfaceCheck check = geom::check_surface(r.surface, 1);
+  // Closed, manifold, oriented, outward, volume and area for the report and the warning;
+  // the self-intersection search (most of the cost) only with --verify.
+  const geom::SurfaceCheck check = geom::check_surface(r.surface, args.verify ? 1 : 0);
   for (const std::string& path : {surface_path, tets_path}) {
     const std::filesystem::path parent = std::filesystem::path(path).parent_path();
     if (!path.empty() && !parent.empty()) std::filesystem::create_directories(parent);
@@ -208,9 +211,10 @@ void reconstruct_one(const std::string& name, const geom::ContourStack& stack,
   if (!check.passes() && planes_with_contours != 1 && !args.quiet) {
     std::fprintf(stderr,
                  "strata reconstruct: warning: %s: the surface fails a check (closed %d, "
-                 "manifold %d, oriented %d, outward %d, self-intersecting %d)\n",
+                 "manifold %d, oriented %d, outward %d%s)\n",
                  name.c_str(), check.closed(), check.manifold(), check.oriented(),
-                 check.outward(), check.self_intersecting());
+                 check.outward(),
+                 !args.verify ? "" : check.self_intersecting() ? ", self-intersecting 1" : ", self-intersecting 0");
   }
   if (planes_with_contours == 1 && !args.quiet) {
     std::fprintf(stderr,
