@@ -57,32 +57,41 @@ bool index_degenerate(const std::array<std::uint32_t, 3>& f) {
 }
 
 // Is the link of a vertex (its edges (a, b), one per incident triangle) a single cycle or
-// a single path?
-bool link_is_one_fan(std::vector<std::pair<std::uint32_t, std::uint32_t>>& link,
-                     std::vector<std::uint32_t>& ids) {
-  ids.clear();
+// a single path? The vectors are scratch space, reused from vertex to vertex.
+struct LinkScratch {
+  std::vector<std::uint32_t> ids, degree, parent;
+};
+bool link_is_one_fan(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& link, LinkScratch& w) {
+  w.ids.clear();
   for (const auto& [a, b] : link) {
-    ids.push_back(a);
-    ids.push_back(b);
+    w.ids.push_back(a);
+    w.ids.push_back(b);
   }
-  std::sort(ids.begin(), ids.end());
-  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  std::sort(w.ids.begin(), w.ids.end());
+  w.ids.erase(std::unique(w.ids.begin(), w.ids.end()), w.ids.end());
   const auto local = [&](std::uint32_t v) {
-    return static_cast<std::uint32_t>(std::lower_bound(ids.begin(), ids.end(), v) - ids.begin());
+    return static_cast<std::uint32_t>(std::lower_bound(w.ids.begin(), w.ids.end(), v) - w.ids.begin());
   };
-  std::vector<std::uint32_t> degree(ids.size(), 0);
-  UnionFind uf(ids.size());
+  const std::size_t n = w.ids.size();
+  w.degree.assign(n, 0);
+  w.parent.resize(n);
+  std::iota(w.parent.begin(), w.parent.end(), 0u);
+  const auto find = [&](std::uint32_t x) {
+    while (w.parent[x] != x) x = w.parent[x] = w.parent[w.parent[x]];
+    return x;
+  };
   for (const auto& [a, b] : link) {
     const auto la = local(a), lb = local(b);
-    ++degree[la];
-    ++degree[lb];
-    uf.unite(la, lb);
+    ++w.degree[la];
+    ++w.degree[lb];
+    const std::uint32_t ra = find(la), rb = find(lb);
+    if (ra != rb) w.parent[std::max(ra, rb)] = std::min(ra, rb);
   }
   std::size_t ends = 0;
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    if (degree[i] > 2) return false;
-    if (degree[i] == 1) ++ends;
-    if (uf.find(static_cast<std::uint32_t>(i)) != 0) return false;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (w.degree[i] > 2) return false;
+    if (w.degree[i] == 1) ++ends;
+    if (find(i) != 0) return false;
   }
   return ends == 0 || ends == 2;
 }
@@ -150,21 +159,29 @@ MeshTopology analyze_topology(const SurfaceMesh& mesh) {
     std::uint32_t lo, hi, tri;
     bool forward;  // the triangle traverses it lo -> hi
   };
-  std::vector<EdgeUse> uses;
-  uses.reserve(3 * tris.size());
-  for (std::size_t t = 0; t < tris.size(); ++t) {
-    const auto& f = tris[t];
-    if (index_degenerate(f)) continue;
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = f[k], b = f[(k + 1) % 3];
-      uses.push_back({std::min(a, b), std::max(a, b), static_cast<std::uint32_t>(t), a < b});
+  // Ordered by (lo, hi, tri): bucketed by lo (a counting sort, linear), each bucket
+  // (the few edges from one vertex to higher ones) sorted on its own.
+  std::vector<std::uint32_t> bucket(nv + 1, 0);
+  for (const auto& f : tris)
+    if (!index_degenerate(f))
+      for (int k = 0; k < 3; ++k) ++bucket[std::min(f[k], f[(k + 1) % 3]) + 1];
+  for (std::size_t v = 0; v < nv; ++v) bucket[v + 1] += bucket[v];
+  std::vector<EdgeUse> uses(bucket[nv]);
+  {
+    std::vector<std::uint32_t> fill(bucket.begin(), bucket.end() - 1);
+    for (std::size_t t = 0; t < tris.size(); ++t) {
+      const auto& f = tris[t];
+      if (index_degenerate(f)) continue;
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = f[k], b = f[(k + 1) % 3];
+        uses[fill[std::min(a, b)]++] = {std::min(a, b), std::max(a, b), static_cast<std::uint32_t>(t), a < b};
+      }
     }
   }
-  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
-    if (x.lo != y.lo) return x.lo < y.lo;
-    if (x.hi != y.hi) return x.hi < y.hi;
-    return x.tri < y.tri;
-  });
+  for (std::size_t v = 0; v < nv; ++v)
+    std::sort(uses.begin() + bucket[v], uses.begin() + bucket[v + 1], [](const EdgeUse& x, const EdgeUse& y) {
+      return x.hi != y.hi ? x.hi < y.hi : x.tri < y.tri;
+    });
   for (std::size_t i = 0; i < uses.size();) {
     std::size_t j = i;
     std::size_t forward = 0;
@@ -204,7 +221,7 @@ MeshTopology analyze_topology(const SurfaceMesh& mesh) {
         for (const auto v : tris[t]) incident[fill[v]++] = static_cast<std::uint32_t>(t);
   }
   std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
-  std::vector<std::uint32_t> scratch;
+  LinkScratch scratch;
   for (std::size_t v = 0; v < nv; ++v) {
     if (start[v] == start[v + 1]) continue;
     link.clear();

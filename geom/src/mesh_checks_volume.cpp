@@ -123,9 +123,39 @@ void add_triple(ExactAccumulator& acc, double x, double y, double z, bool negate
 
 }  // namespace
 
+namespace {
+
+// The sign of sum over triangles of a . (b x c) when floating point proves it, else 0.
+// The 6N triple products and their sum, in double, err by at most gamma(6N + 2) * T, T the
+// sum of the products' magnitudes (the standard bounds for products and a recursive
+// sum; gamma(k) = k u / (1 - k u)). In the exactness range no product underflows, so
+// the bounds hold; computing T in double underestimates it by at most a factor
+// 1 - gamma(6N + 1). For 6N <= 2^30 both factors are within 10^-6 of 1, covered by the
+// slack below; larger meshes go straight to the exact sum.
+int volume_sign_filter(const SurfaceMesh& mesh) {
+  const double terms = 6.0 * static_cast<double>(mesh.triangles.size());
+  if (terms > 0x1p30) return 0;
+  double sum = 0.0, magnitude = 0.0;
+  for (const auto& f : mesh.triangles) {
+    const Point3& a = mesh.vertices[f[0]];
+    const Point3& b = mesh.vertices[f[1]];
+    const Point3& c = mesh.vertices[f[2]];
+    const double p[6] = {a.x * b.y * c.z, a.x * b.z * c.y, a.y * b.z * c.x,
+                         a.y * b.x * c.z, a.z * b.x * c.y, a.z * b.y * c.x};
+    sum += ((p[0] - p[1]) + (p[2] - p[3])) + (p[4] - p[5]);
+    magnitude += ((std::fabs(p[0]) + std::fabs(p[1])) + (std::fabs(p[2]) + std::fabs(p[3]))) +
+                 (std::fabs(p[4]) + std::fabs(p[5]));
+  }
+  const double bound = (terms + 4.0) * 0x1p-53 * magnitude * (1.0 + 1e-6);
+  return sum > bound ? 1 : sum < -bound ? -1 : 0;
+}
+
+}  // namespace
+
 int signed_volume_sign(const SurfaceMesh& mesh) {
   detail::require_valid_indices(mesh);
   detail::require_exact_range(mesh);
+  if (const int s = volume_sign_filter(mesh); s != 0) return s;
   ExactAccumulator acc;
   for (const auto& f : mesh.triangles) {
     const Point3& a = mesh.vertices[f[0]];
