@@ -125,8 +125,11 @@ class EdgeWalker {
         stamp_(upper.triangle_count(), 0) {}
 
   /// Starts the walk of lower half-edge e (its twin, if any, gives the other end).
-  void begin(std::uint32_t e) {
+  /// `target`: the upper cell holding the far end (the apex of the t1 across e), when
+  /// already known, else kNone.
+  void begin(std::uint32_t e, std::uint32_t target) {
     ++walk_;
+    target_ = target;
     ia_ = lower_.corner[e];
     ib_ = lower_.corner[next_he(e)];
     a_ = lower_.points[ia_];
@@ -140,7 +143,10 @@ class EdgeWalker {
   /// The Voronoi edge of ab, inside the cell of s (entered across the cell edge shared
   /// with `came`, or starting inside the cell when came == kNone), leaves the cell across
   /// the upper Voronoi edge of sw: returns true with w and a half-edge h of sw.
+  /// With a known target, the edge ends in the target cell (cells are convex: the
+  /// segment never leaves the cell of its far end), so no crossing needs the o2 test.
   bool exit(std::uint32_t s, std::uint32_t came, std::uint32_t& w, std::uint32_t& h) {
+    if (s == target_) return false;
     out_ = rings_.ring(s);
     m_ = rings_.size(s);
     s_ = s;
@@ -257,7 +263,7 @@ class EdgeWalker {
     const int direction = geom::fast::cross_of_differences(a_, b_, ps, pw);
     direction_ = direction;
     if (direction == 0) return false;
-    return io2_ == kNone ||
+    return io2_ == kNone || target_ != kNone ||
            geom::fast::crossing_excludes_sos(direction, a_, ra_, b_, rb_, ps, upper_.rank(s_), pw,
                                              upper_.rank(w), lower_.points[io2_], lower_.rank(io2_)) > 0;
   }
@@ -268,6 +274,7 @@ class EdgeWalker {
   std::vector<std::int8_t> side_;
   std::vector<std::uint32_t> stamp_;
   std::uint32_t walk_ = 0;
+  std::uint32_t target_ = kNone;
   std::uint32_t end_ = 0;
   const std::uint32_t* out_ = nullptr;
   std::uint32_t s_ = 0;
@@ -283,10 +290,12 @@ class EdgeWalker {
 /// triangle's circumcentre, or infinity for a hull edge): each upper Voronoi edge (dual
 /// of sw) crossed is the tet a b s w; consecutive tets share the face a b s. Links the
 /// chain, ending at the t1 across e (whose apex is walker.end_cell()) or the hull.
+/// `target`: that apex when already known (else kNone); the walk stops on reaching it.
 void walk_lower_edge(SlabTets& g, const PlaneMesh& lower, const PlaneMesh& upper, EdgeWalker& walker,
-                     std::uint32_t e, std::uint32_t apex, std::vector<std::uint32_t>& near_left) {
+                     std::uint32_t e, std::uint32_t apex, std::uint32_t target,
+                     std::vector<std::uint32_t>& near_left) {
   const std::uint32_t nl = g.lower_vertices;
-  walker.begin(e);
+  walker.begin(e, target);
   const std::uint32_t ia = walker.a(), ib = walker.b();
   std::uint32_t prev_tet = e / 3;
   int prev_slot = kT1Slot[e % 3];
@@ -384,7 +393,8 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
         const std::int32_t te = lower.twin[e];
         const std::uint32_t other = te >= 0 ? static_cast<std::uint32_t>(te) / 3 : kNone;
         if (other != kNone && done[other]) continue;  // walked from the other side
-        walk_lower_edge(g, lower, upper, walker, e, apex_lower[tri], near_left);
+        walk_lower_edge(g, lower, upper, walker, e, apex_lower[tri], other == kNone ? kNone : apex_lower[other],
+                        near_left);
         if (other == kNone) continue;
         const std::uint32_t end = walker.end_cell();
         if (apex_lower[other] == kNone) {
