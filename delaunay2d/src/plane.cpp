@@ -94,6 +94,7 @@ void PlaneTriangulation::clear() noexcept {
   prev_.clear();
   for (std::vector<VertexId>& map : contour_vertices_) map.clear();
   contour_vertices_.clear();
+  first_.clear();
   inside_.clear();
   contour_edge_bits_.clear();
   contour_edges_.clear();
@@ -120,40 +121,64 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
   // Every array is empty here (new object, or clear()); their capacity is reused.
   contour_vertices_.resize(count);
   std::vector<geom::Point2>& all = tri_.points_;  // becomes the triangulation's points
-  std::vector<std::size_t> first(count + 1, 0);
+  first_.resize(count + 1);
   std::size_t total = 0;
   for (const geom::Contour& c : contours) total += c.points.size();
   // Room for the points (b) and (c) add (about 17% on traced contours).
   all.reserve(total + total / 2 + 16);
   for (std::uint32_t c = 0; c < count; ++c) {
     const std::vector<geom::Point2>& pts = contours[c].points;
-    for (std::size_t k = 0; k < pts.size(); ++k) {
-      if (!geom::in_exact_range(pts[k])) {
-        throw CoordinateRangeError("contour " + std::to_string(c) + " vertex " +
-                                       std::to_string(k) +
-                                       ": coordinate outside the exact range of the predicates",
-                                   pts[k]);
+    // Range check without a branch per coordinate; the culprit is looked for on failure.
+    bool in_range = true;
+    for (const geom::Point2& q : pts) {
+      const double mx = std::fabs(q.x);
+      const double my = std::fabs(q.y);
+      in_range &= (mx < geom::kMaxMagnitude) & ((mx >= geom::kMinMagnitude) | (q.x == 0.0)) &
+                  (my < geom::kMaxMagnitude) & ((my >= geom::kMinMagnitude) | (q.y == 0.0));
+    }
+    if (!in_range) {
+      for (std::size_t k = 0; k < pts.size(); ++k) {
+        if (!geom::in_exact_range(pts[k])) {
+          throw CoordinateRangeError("contour " + std::to_string(c) + " vertex " +
+                                         std::to_string(k) +
+                                         ": coordinate outside the exact range of the predicates",
+                                     pts[k]);
+        }
       }
     }
     const std::size_t base = all.size();
-    first[c] = base;
-    std::vector<VertexId>& map = contour_vertices_[c];
-    map.resize(pts.size());
-    for (std::size_t k = 0; k < pts.size(); ++k) {
-      if (all.size() > base && all.back() == pts[k]) {
-        ++stats_.merged_duplicates;
+    first_[c] = static_cast<VertexId>(base);
+    // Consecutive equal points are one vertex (and so are the last and the first).
+    std::size_t merged = 0;
+    if (!pts.empty()) all.push_back(pts[0]);
+    for (std::size_t k = 1; k < pts.size(); ++k) {
+      if (pts[k] == pts[k - 1]) {
+        ++merged;
       } else {
         all.push_back(pts[k]);
       }
-      map[k] = static_cast<VertexId>(all.size() - 1);
     }
+    bool wrapped = false;
     while (all.size() - base > 1 && all.back() == all[base]) {
-      const VertexId gone = static_cast<VertexId>(all.size() - 1);
-      for (VertexId& m : map) {
-        if (m == gone) m = static_cast<VertexId>(base);
-      }
       all.pop_back();
-      ++stats_.merged_duplicates;
+      ++merged;
+      wrapped = true;
+    }
+    stats_.merged_duplicates += merged;
+    if (merged > 0) {  // input index -> vertex, explicit for this contour
+      std::vector<VertexId>& map = contour_vertices_[c];
+      map.resize(pts.size());
+      VertexId id = static_cast<VertexId>(base);
+      for (std::size_t k = 0; k < pts.size(); ++k) {
+        if (k > 0 && pts[k] != pts[k - 1]) ++id;
+        map[k] = id;
+      }
+      if (wrapped) {
+        const VertexId gone = static_cast<VertexId>(all.size());  // the popped vertex
+        for (VertexId& m : map) {
+          if (m == gone) m = static_cast<VertexId>(base);
+        }
+      }
     }
     const std::size_t m = all.size() - base;
     if (m < 3) {
@@ -170,28 +195,18 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
                                    c, 0);
     }
   }
-  first[count] = all.size();
   const std::size_t n = all.size();
+  first_[count] = static_cast<VertexId>(n);
   stats_.contour_vertices = n;
-  kind_.assign(n, VertexKind::Contour);
-  contour_.resize(n);
-  next_.resize(n);
-  prev_.resize(n);
-  for (std::uint32_t c = 0; c < count; ++c) {
-    const std::size_t base = first[c];
-    const std::size_t m = first[c + 1] - base;
-    for (std::size_t j = 0; j < m; ++j) {  // (no % m: a division per vertex costs)
-      contour_[base + j] = c;
-      next_[base + j] = static_cast<VertexId>(base + (j + 1 == m ? 0 : j + 1));
-      prev_[base + j] = static_cast<VertexId>(base + (j == 0 ? m - 1 : j - 1));
-    }
-  }
+  // (kind_, contour_, next_, prev_ stay implicit: see plane.hpp.)
   // Two contour vertices at the same point: name both by contour and input index.
   const auto throw_touching = [this](VertexId v, VertexId w) {
     const auto where = [this](VertexId u) {
-      const std::vector<VertexId>& map = contour_vertices_[contour_[u]];
-      const std::size_t k = std::find(map.begin(), map.end(), u) - map.begin();
-      return std::make_pair(contour_[u], k);
+      const std::uint32_t c = input_contour(u);
+      const std::vector<VertexId>& map = contour_vertices_[c];
+      const std::size_t k = map.empty() ? u - first_[c]
+                                        : std::find(map.begin(), map.end(), u) - map.begin();
+      return std::make_pair(c, k);
     };
     const auto here = where(v);
     const auto there = where(w);
@@ -202,7 +217,7 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
                                  here.first, here.second);
   };
   tri_.reserve(n + n / 2 + 16);
-  tri_.vertex_triangle_.assign(n, kNoTriangle);
+  tri_.reset_incident(n);
 
   if (options_.spatial_order) {
     for (const std::uint32_t v : hilbert_order(tri_.points_)) {
@@ -218,48 +233,48 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
   // Contours in a spatial order of their first vertices, so that the walk from the end of
   // one contour to the start of the next stays short.
   std::vector<geom::Point2> starts(count);
-  for (std::uint32_t c = 0; c < count; ++c) starts[c] = tri_.points_[first[c]];
+  for (std::uint32_t c = 0; c < count; ++c) starts[c] = tri_.points_[first_[c]];
   const std::vector<std::uint32_t> order = hilbert_order(starts);
   for (const std::uint32_t c : order) {
-    const std::size_t base = first[c];
-    const std::size_t m = first[c + 1] - base;
+    const std::size_t base = first_[c];
+    const std::size_t m = first_[c + 1] - base;
     // Start the walk at a triangle of the edge between the two contour neighbours already
     // inserted (if it is an edge; else at one around the first): the new vertex lies
     // next to it, so the walk takes one or two steps.
     const auto start_near = [&](VertexId h1, VertexId h2) {
-      const TriangleId first = tri_.vertex_triangle_[h1];
+      const TriangleId first = tri_.incident_triangle(h1);
       if (first == kNoTriangle) return first;
+      const Triangle* const tris = tri_.triangles_.data();
       TriangleId t = first;
       do {
-        const Triangle& tr = tri_.triangles_[t];
-        // Position of h1 without branches (it is as good as random).
+        const Triangle& tr = tris[t];
+        // h1 is in tr, and h2 != h1: h2 is in tr iff it is next to h1 there. Without
+        // branches (which vertex matches is as good as random).
+        if (((tr.v[0] == h2) | (tr.v[1] == h2) | (tr.v[2] == h2)) != 0) return t;
         const int i = static_cast<int>(tr.v[1] == h1) | (static_cast<int>(tr.v[2] == h1) << 1);
-        if (tr.v[kNext[i]] == h2 || tr.v[kPrev[i]] == h2) return t;
         t = tr.n[kNext[i]];
       } while (t != first);
       return first;
     };
-    const auto insert_one = [&](std::size_t j, std::size_t hint_j, std::size_t other_j,
-                                bool hinted) {
-      const VertexId v = static_cast<VertexId>(base + j);
-      const TriangleId start =
-          hinted ? start_near(static_cast<VertexId>(base + hint_j),
-                              static_cast<VertexId>(base + other_j))
-                 : kNoTriangle;
+    const auto insert_one = [&](VertexId v, TriangleId start) {
       const InsertResult r = tri_.insert_reserved(v, start);
       if (!r.inserted) {
         throw_touching(v, r.vertex);
       }
     };
     if (!options_.coarse_to_fine) {
-      for (std::size_t j = 0; j < m; ++j) insert_one(j, 0, 0, false);
+      for (std::size_t j = 0; j < m; ++j) insert_one(static_cast<VertexId>(base + j), kNoTriangle);
       continue;
     }
     std::size_t stride = 1;
     while (stride < m) stride <<= 1;
-    insert_one(0, 0, 0, false);
+    insert_one(static_cast<VertexId>(base), kNoTriangle);
     for (std::size_t s = stride / 2; s >= 1; s >>= 1) {
-      for (std::size_t j = s; j < m; j += 2 * s) insert_one(j, j - s, j + s < m ? j + s : 0, true);
+      for (std::size_t j = s; j < m; j += 2 * s) {
+        const VertexId h1 = static_cast<VertexId>(base + j - s);
+        const VertexId h2 = static_cast<VertexId>(base + (j + s < m ? j + s : 0));
+        insert_one(static_cast<VertexId>(base + j), start_near(h1, h2));
+      }
       if (s == 1) break;
     }
   }
@@ -267,7 +282,39 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
   stats_.walk_steps = tri_.stats().walk_steps;
 }
 
+std::uint32_t PlaneTriangulation::input_contour(VertexId v) const {
+  // The last contour whose first vertex is <= v (first_ increases; contours are not empty).
+  const auto it = std::upper_bound(first_.begin(), first_.end() - 1, v);
+  return static_cast<std::uint32_t>(it - first_.begin() - 1);
+}
+
+VertexId PlaneTriangulation::input_next(VertexId v) const {
+  const std::uint32_t c = input_contour(v);
+  return v + 1 == first_[c + 1] ? first_[c] : v + 1;
+}
+
+// The implicit records of the input vertices (see plane.hpp), made explicit.
+void PlaneTriangulation::make_records_explicit() {
+  if (!kind_.empty() || first_.empty()) return;
+  const std::size_t n = first_.back();
+  kind_.assign(n, VertexKind::Contour);
+  contour_.resize(n);
+  next_.resize(n);
+  prev_.resize(n);
+  const std::uint32_t count = static_cast<std::uint32_t>(first_.size() - 1);
+  for (std::uint32_t c = 0; c < count; ++c) {
+    const std::size_t base = first_[c];
+    const std::size_t m = first_[c + 1] - base;
+    for (std::size_t j = 0; j < m; ++j) {  // (no % m: a division per vertex costs)
+      contour_[base + j] = c;
+      next_[base + j] = static_cast<VertexId>(base + (j + 1 == m ? 0 : j + 1));
+      prev_[base + j] = static_cast<VertexId>(base + (j == 0 ? m - 1 : j - 1));
+    }
+  }
+}
+
 VertexId PlaneTriangulation::add_vertex_record(VertexKind kind, std::uint32_t contour) {
+  make_records_explicit();
   kind_.push_back(kind);
   contour_.push_back(contour);
   next_.push_back(kInfiniteVertex);
@@ -343,6 +390,7 @@ void PlaneTriangulation::refine() {
     contour_edges_.clear();
     return;
   }
+  make_records_explicit();
   if (tri_.dimension() < 2) {
     classify();
     return;
@@ -586,8 +634,8 @@ void PlaneTriangulation::classify() {
     if (tri_.is_infinite(t)) inside_[t] = 0;
   }
   // Contour edges, region on the left, contour by contour along next_.
-  for (std::uint32_t c = 0; c < contour_vertices_.size(); ++c) {
-    const VertexId start = contour_vertices_[c][0];
+  for (std::uint32_t c = 0; c + 1 < first_.size(); ++c) {
+    const VertexId start = first_[c];
     VertexId a = start;
     do {
       const VertexId b = next_[a];
@@ -608,7 +656,15 @@ void PlaneTriangulation::classify() {
 // ---- queries ------------------------------------------------------------------------------
 
 VertexId PlaneTriangulation::contour_vertex(std::uint32_t contour, std::size_t index) const {
-  return contour_vertices_.at(contour).at(index);
+  if (std::size_t{contour} + 1 >= first_.size()) {
+    throw std::out_of_range("PlaneTriangulation::contour_vertex: no such contour");
+  }
+  const std::vector<VertexId>& map = contour_vertices_[contour];
+  if (!map.empty()) return map.at(index);
+  if (index >= first_[contour + 1] - first_[contour]) {
+    throw std::out_of_range("PlaneTriangulation::contour_vertex: no such vertex");
+  }
+  return static_cast<VertexId>(first_[contour] + index);
 }
 
 EdgeKind PlaneTriangulation::edge_kind(TriangleId t, int i) const {
@@ -679,8 +735,9 @@ std::vector<Segment2> PlaneTriangulation::external_skeleton_segments(const Box& 
     if (!clip(box, c0, d, t0, t1)) continue;
     const geom::Point2 p{c0.x + d.x * t0, c0.y + d.y * t0};
     const geom::Point2 q{c0.x + d.x * t1, c0.y + d.y * t1};
-    const bool separates = contour_[e.a] != kNoContour && contour_[e.b] != kNoContour &&
-                           contour_[e.a] != contour_[e.b];
+    const std::uint32_t ca = contour(e.a);
+    const std::uint32_t cb = contour(e.b);
+    const bool separates = ca != kNoContour && cb != kNoContour && ca != cb;
     if (finite_point(p) && finite_point(q)) out.push_back({p, q, separates});
   }
   return out;
@@ -796,6 +853,7 @@ struct PieceCrossing {
 
 std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>& segments) {
   if (tri_.dimension() < 2 || segments.empty()) return 0;
+  make_records_explicit();
   // Phase 1, on the plane as it is now (after (c)), unchanged: walk along each segment
   // through the triangles it crosses. Outside triangles (and the exterior of the hull)
   // are skipped in one step to where the segment leaves them; inside ones are sampled,
@@ -987,6 +1045,14 @@ Validation PlaneTriangulation::validate() const {
   Validation base = tri_.validate();
   if (!base.ok) return base;
   const std::size_t n = tri_.vertex_count();
+  if (kind_.empty() && n > 0) {  // implicit records: check them made explicit
+    if (first_.empty() || first_.back() != n) {
+      return fail("implicit vertex records, but not every vertex is an input vertex");
+    }
+    PlaneTriangulation explicit_records = *this;
+    explicit_records.make_records_explicit();
+    return explicit_records.validate();
+  }
   if (kind_.size() != n || contour_.size() != n || next_.size() != n || prev_.size() != n) {
     return fail("per-vertex arrays differ in size from the vertex count");
   }
@@ -995,7 +1061,8 @@ Validation PlaneTriangulation::validate() const {
     return fail("per-triangle arrays differ in size from the triangle count");
   }
   // Contour cycles: next_/prev_ inverse, each contour one cycle through all its vertices.
-  std::vector<std::size_t> on_contour(contour_vertices_.size(), 0);
+  const std::size_t contours = first_.empty() ? 0 : first_.size() - 1;
+  std::vector<std::size_t> on_contour(contours, 0);
   for (std::size_t v = 0; v < n; ++v) {
     const bool skeleton = kind_[v] == VertexKind::Skeleton || kind_[v] == VertexKind::Steiner;
     if (skeleton != (next_[v] == kInfiniteVertex) || skeleton != (contour_[v] == kNoContour)) {
@@ -1007,13 +1074,13 @@ Validation PlaneTriangulation::validate() const {
     }
     ++on_contour[contour_[v]];
   }
-  for (std::uint32_t c = 0; c < contour_vertices_.size(); ++c) {
+  for (std::uint32_t c = 0; c < contours; ++c) {
     std::size_t length = 0;
-    VertexId v = contour_vertices_[c][0];
+    VertexId v = first_[c];
     do {
       v = next_[v];
       ++length;
-    } while (v != contour_vertices_[c][0] && length <= n);
+    } while (v != first_[c] && length <= n);
     if (length != on_contour[c]) return fail("contour " + std::to_string(c) + " is not one cycle");
   }
   if (tri_.dimension() < 2) return {};

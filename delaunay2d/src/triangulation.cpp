@@ -279,23 +279,25 @@ Location Triangulation::locate(const geom::Point2& p, TriangleId start) const {
 
 namespace {
 // Replaces the neighbour `from` of triangle t by `to` (precondition: t has neighbour `from`).
-// Returns the vertex of t opposite that edge.
-inline VertexId relink(Triangle* tris, TriangleId t, TriangleId from, TriangleId to) {
+// Returns the vertex of t opposite that edge; *k = its index.
+inline VertexId relink(Triangle* tris, TriangleId t, TriangleId from, TriangleId to, int* k) {
   Triangle& tr = tris[t];
-  const int k = neighbour_index(tr, from);
-  tr.n[k] = to;
-  return tr.v[k];
+  *k = neighbour_index(tr, from);
+  tr.n[*k] = to;
+  return tr.v[*k];
 }
 
-// The vertex of o opposite its edge shared with neighbour t.
-inline VertexId opposite(const Triangle* tris, TriangleId o, TriangleId t) {
+// The vertex of o opposite its edge shared with neighbour t; *k = its index.
+inline VertexId opposite(const Triangle* tris, TriangleId o, TriangleId t, int* k) {
   const Triangle& tr = tris[o];
-  return tr.v[neighbour_index(tr, t)];
+  *k = neighbour_index(tr, t);
+  return tr.v[*k];
 }
 
-// Stack entry: triangle t whose edge opposite its vertex i is to be flipped.
-inline std::uint64_t entry(TriangleId t, int i) {
-  return (static_cast<std::uint64_t>(t) << 2) | static_cast<std::uint64_t>(i);
+// Stack entry: triangle t whose edge opposite its vertex i (the new vertex) is to be
+// flipped; the triangle across has t as its neighbour j.
+inline std::uint64_t entry(TriangleId t, int i, int j) {
+  return (static_cast<std::uint64_t>(t) << 4) | static_cast<std::uint64_t>(i << 2 | j);
 }
 }  // namespace
 
@@ -307,20 +309,22 @@ inline std::uint64_t* Triangulation::flip_room(std::size_t k) {
 void Triangulation::grow_flip_stack(std::size_t k) { flip_stack_.resize(2 * flip_top_ + k + 16); }
 
 // (v0, v1, v2) -> (v0, v1, p), (v1, v2, p), (v2, v0, p), each with p at index 2.
+template <bool kLog>
 void Triangulation::split_face(TriangleId t, VertexId p) {
   const Triangle& old = triangles_[t];
   const VertexId v0 = old.v[0], v1 = old.v[1], v2 = old.v[2];
   const TriangleId n0 = old.n[0], n1 = old.n[1], n2 = old.n[2];
-  log_touched(v0, v1, v2, p);
+  if (kLog) log_touched(v0, v1, v2, p);
   const TriangleId t1 = static_cast<TriangleId>(triangles_.size());
   const TriangleId t2 = t1 + 1;
   triangles_.push_back({{v1, v2, p}, {t2, t, n0}});
   triangles_.push_back({{v2, v0, p}, {t, t1, n1}});
   Triangle* const tris = triangles_.data();
   tris[t] = {{v0, v1, p}, {t1, t2, n2}};
-  const VertexId x0 = relink(tris, n0, t, t1);  // n0 = (v2, v1, x0)
-  const VertexId x1 = relink(tris, n1, t, t2);  // n1 = (v0, v2, x1)
-  const VertexId x2 = opposite(tris, n2, t);    // n2 = (v1, v0, x2)
+  int k0, k1, k2;
+  const VertexId x0 = relink(tris, n0, t, t1, &k0);  // n0 = (v2, v1, x0)
+  const VertexId x1 = relink(tris, n1, t, t2, &k1);  // n1 = (v0, v2, x1)
+  const VertexId x2 = opposite(tris, n2, t, &k2);    // n2 = (v1, v0, x2)
   set_vertex_triangle(v0, t);
   set_vertex_triangle(v1, t);
   set_vertex_triangle(v2, t1);
@@ -330,11 +334,11 @@ void Triangulation::split_face(TriangleId t, VertexId p) {
   const bool c2 = conflicts(tris, pts, n1, v0, v2, x1, p);
   std::uint64_t* const stack = flip_room(3);
   std::size_t top = flip_top_;
-  stack[top] = entry(t, 2);
+  stack[top] = entry(t, 2, k2);
   top += c & 1u;
-  stack[top] = entry(t1, 2);
+  stack[top] = entry(t1, 2, k0);
   top += c >> 1;
-  stack[top] = entry(t2, 2);
+  stack[top] = entry(t2, 2, k1);
   top += c2 ? 1 : 0;
   flip_top_ = top;
 }
@@ -346,6 +350,7 @@ void Triangulation::split_face(TriangleId t, VertexId p) {
 //        a --p-- b
 //          \   /
 //            w
+template <bool kLog>
 void Triangulation::split_edge(TriangleId t, int e, VertexId p) {
   const Triangle told = triangles_[t];
   const VertexId c = told.v[e];
@@ -360,8 +365,10 @@ void Triangulation::split_edge(TriangleId t, int e, VertexId p) {
   // In u = (w, b, a): index of b is f+1, of a is f+2.
   const TriangleId un_b = uold.n[kNext[f]];  // across (a, w)
   const TriangleId un_a = uold.n[kPrev[f]];  // across (w, b)
-  log_touched(a, b, c, w);
-  log_touched(p, kInfiniteVertex, kInfiniteVertex, kInfiniteVertex);
+  if (kLog) {
+    log_touched(a, b, c, w);
+    log_touched(p, kInfiniteVertex, kInfiniteVertex, kInfiniteVertex);
+  }
   const TriangleId t1 = static_cast<TriangleId>(triangles_.size());
   const TriangleId u1 = t1 + 1;
   triangles_[t] = {{c, a, p}, {u1, t1, tn_b}};
@@ -369,10 +376,11 @@ void Triangulation::split_edge(TriangleId t, int e, VertexId p) {
   triangles_[u] = {{w, b, p}, {t1, u1, un_a}};
   triangles_.push_back({{w, p, a}, {t, un_b, u}});
   Triangle* const tris = triangles_.data();
-  const VertexId xa = relink(tris, tn_a, t, t1);  // tn_a = (c, b, xa)
-  const VertexId xw = relink(tris, un_b, u, u1);  // un_b = (w, a, xw)
-  const VertexId xc = opposite(tris, tn_b, t);    // tn_b = (a, c, xc)
-  const VertexId xb = opposite(tris, un_a, u);    // un_a = (b, w, xb)
+  int ka, kw, kc, kb;
+  const VertexId xa = relink(tris, tn_a, t, t1, &ka);  // tn_a = (c, b, xa)
+  const VertexId xw = relink(tris, un_b, u, u1, &kw);  // un_b = (w, a, xw)
+  const VertexId xc = opposite(tris, tn_b, t, &kc);    // tn_b = (a, c, xc)
+  const VertexId xb = opposite(tris, un_a, u, &kb);    // un_a = (b, w, xb)
   set_vertex_triangle(c, t);
   set_vertex_triangle(a, t);
   set_vertex_triangle(b, t1);
@@ -383,69 +391,92 @@ void Triangulation::split_edge(TriangleId t, int e, VertexId p) {
   const unsigned cu = conflicts2(tris, pts, un_a, b, w, xb, un_b, w, a, xw, p);
   std::uint64_t* const stack = flip_room(4);
   std::size_t top = flip_top_;
-  stack[top] = entry(t, 2);
+  stack[top] = entry(t, 2, kc);
   top += ct & 1u;
-  stack[top] = entry(t1, 1);
+  stack[top] = entry(t1, 1, ka);
   top += ct >> 1;
-  stack[top] = entry(u, 2);
+  stack[top] = entry(u, 2, kb);
   top += cu & 1u;
-  stack[top] = entry(u1, 1);
+  stack[top] = entry(u1, 1, kw);
   top += cu >> 1;
   flip_top_ = top;
 }
 
 // Lawson: every entry on the stack names a triangle t = (p, a, b) (up to rotation, p at the
-// entry's index) and p lies in the circle of the triangle u = (d, b, a) across ab: flip
-// ab to pd, giving t = (p, a, d) and u = (p, d, b), and test their outer edges ad and db.
-// On entry the stack holds the edges the split found illegal (below flip_top_).
+// entry's index i) and p lies in the circle of the triangle u = (d, b, a) across ab (t is
+// neighbour j of u): flip ab to pd, giving t = (p, a, d) and u = (p, d, b), and test their
+// outer edges ad and db. On entry the stack holds the edges the split found illegal (below
+// flip_top_).
+//
+// An edge found illegal after a flip is flipped next if it is the last one pushed (the one
+// of u; else the one of t): LIFO, as if pushed and popped at once, but from the values in
+// hand instead of a round trip through the stack and a reread of the triangle. The index j
+// given by an entry stays right until it is popped: the triangle across (in conflict with
+// p) is rewritten only by the flip of that edge (see the comment above).
+template <bool kLog>
 void Triangulation::legalize(VertexId p) {
-  const geom::Point2* const pts = points_.data();
   std::size_t top = flip_top_;
+  if (top == 0) return;
+  const geom::Point2* const pts = points_.data();
   std::uint64_t* stack = flip_stack_.data();
   std::size_t room = flip_stack_.size();
   Triangle* const tris = triangles_.data();
   std::uint64_t flips = 0;
+  TriangleId last = kNoTriangle;  // the triangle of p made by the last flip
   while (top > 0) {
     const std::uint64_t e = stack[--top];
-    const TriangleId t = static_cast<TriangleId>(e >> 2);
-    const int i = static_cast<int>(e & 3);
-    // Scalars first (read through the array: a local copy of a Triangle indexed by i would
-    // go through the stack), then the writes.
+    TriangleId t = static_cast<TriangleId>(e >> 4);
+    const int i = static_cast<int>((e >> 2) & 3);
+    int j = static_cast<int>(e & 3);
     const Triangle& tt = tris[t];
-    const int i_next = kNext[i];
-    const int i_prev = kPrev[i];
-    const VertexId a = tt.v[i_next];
-    const VertexId b = tt.v[i_prev];
-    const TriangleId tn_a = tt.n[i_next];  // across (b, p)
-    const TriangleId tn_b = tt.n[i_prev];  // across (p, a)
-    const TriangleId u = tt.n[i];
-    const Triangle& ut = tris[u];
-    const int j = neighbour_index(ut, t);
-    const VertexId d = ut.v[j];
-    const TriangleId un_b = ut.n[kNext[j]];  // across (a, d)
-    const TriangleId un_a = ut.n[kPrev[j]];  // across (d, b)
-    log_touched(p, a, b, d);
-    tris[t] = {{p, a, d}, {un_b, u, tn_b}};
-    tris[u] = {{p, d, b}, {un_a, tn_a, t}};
-    const VertexId xb = relink(tris, un_b, u, t);  // un_b = (d, a, xb)
-    relink(tris, tn_a, t, u);
-    const VertexId xa = opposite(tris, un_a, u);   // un_a = (b, d, xa)
-    vertex_triangle_[p] = t;
-    set_vertex_triangle(a, t);
-    set_vertex_triangle(d, t);
-    set_vertex_triangle(b, u);
-    ++flips;
-    const unsigned c = conflicts2(tris, pts, un_b, d, a, xb, un_a, b, d, xa, p);
-    if (top + 2 > room) {
-      flip_stack_.resize(2 * top + 2);
-      stack = flip_stack_.data();
-      room = flip_stack_.size();
+    VertexId a = tt.v[kNext[i]];
+    VertexId b = tt.v[kPrev[i]];
+    TriangleId tn_a = tt.n[kNext[i]];  // across (b, p)
+    TriangleId tn_b = tt.n[kPrev[i]];  // across (p, a)
+    TriangleId u = tt.n[i];
+    for (;;) {
+      const Triangle& ut = tris[u];
+      const VertexId d = ut.v[j];
+      const TriangleId un_b = ut.n[kNext[j]];  // across (a, d)
+      const TriangleId un_a = ut.n[kPrev[j]];  // across (d, b)
+      if (kLog) log_touched(p, a, b, d);
+      tris[t] = {{p, a, d}, {un_b, u, tn_b}};
+      tris[u] = {{p, d, b}, {un_a, tn_a, t}};
+      int kb, ka, k;
+      const VertexId xb = relink(tris, un_b, u, t, &kb);  // un_b = (d, a, xb)
+      relink(tris, tn_a, t, u, &k);
+      const VertexId xa = opposite(tris, un_a, u, &ka);   // un_a = (b, d, xa)
+      set_vertex_triangle(a, t);
+      set_vertex_triangle(d, t);
+      set_vertex_triangle(b, u);
+      last = t;
+      ++flips;
+      const unsigned c = conflicts2(tris, pts, un_b, d, a, xb, un_a, b, d, xa, p);
+      if (c & 2u) {  // next: u = (p, d, b) across db, neighbour ka of un_a
+        if (c & 1u) {  // and later t = (p, a, d) across ad
+          if (top == room) {
+            flip_stack_.resize(2 * top + 2);
+            stack = flip_stack_.data();
+            room = flip_stack_.size();
+          }
+          stack[top++] = entry(t, 0, kb);
+        }
+        tn_b = t;
+        t = u;
+        a = d;
+        u = un_a;
+        j = ka;
+      } else if (c & 1u) {  // next: t = (p, a, d) across ad, neighbour kb of un_b
+        b = d;
+        tn_a = u;
+        u = un_b;
+        j = kb;
+      } else {
+        break;
+      }
     }
-    stack[top] = entry(t, 0);  // t = (p, a, d)
-    top += c & 1u;
-    stack[top] = entry(u, 0);  // u = (p, d, b)
-    top += c >> 1;
   }
+  vertex_triangle_[p] = last;
   stats_.flips += flips;
   flip_top_ = 0;
 }
@@ -507,13 +538,22 @@ void Triangulation::insert_pending(VertexId v) {
 
 // ---- insertion --------------------------------------------------------------------------
 
-void Triangulation::place(VertexId v, const Location& loc) {
+template <bool kLog>
+void Triangulation::place_logged(VertexId v, const Location& loc) {
   if (loc.kind == Location::Kind::Edge) {
-    split_edge(loc.triangle, loc.index, v);
+    split_edge<kLog>(loc.triangle, loc.index, v);
   } else {
-    split_face(loc.triangle, v);
+    split_face<kLog>(loc.triangle, v);
   }
-  legalize(v);
+  legalize<kLog>(v);
+}
+
+void Triangulation::place(VertexId v, const Location& loc) {
+  if (touched_ != nullptr) {
+    place_logged<true>(v, loc);
+  } else {
+    place_logged<false>(v, loc);
+  }
   last_ = v;
 }
 

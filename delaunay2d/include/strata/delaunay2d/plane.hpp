@@ -175,15 +175,19 @@ class PlaneTriangulation {
   std::size_t vertex_count() const { return tri_.vertex_count(); }
   const geom::Point2& point(VertexId v) const { return tri_.point(v); }
 
-  VertexKind kind(VertexId v) const { return kind_[v]; }
+  VertexKind kind(VertexId v) const { return kind_.empty() ? VertexKind::Contour : kind_[v]; }
   /// Contour the vertex lies on (Contour, Containment, Obtuse), kNoContour for Skeleton.
-  std::uint32_t contour(VertexId v) const { return contour_[v]; }
+  std::uint32_t contour(VertexId v) const {
+    return contour_.empty() ? input_contour(v) : contour_[v];
+  }
   /// The vertex of input vertex `index` of contour `contour` (merged duplicates share one).
   /// Throws std::out_of_range for a bad contour or index.
   VertexId contour_vertex(std::uint32_t contour, std::size_t index) const;
   /// Next vertex along the contour through v, in input order (kInfiniteVertex for
   /// Skeleton points). Follows refined pieces: containment/obtuse points included.
-  VertexId next_on_contour(VertexId v) const { return next_[v]; }
+  VertexId next_on_contour(VertexId v) const {
+    return next_.empty() ? input_next(v) : next_[v];
+  }
 
   /// Inside the region (odd nesting depth). False for infinite triangles.
   bool is_inside(TriangleId t) const { return inside_[t] != 0; }
@@ -255,16 +259,29 @@ class PlaneTriangulation {
   VertexId split_missing_piece(VertexId a);
   VertexId insert_on_piece(VertexId a, const geom::Point2& p, VertexKind kind);
   VertexId add_vertex_record(VertexKind kind, std::uint32_t contour);
+  void make_records_explicit();
+  std::uint32_t input_contour(VertexId v) const;  // contour of input vertex v (binary search)
+  VertexId input_next(VertexId v) const;
   bool has_edge(VertexId a, VertexId b) const;
   bool obtuse_opposite(VertexId a, VertexId b, VertexId c) const;
 
   double z_ = 0.0;
   PlaneOptions options_;
   Triangulation tri_;
+  // Input vertices are numbered contour by contour: contour c has the ids
+  // first_[c] .. first_[c + 1] - 1, in input order (first_ has one entry per contour and
+  // a last one, the number of input vertices).
+  std::vector<VertexId> first_;
+  // Per-vertex records. Empty (implicit) until a refinement or an added point needs them
+  // (step (a) alone never does): then every vertex is an input vertex, of kind Contour,
+  // on the contour given by first_, linked to its neighbours in input order. Else one
+  // entry per vertex.
   std::vector<VertexKind> kind_;
   std::vector<std::uint32_t> contour_;
   std::vector<VertexId> next_;
   std::vector<VertexId> prev_;
+  // contour_vertex(): per contour, the vertex of each input index, or empty when the
+  // contour merged no duplicates (then input index k is vertex first_[c] + k).
   std::vector<std::vector<VertexId>> contour_vertices_;
   std::vector<std::uint8_t> inside_;
   std::vector<std::uint8_t> contour_edge_bits_;  // per triangle: bit i = edge i is contour

@@ -186,14 +186,22 @@ class Triangulation {
   // from_points). If it duplicates a vertex, returns that one; v is then left unused.
   InsertResult insert_reserved(VertexId v, TriangleId start);
   void place(VertexId v, const Location& loc);
+  // place() with the log of touched vertices on (kLog) or off; the three steps it runs.
+  template <bool kLog>
+  void place_logged(VertexId v, const Location& loc);
+  template <bool kLog>
+  void split_face(TriangleId t, VertexId p);
+  template <bool kLog>
+  void split_edge(TriangleId t, int e, VertexId p);
+  template <bool kLog>
+  void legalize(VertexId p);
   void insert_pending(VertexId v);
   void build_fan(VertexId q);
-  void split_face(TriangleId t, VertexId p);
-  void split_edge(TriangleId t, int e, VertexId p);
-  void legalize(VertexId p);
   bool conflict(TriangleId t, VertexId p) const;
   int orient(VertexId a, VertexId b, VertexId c) const;
   TriangleId start_triangle(TriangleId start) const;
+  // Sizes the vertex -> triangle map for n vertices (none placed yet).
+  void reset_incident(std::size_t n) { vertex_triangle_.assign(n, kNoTriangle); }
   void set_vertex_triangle(VertexId v, TriangleId t) {
     if (v != kInfiniteVertex) vertex_triangle_[v] = t;
   }
