@@ -384,9 +384,9 @@ geom::Point2 split_point(const geom::Point2& p, bool p_input, const geom::Point2
 }  // namespace
 
 void PlaneTriangulation::refine() {
-  if (!options_.containment) {  // (a) only: nothing is classified
-    inside_.assign(tri_.triangle_count(), 0);
-    contour_edge_bits_.assign(tri_.triangle_count(), 0);
+  if (!options_.containment) {  // (a) only: nothing is classified (see is_inside)
+    inside_.clear();
+    contour_edge_bits_.clear();
     contour_edges_.clear();
     return;
   }
@@ -668,18 +668,18 @@ VertexId PlaneTriangulation::contour_vertex(std::uint32_t contour, std::size_t i
 }
 
 EdgeKind PlaneTriangulation::edge_kind(TriangleId t, int i) const {
-  if ((contour_edge_bits_[t] >> i) & 1u) return EdgeKind::Contour;
-  return inside_[t] ? EdgeKind::Inside : EdgeKind::Outside;
+  if ((contour_bits(t) >> i) & 1u) return EdgeKind::Contour;
+  return is_inside(t) ? EdgeKind::Inside : EdgeKind::Outside;
 }
 
 std::vector<VoronoiEdge> PlaneTriangulation::internal_skeleton() const {
   std::vector<VoronoiEdge> out;
   for (TriangleId t = 0; t < tri_.triangle_count(); ++t) {
-    if (!inside_[t]) continue;
+    if (!is_inside(t)) continue;
     const Triangle& tr = tri_.triangle(t);
     for (int i = 0; i < 3; ++i) {
       const TriangleId u = tr.n[i];
-      if (u < t || ((contour_edge_bits_[t] >> i) & 1u)) continue;
+      if (u < t || ((contour_bits(t) >> i) & 1u)) continue;
       out.push_back({t, u, tr.v[kNext[i]], tr.v[kPrev[i]]});
     }
   }
@@ -689,11 +689,11 @@ std::vector<VoronoiEdge> PlaneTriangulation::internal_skeleton() const {
 std::vector<VoronoiEdge> PlaneTriangulation::external_skeleton() const {
   std::vector<VoronoiEdge> out;
   for (TriangleId t = 0; t < tri_.triangle_count(); ++t) {
-    if (inside_[t] || tri_.is_infinite(t)) continue;
+    if (is_inside(t) || tri_.is_infinite(t)) continue;
     const Triangle& tr = tri_.triangle(t);
     for (int i = 0; i < 3; ++i) {
       const TriangleId u = tr.n[i];
-      if ((contour_edge_bits_[t] >> i) & 1u) continue;
+      if ((contour_bits(t) >> i) & 1u) continue;
       if (!tri_.is_infinite(u) && u < t) continue;
       out.push_back({t, u, tr.v[kNext[i]], tr.v[kPrev[i]]});
     }
@@ -852,7 +852,8 @@ struct PieceCrossing {
 }  // namespace
 
 std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>& segments) {
-  if (tri_.dimension() < 2 || segments.empty()) return 0;
+  // (Without step (b) nothing is inside and no edge is a contour piece: no point to add.)
+  if (tri_.dimension() < 2 || segments.empty() || inside_.empty()) return 0;
   make_records_explicit();
   // Phase 1, on the plane as it is now (after (c)), unchanged: walk along each segment
   // through the triangles it crosses. Outside triangles (and the exterior of the hull)
@@ -902,7 +903,7 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
       int edge = -1;
       const double out = exit_parameter(tri_, tr, a, ab, len, u, leaves, &edge);
       if (!leaves || out > len) break;
-      if (edge >= 0 && ((contour_edge_bits_[loc.triangle] >> edge) & 1u)) {
+      if (edge >= 0 && ((contour_bits(loc.triangle) >> edge) & 1u)) {
         VertexId p = tr.v[kNext[edge]];
         VertexId q = tr.v[kPrev[edge]];
         if (next_[p] != q) std::swap(p, q);
@@ -951,9 +952,9 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
       if (loc.kind == Location::Kind::None) break;
       hint = loc.triangle;
       const Triangle& tr = tri_.triangle(loc.triangle);
-      const bool in_face = loc.kind == Location::Kind::Face && inside_[loc.triangle];
-      const bool in_edge = loc.kind == Location::Kind::Edge && inside_[loc.triangle] &&
-                           !((contour_edge_bits_[loc.triangle] >> loc.index) & 1u);
+      const bool in_face = loc.kind == Location::Kind::Face && is_inside(loc.triangle);
+      const bool in_edge = loc.kind == Location::Kind::Edge && is_inside(loc.triangle) &&
+                           !((contour_bits(loc.triangle) >> loc.index) & 1u);
       if (!in_face && !in_edge) {
         // Not inside the region here: jump to where the segment leaves this triangle
         // (beyond the hull: to where it crosses the line of this hull edge; if it never
@@ -1021,7 +1022,7 @@ std::size_t PlaneTriangulation::add_steiner_points(const std::vector<geom::Point
     // (b)) would change the contour: skipped. Exact location.
     const Location loc = tri_.locate(x, kNoTriangle);
     if (loc.kind == Location::Kind::None || loc.kind == Location::Kind::Vertex) continue;
-    if (loc.kind == Location::Kind::Edge && ((contour_edge_bits_[loc.triangle] >> loc.index) & 1u)) continue;
+    if (loc.kind == Location::Kind::Edge && ((contour_bits(loc.triangle) >> loc.index) & 1u)) continue;
     const VertexId near = tri_.triangle(loc.triangle).v[0] != kInfiniteVertex ? tri_.triangle(loc.triangle).v[0]
                                                                              : tri_.triangle(loc.triangle).v[1];
     PlaneTriangulation backup = *this;
@@ -1057,7 +1058,9 @@ Validation PlaneTriangulation::validate() const {
     return fail("per-vertex arrays differ in size from the vertex count");
   }
   const std::size_t f = tri_.triangle_count();
-  if (inside_.size() != f || contour_edge_bits_.size() != f) {
+  const bool classified = !inside_.empty() || !contour_edge_bits_.empty();
+  if (options_.containment ? (inside_.size() != f || contour_edge_bits_.size() != f)
+                           : classified) {
     return fail("per-triangle arrays differ in size from the triangle count");
   }
   // Contour cycles: next_/prev_ inverse, each contour one cycle through all its vertices.
@@ -1097,22 +1100,22 @@ Validation PlaneTriangulation::validate() const {
       return fail("contour piece " + std::to_string(v) + "-" + std::to_string(next_[v]) +
                   " is not a Delaunay edge");
     }
-    if (!((contour_edge_bits_[t] >> e) & 1u)) return fail("contour piece not marked");
+    if (!((contour_bits(t) >> e) & 1u)) return fail("contour piece not marked");
   }
   std::size_t marks = 0;
   for (TriangleId t = 0; t < f; ++t) {
     const Triangle& tr = tri_.triangle(t);
-    if (tri_.is_infinite(t) && inside_[t]) return fail("infinite triangle marked inside");
+    if (tri_.is_infinite(t) && is_inside(t)) return fail("infinite triangle marked inside");
     for (int i = 0; i < 3; ++i) {
-      const bool mark = (contour_edge_bits_[t] >> i) & 1u;
+      const bool mark = (contour_bits(t) >> i) & 1u;
       marks += mark ? 1 : 0;
       const TriangleId u = tr.n[i];
       const Triangle& ut = tri_.triangle(u);
       const int j = ut.n[0] == t ? 0 : ut.n[1] == t ? 1 : 2;
-      if (mark != (((contour_edge_bits_[u] >> j) & 1u) != 0)) {
+      if (mark != (((contour_bits(u) >> j) & 1u) != 0)) {
         return fail("contour mark not symmetric");
       }
-      if (options_.containment && (mark == (inside_[t] == inside_[u]))) {
+      if (options_.containment && (mark == (is_inside(t) == is_inside(u)))) {
         return fail("triangles " + std::to_string(t) + ", " + std::to_string(u) +
                     (mark ? ": a contour edge does not separate inside from outside"
                           : ": inside and outside triangles meet across a non-contour edge"));
@@ -1125,7 +1128,7 @@ Validation PlaneTriangulation::validate() const {
   if (contour_edges_.size() != pieces) return fail("contour_edges() misses pieces");
   for (const ContourEdge& e : contour_edges_) {
     int k = 0;
-    if (tri_.find_edge(e.a, e.b, &k) != e.inside || !inside_[e.inside] || inside_[e.outside] ||
+    if (tri_.find_edge(e.a, e.b, &k) != e.inside || !is_inside(e.inside) || is_inside(e.outside) ||
         tri_.triangle(e.inside).n[k] != e.outside) {
       return fail("contour edge " + std::to_string(e.a) + "-" + std::to_string(e.b) +
                   " has the region on the wrong side");

@@ -31,6 +31,14 @@
 #else
 #define STRATA_ALWAYS_INLINE
 #endif
+// GCC's straight-line vectorizer packs the ids of a new triangle into a vector register
+// one by one (a move and a shuffle each) to store it in two pieces: more instructions than
+// the six scalar stores it replaces. Off in the functions that write triangles.
+#if defined(__GNUC__) && !defined(__clang__)
+#define STRATA_NO_SLP __attribute__((optimize("no-tree-slp-vectorize")))
+#else
+#define STRATA_NO_SLP
+#endif
 
 namespace strata::delaunay2d {
 
@@ -127,7 +135,7 @@ bool Triangulation::conflict(TriangleId t, VertexId p) const {
 
 // ---- point location ---------------------------------------------------------------------
 
-TriangleId Triangulation::start_triangle(TriangleId start) const {
+inline TriangleId Triangulation::start_triangle(TriangleId start) const {
   if (start != kNoTriangle && start < triangles_.size()) return start;
   if (last_ != kInfiniteVertex && vertex_triangle_[last_] != kNoTriangle) {
     return vertex_triangle_[last_];
@@ -142,6 +150,7 @@ Location Triangulation::locate(const geom::Point2& p, TriangleId start) const {
   TriangleId previous = kNoTriangle;
   std::uint32_t steps = 0;
   std::uint32_t random_state = 0x9E3779B9u;
+  const double px = p.x, py = p.y;
   for (;;) {
     ++steps;
     const Triangle& tr = triangles_[t];
@@ -181,27 +190,38 @@ Location Triangulation::locate(const geom::Point2& p, TriangleId start) const {
     // cannot cycle) the first edge tried is chosen pseudo-randomly.
     if (steps <= 64) {
       // The loop below with first = 0, unrolled (edges 0, 1, 2 in order): the common case.
+      // The orientation filters are those of geom::fast::orient2d(pi, pj, p), on the
+      // differences pi - p computed once per triangle.
       const geom::Point2* const pts = points_.data();
       const geom::Point2& p0 = pts[tr.v[0]];
       const geom::Point2& p1 = pts[tr.v[1]];
       const geom::Point2& p2 = pts[tr.v[2]];
+      const double x0 = p0.x - px, y0 = p0.y - py;
+      const double x1 = p1.x - px, y1 = p1.y - py;
+      const double x2 = p2.x - px, y2 = p2.y - py;
+      const auto orient = [&p](int s, const geom::Point2& a, const geom::Point2& b) {
+        return s != 0 ? s : geom::detail::orient2d_exact(a, b, p);
+      };
       int zeros = 0;
       int zero_edges[3];
-      int o = tr.n[0] == previous ? 1 : geom::fast::orient2d(p1, p2, p);
+      int o = tr.n[0] == previous ? 1
+                                  : orient(geom::detail::orient2d_filter_diff(x1, y1, x2, y2), p1, p2);
       if (o < 0) {
         previous = t;
         t = tr.n[0];
         continue;
       }
       if (o == 0) zero_edges[zeros++] = 0;
-      o = tr.n[1] == previous ? 1 : geom::fast::orient2d(p2, p0, p);
+      o = tr.n[1] == previous ? 1
+                              : orient(geom::detail::orient2d_filter_diff(x2, y2, x0, y0), p2, p0);
       if (o < 0) {
         previous = t;
         t = tr.n[1];
         continue;
       }
       if (o == 0) zero_edges[zeros++] = 1;
-      o = tr.n[2] == previous ? 1 : geom::fast::orient2d(p0, p1, p);
+      o = tr.n[2] == previous ? 1
+                              : orient(geom::detail::orient2d_filter_diff(x0, y0, x1, y1), p0, p1);
       if (o < 0) {
         previous = t;
         t = tr.n[2];
@@ -310,7 +330,7 @@ void Triangulation::grow_flip_stack(std::size_t k) { flip_stack_.resize(2 * flip
 
 // (v0, v1, v2) -> (v0, v1, p), (v1, v2, p), (v2, v0, p), each with p at index 2.
 template <bool kLog>
-void Triangulation::split_face(TriangleId t, VertexId p) {
+STRATA_NO_SLP void Triangulation::split_face(TriangleId t, VertexId p) {
   const Triangle& old = triangles_[t];
   const VertexId v0 = old.v[0], v1 = old.v[1], v2 = old.v[2];
   const TriangleId n0 = old.n[0], n1 = old.n[1], n2 = old.n[2];
@@ -351,7 +371,7 @@ void Triangulation::split_face(TriangleId t, VertexId p) {
 //          \   /
 //            w
 template <bool kLog>
-void Triangulation::split_edge(TriangleId t, int e, VertexId p) {
+STRATA_NO_SLP void Triangulation::split_edge(TriangleId t, int e, VertexId p) {
   const Triangle told = triangles_[t];
   const VertexId c = told.v[e];
   const VertexId a = told.v[kNext[e]];
@@ -414,13 +434,14 @@ void Triangulation::split_edge(TriangleId t, int e, VertexId p) {
 // given by an entry stays right until it is popped: the triangle across (in conflict with
 // p) is rewritten only by the flip of that edge (see the comment above).
 template <bool kLog>
-void Triangulation::legalize(VertexId p) {
+STRATA_NO_SLP void Triangulation::legalize(VertexId p) {
   std::size_t top = flip_top_;
   if (top == 0) return;
   const geom::Point2* const pts = points_.data();
   std::uint64_t* stack = flip_stack_.data();
   std::size_t room = flip_stack_.size();
   Triangle* const tris = triangles_.data();
+  TriangleId* const vt = vertex_triangle_.data();
   std::uint64_t flips = 0;
   TriangleId last = kNoTriangle;  // the triangle of p made by the last flip
   while (top > 0) {
@@ -446,9 +467,9 @@ void Triangulation::legalize(VertexId p) {
       const VertexId xb = relink(tris, un_b, u, t, &kb);  // un_b = (d, a, xb)
       relink(tris, tn_a, t, u, &k);
       const VertexId xa = opposite(tris, un_a, u, &ka);   // un_a = (b, d, xa)
-      set_vertex_triangle(a, t);
-      set_vertex_triangle(d, t);
-      set_vertex_triangle(b, u);
+      if (a != kInfiniteVertex) vt[a] = t;
+      if (d != kInfiniteVertex) vt[d] = t;
+      if (b != kInfiniteVertex) vt[b] = u;
       last = t;
       ++flips;
       const unsigned c = conflicts2(tris, pts, un_b, d, a, xb, un_a, b, d, xa, p);
@@ -476,7 +497,7 @@ void Triangulation::legalize(VertexId p) {
       }
     }
   }
-  vertex_triangle_[p] = last;
+  vt[p] = last;
   stats_.flips += flips;
   flip_top_ = 0;
 }

@@ -47,6 +47,16 @@ inline int orient2d_filter(const Point2& a, const Point2& b, const Point2& c) {
   return decide(det, kOrient2dBound * (std::fabs(left) + std::fabs(right)));
 }
 
+// orient2d_filter(a, b, c) given the differences a - c = (acx, acy) and b - c = (bcx, bcy)
+// (the same subtractions it makes, so the same result, bit for bit): a walk that tests
+// the three edges of a triangle against one point subtracts each vertex once.
+inline int orient2d_filter_diff(double acx, double acy, double bcx, double bcy) {
+  const double left = acx * bcy;
+  const double right = acy * bcx;
+  const double det = left - right;
+  return decide(det, kOrient2dBound * (std::fabs(left) + std::fabs(right)));
+}
+
 // +1 / -1 when the filter proves the sign of incircle, 0 when it cannot decide.
 inline int incircle_filter(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
   const double adx = a.x - d.x, ady = a.y - d.y;

@@ -190,7 +190,7 @@ class PlaneTriangulation {
   }
 
   /// Inside the region (odd nesting depth). False for infinite triangles.
-  bool is_inside(TriangleId t) const { return inside_[t] != 0; }
+  bool is_inside(TriangleId t) const { return !inside_.empty() && inside_[t] != 0; }
   /// Class of edge i (opposite vertex i) of triangle t. Edges to the infinite vertex
   /// are Outside.
   EdgeKind edge_kind(TriangleId t, int i) const;
@@ -264,6 +264,9 @@ class PlaneTriangulation {
   VertexId input_next(VertexId v) const;
   bool has_edge(VertexId a, VertexId b) const;
   bool obtuse_opposite(VertexId a, VertexId b, VertexId c) const;
+  unsigned contour_bits(TriangleId t) const {  // bit i: edge i of t is a contour piece
+    return contour_edge_bits_.empty() ? 0u : contour_edge_bits_[t];
+  }
 
   double z_ = 0.0;
   PlaneOptions options_;
@@ -283,6 +286,7 @@ class PlaneTriangulation {
   // contour_vertex(): per contour, the vertex of each input index, or empty when the
   // contour merged no duplicates (then input index k is vertex first_[c] + k).
   std::vector<std::vector<VertexId>> contour_vertices_;
+  // Per triangle; both empty when step (b) is off (nothing classified: all outside).
   std::vector<std::uint8_t> inside_;
   std::vector<std::uint8_t> contour_edge_bits_;  // per triangle: bit i = edge i is contour
   std::vector<ContourEdge> contour_edges_;
