@@ -133,8 +133,11 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
     for (const geom::Point2& q : pts) {
       const double mx = std::fabs(q.x);
       const double my = std::fabs(q.y);
-      in_range &= (mx < geom::kMaxMagnitude) & ((mx >= geom::kMinMagnitude) | (q.x == 0.0)) &
-                  (my < geom::kMaxMagnitude) & ((my >= geom::kMinMagnitude) | (q.y == 0.0));
+      const int x_ok = static_cast<int>(mx < geom::kMaxMagnitude) &
+                       (static_cast<int>(mx >= geom::kMinMagnitude) | static_cast<int>(q.x == 0.0));
+      const int y_ok = static_cast<int>(my < geom::kMaxMagnitude) &
+                       (static_cast<int>(my >= geom::kMinMagnitude) | static_cast<int>(q.y == 0.0));
+      in_range &= (x_ok & y_ok) != 0;
     }
     if (!in_range) {
       for (std::size_t k = 0; k < pts.size(); ++k) {
@@ -250,7 +253,10 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
         const Triangle& tr = tris[t];
         // h1 is in tr, and h2 != h1: h2 is in tr iff it is next to h1 there. Without
         // branches (which vertex matches is as good as random).
-        if (((tr.v[0] == h2) | (tr.v[1] == h2) | (tr.v[2] == h2)) != 0) return t;
+        if ((static_cast<int>(tr.v[0] == h2) | static_cast<int>(tr.v[1] == h2) |
+             static_cast<int>(tr.v[2] == h2)) != 0) {
+          return t;
+        }
         const int i = static_cast<int>(tr.v[1] == h1) | (static_cast<int>(tr.v[2] == h1) << 1);
         t = tr.n[kNext[i]];
       } while (t != first);
