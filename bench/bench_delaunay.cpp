@@ -10,8 +10,8 @@
 //            --max-random vertices, 2e5 by default).
 // Reported: processor-time microseconds per input vertex for (a) and for (a)-(c), mean walk steps per
 // located point, points added by (b) and (c) in % of the input. The processor time of (a)
-// includes the kernel's: the page faults of the first touch of fresh memory (about 87 bytes
-// per vertex, 21 faults per 1000 vertices), each ~10 us on the development VM (the
+// includes the kernel's: the page faults of the first touch of fresh memory (about 68 bytes
+// per vertex, 17 faults per 1000 vertices), each ~10 us on the development VM (the
 // hypervisor backs the page), so their count is shown too. (a) is timed twice:
 //   cold    a new PlaneTriangulation (fresh memory, as a single plane gets it);
 //   reused  PlaneTriangulation::assign into an object that already held this plane (its

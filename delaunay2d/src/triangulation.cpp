@@ -10,12 +10,13 @@
 // vertex): the filters are inlined (geom::fast), the two incircle tests after a flip run
 // in one SSE2 filter (geom::detail::incircle_filter2), each edge is tested when it is made
 // (see legalize), and branches on as-good-as-random data (which neighbour, which vertex,
-// the filter's sign) are replaced by arithmetic. Measured with
+// the filter's sign) are replaced by arithmetic; a flip continues with the edge it found
+// illegal from the values in hand (see legalize). Measured with
 //   valgrind --tool=callgrind build/bin/strata-bench delaunay --min 1e5 --max 1e5
 //       --orders contour --a-only
 // (PlaneTriangulation::build, inclusive, per vertex; the bench builds the plane 3 times):
-// 3058 -> 2205 -> 1840 instructions; the order of flips, the triangle ids and every result
-// are unchanged.
+// 3058 -> 2205 -> 1840 -> 1729 instructions; the order of flips, the triangle ids and
+// every result are unchanged.
 #include <algorithm>
 #include <cstdint>
 #include <string>
