@@ -156,6 +156,52 @@ STRATA_TEST(large_delaunay2d_planes_tile_the_hull) {
   }
 }
 
+// Whether every tet of the slab between plane `lo` and a copy `up` of it (same points)
+// lies in the prism over one triangle of lo: its vertices' ids are corners of one triangle.
+bool is_exact_prism(const slab3d::PlaneMesh& lo, const slab3d::SlabTets& g) {
+  for (const auto& v : g.v) {
+    std::vector<std::uint32_t> ids;
+    for (std::uint32_t x : v) ids.push_back(x < g.lower_vertices ? x : x - g.lower_vertices);
+    bool inside_one = false;
+    for (std::size_t t = 0; t < lo.triangle_count() && !inside_one; ++t) {
+      inside_one = true;
+      for (std::uint32_t id : ids)
+        inside_one = inside_one && (lo.corner[3 * t] == id || lo.corner[3 * t + 1] == id || lo.corner[3 * t + 2] == id);
+    }
+    if (!inside_one) return false;
+  }
+  return true;
+}
+
+// The manifold repair inserts copies of a plane (same triangulation) and relies on the
+// slab between a plane and its copy being exactly the prisms over its triangles. On
+// integer points (cocircular quadruples everywhere) that holds with the copy's ranks of
+// slab3d::copy_rank_base (each vertex of the copy right after its source), and not with
+// all the copy's ranks above the plane's (a second section's ranks).
+STRATA_TEST(slab_between_a_plane_and_its_copy_is_a_prism) {
+  Rng rng{9};
+  int broken_with_section_ranks = 0;
+  for (int round = 0; round < 60; ++round) {
+    const auto a = distinct_grid_points(rng, 5 + rng.below(8), 4 + rng.below(3));
+    if (test::all_collinear(a)) continue;
+    const slab3d::PlaneMesh lo = test::brute_plane(a, 0.0, 2);
+    slab3d::PlaneMesh up = lo;
+    up.z = 1.0 + rng.below(3);
+    up.rank_base = slab3d::copy_rank_base(lo.rank_base, 1 + static_cast<std::uint32_t>(rng.below(3)));
+    const slab3d::SlabTets g = slab3d::build_graph(lo, up);
+    CHECK(slab3d::check_slab_tiling(lo, up, g).ok);
+    CHECK(test::rank_quads(lo, up, g) == test::brute_delaunay3(test::slab_points(lo, up)));
+    CHECK(is_exact_prism(lo, g));
+    // The same copy ranked as the next section.
+    slab3d::PlaneMesh next = up;
+    next.rank_base = slab3d::section_rank_base(3);
+    const slab3d::SlabTets h = slab3d::build_graph(lo, next);
+    CHECK(slab3d::check_slab_tiling(lo, next, h).ok);
+    if (!is_exact_prism(lo, h)) ++broken_with_section_ranks;
+  }
+  CHECK(broken_with_section_ranks > 0);
+}
+
 STRATA_TEST(one_empty_plane_gives_no_tets) {
   const slab3d::PlaneMesh lo = test::brute_plane({{0, 0}, {1, 0}, {0, 1}}, 0.0, 0);
   const slab3d::PlaneMesh up = test::brute_plane({}, 1.0, 1);

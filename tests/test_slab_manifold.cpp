@@ -77,6 +77,19 @@ STRATA_TEST(regress_dummy_rois) {
   }
 }
 
+// fuzz_reconstruct inputs (as .cnt) where a hole of the next section reaches a vertex of
+// a cap: the repair copies the cap's section, and the slab between the section and its
+// copy must be exactly the prisms over its triangles (the copy's ranks interleave with
+// the section's), even where four of its points are cocircular across a region boundary.
+STRATA_TEST(regress_hole_over_cap_needs_an_exact_prism) {
+  for (const char* f : {"copy_prism_open_06.cnt", "copy_prism_open_18.cnt"}) {
+    const io::CntDocument d = io::read_cnt(std::string(STRATA_TEST_DATA_DIR) + "/regress/" + f);
+    check_case(d.stack, f);
+    const slab3d::Reconstruction r = run(d.stack, true, true);
+    CHECK(r.stats.inserted_sections > 0);
+  }
+}
+
 // dicompyler_rtss.dcm's BODY (52k points) and Lt Lung (20k) are in
 // test_rtstruct_large_slow.cpp (for time).
 STRATA_TEST(rtstruct_structures) {

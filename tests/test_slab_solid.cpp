@@ -21,7 +21,7 @@ slab3d::PlaneMesh convex_plane(const std::vector<geom::Point2>& polygon, double 
   if (polygon.empty()) {
     slab3d::PlaneMesh m;
     m.z = z;
-    m.rank_base = geom::Rank{section} << 32;
+    m.rank_base = slab3d::section_rank_base(section);
     return m;
   }
   const auto tri = delaunay2d::Triangulation::from_points(polygon);

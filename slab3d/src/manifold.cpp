@@ -1067,6 +1067,16 @@ class Repairer {
       for (int e = 0; e < 3; ++e) std::fprintf(stderr, " %u-%u:%d", n.edge[e][0], n.edge[e][1], n.nb[e]);
       std::fprintf(stderr, " )\n");
     }
+    std::vector<std::uint32_t> ids;
+    for (const Node& n : nodes_)
+      for (const auto& e : n.edge) ids.insert(ids.end(), {e[0], e[1]});
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    for (std::uint32_t u : ids) {
+      const std::uint32_t pu = plane_of(u);
+      const geom::Point2& q = planes_[pu].points[u - offset_[pu]];
+      std::fprintf(stderr, "    %u: plane %u local %u (%g %g)\n", u, pu, u - offset_[pu], q.x, q.y);
+    }
   }
 #endif
 

@@ -19,7 +19,7 @@ PlaneMesh convert(const delaunay2d::Triangulation& tri, double z, std::uint32_t 
                   Classify&& classify) {
   PlaneMesh m;
   m.z = z;
-  m.rank_base = geom::Rank{section} << 32;
+  m.rank_base = section_rank_base(section);
   m.points = tri.points();
   std::vector<std::uint32_t> dense(tri.triangle_count(), kNone);
   std::uint32_t finite = 0;

@@ -17,9 +17,28 @@ namespace strata::slab3d {
 
 inline constexpr std::int32_t kNoTwin = -1;
 
+/// Low bits of a rank that tell copies of one plane apart (PlaneMesh::rank).
+inline constexpr int kRankCopyBits = 8;
+/// The rank base of input section `section` (section < 2^24).
+inline geom::Rank section_rank_base(std::uint32_t section) { return geom::Rank{section} << 40; }
+/// The rank base of copy number k (1 <= k < 2^kRankCopyBits) of a plane whose rank base is
+/// `base` (a section's, or another copy's of the same section). Vertex i of every copy then
+/// ranks right after vertex i of the section, so the perturbed Delaunay tets of the slab
+/// between a plane and a copy of it (same triangulation, points and all) are exactly a
+/// triangulation of the prisms over its triangles, each tet inside one prism, even where
+/// points of the plane are cocircular. (With every rank of one plane below every rank of
+/// the other, a cocircular quadrilateral's eight cospherical points may give tets joining
+/// opposite sides of the quadrilateral, across a region boundary.)
+inline geom::Rank copy_rank_base(geom::Rank base, std::uint32_t k) {
+  return ((base >> kRankCopyBits) << kRankCopyBits) | geom::Rank{k};
+}
+
 struct PlaneMesh {
   double z = 0.0;
-  /// Rank of vertex i in the symbolic perturbation: rank_base | i, rank_base = section << 32.
+  /// Rank of vertex i in the symbolic perturbation: rank_base | (i << kRankCopyBits).
+  /// rank_base = section << 40 for an input section; a copy of a plane (manifold repair)
+  /// has its source's base plus a small number below 2^kRankCopyBits, so that vertex i of
+  /// the copy ranks right after vertex i of the source (see rank_base_of_copy()).
   geom::Rank rank_base = 0;
   std::vector<geom::Point2> points;
   std::vector<std::uint32_t> corner;  ///< 3 per triangle: start vertex of each half-edge
@@ -34,7 +53,7 @@ struct PlaneMesh {
 
   std::size_t triangle_count() const { return corner.size() / 3; }
   std::size_t vertex_count() const { return points.size(); }
-  geom::Rank rank(std::uint32_t v) const { return rank_base | v; }
+  geom::Rank rank(std::uint32_t v) const { return rank_base | (geom::Rank{v} << kRankCopyBits); }
   /// An edge is outside when it is not a contour edge and its triangle(s) are outside
   /// (a non-contour edge never separates an inside from an outside triangle).
   bool outside_edge(std::uint32_t e) const { return !contour[e] && !inside[e / 3]; }

@@ -10,8 +10,10 @@
 //   then the surface: faces of kept tets that no other kept tet shares, plus caps.
 #include "strata/slab3d/reconstruct.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <string>
 #ifdef STRATA_DEBUG_MANIFOLD
 #include <cstdio>
@@ -60,6 +62,7 @@ struct PlaneSet {
   RefinedPlanes refined;               ///< empty while released
   std::vector<double> z;
   std::vector<std::uint8_t> inserted;  ///< 1 for a copy
+  std::vector<geom::Rank> rank_base;   ///< per plane (PlaneMesh::rank_base)
   std::vector<delaunay2d::PlaneStats> stats;
   const geom::ContourStack* source = nullptr;  ///< set while refine_planes(*source) rebuilds them
   std::size_t size() const { return z.size(); }
@@ -72,6 +75,7 @@ void ensure_refined(PlaneSet& set, const ReconstructOptions& options) {
 PlaneMesh mesh_of(const PlaneSet& set, std::size_t i) {
   PlaneMesh m = plane_mesh_from(*set.refined[i], static_cast<std::uint32_t>(i));
   m.z = set.z[i];
+  m.rank_base = set.rank_base[i];
   return m;
 }
 
@@ -170,18 +174,30 @@ PlaneSet with_copies(PlaneSet& set, const ReconstructOptions& options, const Rep
   PlaneSet out;
   inserted = 0;
   auto flag = [](const std::vector<std::uint8_t>& f, std::size_t i) { return i < f.size() && f[i] != 0; };
-  auto push = [&](std::size_t from, double z, bool copy) {
+  // A copy's vertex i ranks right after its source's vertex i (copy_rank_base with the
+  // next free copy number of the source's section): the slab between a plane and its
+  // copy is then exactly the prism over the plane's triangles, even where four of its
+  // points are cocircular.
+  std::map<geom::Rank, std::uint32_t> last_copy;  // per section: highest copy number used
+  for (geom::Rank b : set.rank_base) {
+    std::uint32_t& last = last_copy[copy_rank_base(b, 0)];
+    last = std::max(last, static_cast<std::uint32_t>(b - copy_rank_base(b, 0)));
+  }
+  auto push = [&](std::size_t from, double z, geom::Rank base) {
     out.refined.push_back(std::make_unique<delaunay2d::PlaneTriangulation>(*set.refined[from]));
     out.z.push_back(z);
-    out.inserted.push_back(copy ? 1 : set.inserted[from]);
+    out.inserted.push_back(base != set.rank_base[from] ? 1 : set.inserted[from]);
+    out.rank_base.push_back(base);
   };
   auto add_copy = [&](std::size_t from, double z, double next) {
     if (!(out.z.back() < z) || !(z < next) || !geom::in_exact_range(z)) return;
-    push(from, z, true);
+    std::uint32_t& last = last_copy[copy_rank_base(set.rank_base[from], 0)];
+    if (last + 1 >= (std::uint32_t{1} << kRankCopyBits)) return;
+    push(from, z, copy_rank_base(set.rank_base[from], ++last));
     ++inserted;
   };
   for (std::size_t i = 0; i < set.size(); ++i) {
-    push(i, set.z[i], false);
+    push(i, set.z[i], set.rank_base[i]);
     if (i + 1 == set.size()) break;
     const bool up = flag(proposals.copy_above, i), down = flag(proposals.copy_below, i + 1);
     const double a = set.z[i], b = set.z[i + 1], gap = b - a;
@@ -214,6 +230,7 @@ Reconstruction reconstruct(const geom::ContourStack& stack, const ReconstructOpt
   if (meter.stopped()) throw Cancelled();
   for (const geom::Section& s : stack.sections) set.z.push_back(s.z);
   set.inserted.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) set.rank_base.push_back(section_rank_base(static_cast<std::uint32_t>(i)));
   set.source = &stack;
   double planes_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

@@ -39,7 +39,7 @@ inline slab3d::PlaneMesh brute_plane(const std::vector<geom::Point2>& points, do
                                      std::uint32_t section) {
   std::vector<std::uint32_t> flat;
   for (const auto& t : brute_delaunay2(points)) flat.insert(flat.end(), t.begin(), t.end());
-  return slab3d::make_plane_mesh(points, flat, z, geom::Rank{section} << 32);
+  return slab3d::make_plane_mesh(points, flat, z, slab3d::section_rank_base(section));
 }
 
 /// The slab's tets as sorted rank quadruples (comparable with brute_delaunay3).
