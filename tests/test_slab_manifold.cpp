@@ -90,6 +90,18 @@ STRATA_TEST(regress_hole_over_cap_needs_an_exact_prism) {
   }
 }
 
+// fuzz_reconstruct inputs (as .cnt) where a hole of another section reaches a vertex v
+// only (an exterior tet with v as its apex), and the repair had removed a t1 / t2 on an
+// inside triangle at v (covered from the other side) next to that hole: the repair took
+// the hole for the exterior of v's own plane and proposed no Steiner point under it.
+// open_20's v is on the convex hull (its link also meets the void).
+STRATA_TEST(regress_hole_next_to_a_removed_inside_facet_gets_steiner_points) {
+  for (const char* f : {"steiner_hole_open_20.cnt", "steiner_hole_open_23.cnt", "steiner_hole_open_26.cnt"}) {
+    const io::CntDocument d = io::read_cnt(std::string(STRATA_TEST_DATA_DIR) + "/regress/" + f);
+    check_case(d.stack, f);
+  }
+}
+
 // dicompyler_rtss.dcm's BODY (52k points) and Lt Lung (20k) are in
 // test_rtstruct_large_slow.cpp (for time).
 STRATA_TEST(rtstruct_structures) {

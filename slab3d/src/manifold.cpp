@@ -100,6 +100,9 @@ class Repairer {
   }
 
   ManifoldRepair run() {
+#ifdef STRATA_DEBUG_MANIFOLD
+    for (const SlabWork& w : slabs_) keep_after_c_.push_back(w.keep);
+#endif
     const std::uint32_t total = offset_.back();
     queued_.assign(total, 1);
     failed_.assign(total, 0);
@@ -952,13 +955,6 @@ class Repairer {
     else if (i >= 1) result_.copy_below[i] = 1;
   }
 
-  // The tets of the holes at v (complement components of v's link that reach neither
-  // v's own plane -- no node there has v in its facet -- nor the void): exterior of
-  // another plane reaching v only. Each is proposed its sphere's centre, projected on
-  // v's plane, as a Steiner point: the new point is nearer to that centre than v, so the
-  // tet no longer has v as a vertex. Projected centre of a t1 / t2: the circumcentre of
-  // its facet; of a t12 ab-cd: where the bisectors of ab and of cd cross. Placement only
-  // (rounded); decisions about the new point are exact later.
   // A vertex with solid on both sides pinched at a vertex w of its own plane: the solid
   // is slit along the region edge vw (the t12 over it removed below and above). A
   // Steiner point at the middle of vw replaces that edge. Placement only: the point is
@@ -975,6 +971,16 @@ class Repairer {
     if (geom::in_exact_range(x)) result_.steiner[i].push_back(x);
   }
 
+  // The tets of the holes at v (complement components of v's link that reach neither
+  // the void nor the outside of v's own plane -- no node there has v in an outside
+  // facet): exterior of another plane reaching v only. A component may hold a t1 / t2
+  // on an inside triangle at v that (c) or the repair removed (the other side covers the
+  // triangle): that is no exterior of v's plane. Each inadmissible tet of a hole is
+  // proposed its sphere's centre, projected on v's plane, as a Steiner point: the new
+  // point is nearer to that centre than v, so the tet no longer has v as a vertex.
+  // Projected centre of a t1 / t2: the circumcentre of its facet; of a t12 ab-cd: where
+  // the bisectors of ab and of cd cross. Placement only (rounded); decisions about the
+  // new point are exact later.
   void propose_steiner(std::uint32_t v) {
     gather(v);
     const std::uint32_t i = plane_of(v);
@@ -985,7 +991,8 @@ class Repairer {
     for (std::uint32_t j = 0; j < n; ++j) {
       const Node& node = nodes_[j];
       if (node.kept || !is_facet_tet(node.slab, node.tet)) continue;
-      if (facet_triangle(node.slab, node.tet).first == i) reaches[cu.find(j)] = 1;
+      const auto tr = facet_triangle(node.slab, node.tet);
+      if (tr.first == i && !planes_[i].inside[tr.second]) reaches[cu.find(j)] = 1;
     }
     for (std::uint32_t j = 0; j < n; ++j) {
       const Node& node = nodes_[j];
@@ -1063,7 +1070,8 @@ class Repairer {
       const Node& n = nodes_[j];
       const SlabTets& g = slabs_[n.slab].g;
       const char* kind = n.tet < g.t1_count ? "t1" : n.tet < g.first_t12() ? "t2" : "t12";
-      std::fprintf(stderr, "  [%2zu] slab %u %-3s %s%s tri(", j, n.slab, kind, n.kept ? "K" : "-", n.admissible ? "a" : "x");
+      std::fprintf(stderr, "  [%2zu] slab %u %-3s %s%s%s tri(", j, n.slab, kind, n.kept ? "K" : "-", n.admissible ? "a" : "x",
+                   keep_after_c_[n.slab][n.tet] ? "c" : " ");
       for (int e = 0; e < 3; ++e) std::fprintf(stderr, " %u-%u:%d", n.edge[e][0], n.edge[e][1], n.nb[e]);
       std::fprintf(stderr, " )\n");
     }
@@ -1090,6 +1098,9 @@ class Repairer {
   std::vector<std::array<std::uint32_t, 2>> boundary_;
   std::vector<std::uint32_t> ends_;
   std::uint32_t pinch_ = kNone;
+#ifdef STRATA_DEBUG_MANIFOLD
+  std::vector<std::vector<std::uint8_t>> keep_after_c_;
+#endif
   std::vector<std::vector<std::uint8_t>> admissible_;  // per slab, per tet: passes elimination (b)
   bool deep_ = false;  // phase 2 of run()
   std::size_t search_budget_ = kSearchEvaluations;  // phase 3's moves left to evaluate

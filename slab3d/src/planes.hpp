@@ -16,7 +16,7 @@ namespace strata::slab3d {
 
 class ProgressMeter;  // parallel.hpp
 
-/// The finite triangles of a refined, classified plane; ranks (section << 32) | vertex id.
+/// The finite triangles of a refined, classified plane; rank base section_rank_base(section).
 PlaneMesh plane_mesh_from(const delaunay2d::PlaneTriangulation& plane, std::uint32_t section);
 
 /// The finite triangles of a bare triangulation (no contours: every triangle inside, no

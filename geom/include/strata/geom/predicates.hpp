@@ -40,8 +40,9 @@
 // The cross-plane predicates below are the same lifted determinants for points of two
 // parallel planes (the z terms cancel), so the Delaunay triangulation DT(S_i) of each
 // plane is exactly the restriction to plane i of the perturbed Delaunay
-// tetrahedrization of S_1 u S_2. slab3d gives points of plane k ranks (k << 32) | index,
-// which restricted to one plane is the order of that plane's own vertex indices.
+// tetrahedrization of S_1 u S_2. slab3d gives points of section k ranks
+// (k << 40) | (index << 8), which restricted to one plane is the order of that plane's
+// own vertex indices (a copy of a section fills the low 8 bits: slab3d/src/plane_mesh.hpp).
 // ---------------------------------------------------------------------------------
 #pragma once
 
