@@ -102,6 +102,15 @@ STRATA_TEST(regress_hole_next_to_a_removed_inside_facet_gets_steiner_points) {
   }
 }
 
+// A fuzz_reconstruct input (as .cnt, skeleton points off) whose upper section's hole lies
+// beyond the lower section's points (the two contours do not overlap): the hole's t2
+// hangs from a contour vertex of the lower section. The Steiner point under the hole is
+// outside the lower section's bounding box (and region); the repair used to drop it.
+STRATA_TEST(regress_hole_beyond_the_other_section_gets_a_steiner_point) {
+  const io::CntDocument d = io::read_cnt(std::string(STRATA_TEST_DATA_DIR) + "/regress/steiner_outside_open_08.cnt");
+  check_case(d.stack, "steiner_outside_open_08.cnt");
+}
+
 // dicompyler_rtss.dcm's BODY (52k points) and Lt Lung (20k) are in
 // test_rtstruct_large_slow.cpp (for time).
 STRATA_TEST(rtstruct_structures) {

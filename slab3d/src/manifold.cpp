@@ -980,7 +980,8 @@ class Repairer {
   // point is nearer to that centre than v, so the tet no longer has v as a vertex.
   // Projected centre of a t1 / t2: the circumcentre of its facet; of a t12 ab-cd: where
   // the bisectors of ab and of cd cross. Placement only (rounded); decisions about the
-  // new point are exact later.
+  // new point are exact later. A point outside v's region is fine: elimination (b)
+  // removes every tet with its apex there, which opens the hole to the exterior.
   void propose_steiner(std::uint32_t v) {
     gather(v);
     const std::uint32_t i = plane_of(v);
@@ -1000,7 +1001,12 @@ class Repairer {
       geom::Point2 x;
       if (!sphere_centre(node.slab, node.tet, x)) continue;
       if (!std::isfinite(x.x) || !std::isfinite(x.y) || !geom::in_exact_range(x)) continue;
-      if (x.x < lo_[i].x || x.y < lo_[i].y || x.x > hi_[i].x || x.y > hi_[i].y) continue;
+      // Within the bounding box of the hole tet's two planes: a hole of the other plane
+      // may lie beyond this plane's points (its point is then outside the region here).
+      const std::uint32_t o = node.slab == i ? i + 1 : i - 1;
+      const geom::Point2 lo{std::min(lo_[i].x, lo_[o].x), std::min(lo_[i].y, lo_[o].y)};
+      const geom::Point2 hi{std::max(hi_[i].x, hi_[o].x), std::max(hi_[i].y, hi_[o].y)};
+      if (x.x < lo.x || x.y < lo.y || x.x > hi.x || x.y > hi.y) continue;
       result_.steiner[i].push_back(x);
     }
   }
