@@ -145,6 +145,10 @@ Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressM
     for (std::size_t i = 0; i < round_proposals.steiner.size(); ++i) {
       if (round_proposals.steiner[i].empty()) continue;
       const std::size_t k = set.refined[i]->add_steiner_points(round_proposals.steiner[i]);
+#ifdef STRATA_DEBUG_MANIFOLD
+      for (const geom::Point2& q : round_proposals.steiner[i]) std::fprintf(stderr, "steiner plane %zu: (%.17g %.17g)\n", i, q.x, q.y);
+      std::fprintf(stderr, "  %zu inserted, plane now %zu points\n", k, set.refined[i]->triangulation().points().size());
+#endif
       if (k == 0) continue;
       inserted += k;
       set.source = nullptr;  // no longer what refine_planes makes
