@@ -77,6 +77,40 @@ STRATA_TEST(regress_dummy_rois) {
   }
 }
 
+// fuzz_reconstruct inputs (as .cnt) where a hole of the next section reaches a vertex of
+// a cap: the repair copies the cap's section, and the slab between the section and its
+// copy must be exactly the prisms over its triangles (the copy's ranks interleave with
+// the section's), even where four of its points are cocircular across a region boundary.
+STRATA_TEST(regress_hole_over_cap_needs_an_exact_prism) {
+  for (const char* f : {"copy_prism_open_06.cnt", "copy_prism_open_18.cnt"}) {
+    const io::CntDocument d = io::read_cnt(std::string(STRATA_TEST_DATA_DIR) + "/regress/" + f);
+    check_case(d.stack, f);
+    const slab3d::Reconstruction r = run(d.stack, true, true);
+    CHECK(r.stats.inserted_sections > 0);
+  }
+}
+
+// fuzz_reconstruct inputs (as .cnt) where a hole of another section reaches a vertex v
+// only (an exterior tet with v as its apex), and the repair had removed a t1 / t2 on an
+// inside triangle at v (covered from the other side) next to that hole: the repair took
+// the hole for the exterior of v's own plane and proposed no Steiner point under it.
+// open_20's v is on the convex hull (its link also meets the void).
+STRATA_TEST(regress_hole_next_to_a_removed_inside_facet_gets_steiner_points) {
+  for (const char* f : {"steiner_hole_open_20.cnt", "steiner_hole_open_23.cnt", "steiner_hole_open_26.cnt"}) {
+    const io::CntDocument d = io::read_cnt(std::string(STRATA_TEST_DATA_DIR) + "/regress/" + f);
+    check_case(d.stack, f);
+  }
+}
+
+// A fuzz_reconstruct input (as .cnt, skeleton points off) whose upper section's hole lies
+// beyond the lower section's points (the two contours do not overlap): the hole's t2
+// hangs from a contour vertex of the lower section. The Steiner point under the hole is
+// outside the lower section's bounding box (and region); the repair used to drop it.
+STRATA_TEST(regress_hole_beyond_the_other_section_gets_a_steiner_point) {
+  const io::CntDocument d = io::read_cnt(std::string(STRATA_TEST_DATA_DIR) + "/regress/steiner_outside_open_08.cnt");
+  check_case(d.stack, "steiner_outside_open_08.cnt");
+}
+
 // dicompyler_rtss.dcm's BODY (52k points) and Lt Lung (20k) are in
 // test_rtstruct_large_slow.cpp (for time).
 STRATA_TEST(rtstruct_structures) {
