@@ -31,10 +31,17 @@ constexpr int kSteinerRounds = 4;
 /// Passes of section copies (see reconstruct()).
 constexpr int kCopyRounds = 3;
 
+/// Section numbers must fit the rank layout (section_rank_base).
+constexpr std::size_t kMaxSections = std::size_t{1} << 24;
+
 /// Checks what the later stages rely on and cannot report themselves: z strictly
 /// increasing and exactly representable in the predicates' range; coordinates in range.
 void validate(const geom::ContourStack& stack) {
   const auto& s = stack.sections;
+  if (s.size() > kMaxSections)
+    throw InvalidInputError("the stack has " + std::to_string(s.size()) + " sections; at most " +
+                                std::to_string(kMaxSections) + " are supported (the perturbation's ranks)",
+                            s.size() - 1);
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (!std::isfinite(s[i].z) || !geom::in_exact_range(s[i].z))
       throw InvalidInputError("section " + std::to_string(i) + ": z out of range", i);

@@ -153,8 +153,9 @@ struct Reconstruction {
   Statistics stats;
 };
 
-/// Reconstructs the solid bounded by the contours of `stack` (sections in increasing z;
-/// sections may be empty). Deterministic: same input, same output, any thread count.
+/// Reconstructs the solid bounded by the contours of `stack` (sections in increasing z,
+/// at most 2^24 of them; sections may be empty). Deterministic: same input, same output,
+/// any thread count.
 /// Throws InvalidInputError on bad input; std::logic_error on an internal inconsistency
 /// (a bug); std::bad_alloc.
 Reconstruction reconstruct(const geom::ContourStack& stack, const ReconstructOptions& options = {});
