@@ -38,7 +38,7 @@ struct PlaneMesh {
   /// Rank of vertex i in the symbolic perturbation: rank_base | (i << kRankCopyBits).
   /// rank_base = section << 40 for an input section; a copy of a plane (manifold repair)
   /// has its source's base plus a small number below 2^kRankCopyBits, so that vertex i of
-  /// the copy ranks right after vertex i of the source (see rank_base_of_copy()).
+  /// the copy ranks right after vertex i of the source (see copy_rank_base()).
   geom::Rank rank_base = 0;
   std::vector<geom::Point2> points;
   std::vector<std::uint32_t> corner;  ///< 3 per triangle: start vertex of each half-edge
