@@ -1,79 +1,32 @@
-// Issue 4: on real, pixel-traced data (RT structures, the pixel phantoms) the surface must
-// be a closed 2-manifold and slice consistent. Every case is reconstructed with the
+// Issue 4: on real, pixel-traced data (traced fuzz inputs, the dummy RT structures as .cnt,
+// the pixel phantoms; the RT Structure Sets are in test_slab_manifold_rtstruct.cpp) the
+// surface must be a closed 2-manifold and slice consistent. Every case is reconstructed with the
 // internal checks on, with and without the manifold repair (manifold.hpp), and checked
 // exactly: check_reconstruction() and geom::check_surface().
 //
 // Cases that pass are asserted to pass. Cases the repair does not fully fix yet (listed in
-// kKnownDefects) are asserted not to get worse and to be reported: the repair never ends
+// kKnownDefects, tests/support/manifold_cases.cpp) are asserted not to get worse and to be reported: the repair never ends
 // with more defects (non-manifold vertices + uncovered region triangles) than it started
 // with, and every vertex it leaves non-manifold is counted in
 // Statistics::nonmanifold_vertices (no silent defect).
 #include <cmath>
 #include <cstdio>
-#include <set>
 #include <string>
-#include <vector>
 
 #include "check.hpp"
+#include "manifold_cases.hpp"
 #include "phantoms/phantoms.hpp"
 #include "strata/geom/mesh_checks.hpp"
 #include "strata/io/cnt.hpp"
-#include "strata/io/rtstruct.hpp"
 #include "strata/slab3d/checks.hpp"
 #include "strata/slab3d/reconstruct.hpp"
 
 using namespace strata;
 
-namespace {
-
-// "name/skeleton" of the cases still failing after the repair (issue 4, open).
-// rtutils_rt.dcm/ROI-1 is a single section: a region with no neighbour section bounds no
-// solid (it is reported as uncovered region triangles).
-const std::set<std::string> kKnownDefects = {"rtutils_rt.dcm/ROI-1/0", "rtutils_rt.dcm/ROI-1/1"};
-
-slab3d::Reconstruction run(const geom::ContourStack& stack, bool skeleton, bool repair) {
-  slab3d::ReconstructOptions o;
-  o.threads = 2;
-  o.verify = true;
-  o.skeleton_points = skeleton;
-  o.manifold_repair = repair;
-  return slab3d::reconstruct(stack, o);
-}
-
-void check_case(const geom::ContourStack& stack, const std::string& name) {
-  for (int skeleton = 0; skeleton < 2; ++skeleton) {
-    const std::string key = name + "/" + std::to_string(skeleton);
-    const slab3d::Reconstruction r = run(stack, skeleton != 0, true);
-    const std::vector<std::string> problems = slab3d::check_reconstruction(r);
-    const geom::SurfaceCheck sc = geom::check_surface(r.surface);
-    std::fprintf(stderr, "  %-32s %5zu tets removed, %zu unrepaired vertices, %zu problems\n", key.c_str(),
-                 r.stats.manifold_removed_tets, r.stats.nonmanifold_vertices, problems.size());
-    if (kKnownDefects.count(key) == 0) {
-      for (std::size_t i = 0; i < problems.size() && i < 4; ++i) std::fprintf(stderr, "    %s\n", problems[i].c_str());
-      CHECK(problems.empty());
-      CHECK(sc.passes());
-      CHECK_EQ(r.stats.nonmanifold_vertices, std::size_t{0});
-      continue;
-    }
-    // The repair (tet choice, then Steiner points) never ends with more defects than
-    // elimination (c) left: non-manifold vertices plus uncovered region triangles.
-    const slab3d::Reconstruction off = run(stack, skeleton != 0, false);
-    const geom::SurfaceCheck sc_off = geom::check_surface(off.surface);
-    CHECK(sc.topology.nonmanifold_vertices + r.stats.uncovered_region_triangles <=
-          sc_off.topology.nonmanifold_vertices + off.stats.uncovered_region_triangles);
-    if (!sc.topology.manifold()) CHECK(r.stats.nonmanifold_vertices > 0);  // reported, not silent
-    // A case that became good must leave the list (so the list stays honest).
-    if (problems.empty()) std::fprintf(stderr, "    %s now passes: remove it from kKnownDefects\n", key.c_str());
-    CHECK(!problems.empty());
-  }
-}
-
-}  // namespace
-
 STRATA_TEST(regress_dummy_rois) {
   for (const char* f : {"dummy_ROI-1.cnt", "dummy_ROI-3.cnt", "dummy_ROI-4.cnt"}) {
     const io::CntDocument d = io::read_cnt(std::string(STRATA_TEST_DATA_DIR) + "/regress/" + f);
-    check_case(d.stack, f);
+    strata::test::check_manifold_case(d.stack, f);
   }
 }
 
@@ -84,8 +37,8 @@ STRATA_TEST(regress_dummy_rois) {
 STRATA_TEST(regress_hole_over_cap_needs_an_exact_prism) {
   for (const char* f : {"copy_prism_open_06.cnt", "copy_prism_open_18.cnt"}) {
     const io::CntDocument d = io::read_cnt(std::string(STRATA_TEST_DATA_DIR) + "/regress/" + f);
-    check_case(d.stack, f);
-    const slab3d::Reconstruction r = run(d.stack, true, true);
+    strata::test::check_manifold_case(d.stack, f);
+    const slab3d::Reconstruction r = strata::test::run_verified(d.stack, true, true);
     CHECK(r.stats.inserted_sections > 0);
   }
 }
@@ -98,7 +51,7 @@ STRATA_TEST(regress_hole_over_cap_needs_an_exact_prism) {
 STRATA_TEST(regress_hole_next_to_a_removed_inside_facet_gets_steiner_points) {
   for (const char* f : {"steiner_hole_open_20.cnt", "steiner_hole_open_23.cnt", "steiner_hole_open_26.cnt"}) {
     const io::CntDocument d = io::read_cnt(std::string(STRATA_TEST_DATA_DIR) + "/regress/" + f);
-    check_case(d.stack, f);
+    strata::test::check_manifold_case(d.stack, f);
   }
 }
 
@@ -108,24 +61,7 @@ STRATA_TEST(regress_hole_next_to_a_removed_inside_facet_gets_steiner_points) {
 // outside the lower section's bounding box (and region); the repair used to drop it.
 STRATA_TEST(regress_hole_beyond_the_other_section_gets_a_steiner_point) {
   const io::CntDocument d = io::read_cnt(std::string(STRATA_TEST_DATA_DIR) + "/regress/steiner_outside_open_08.cnt");
-  check_case(d.stack, "steiner_outside_open_08.cnt");
-}
-
-// dicompyler_rtss.dcm's BODY (52k points) and Lt Lung (20k) are in
-// test_rtstruct_large_slow.cpp (for time).
-STRATA_TEST(rtstruct_structures) {
-  for (const char* f : {"rtutils_dummy_rt.dcm", "rtutils_rt.dcm", "pydicom_rtstruct.dcm", "dicompyler_rtss.dcm"}) {
-    const io::RtStructSet set = io::read_rtstruct(std::string(STRATA_TEST_DATA_DIR) + "/rtstruct/" + f);
-    for (const io::RtRoi& roi : set.rois) {
-      if (roi.name == "BODY" || roi.name == "Lt Lung") continue;
-      const io::PreparedRoi p = io::prepare_roi(roi);
-      std::size_t points = 0;
-      for (const auto& s : p.stack.sections)
-        for (const auto& c : s.contours) points += c.points.size();
-      if (points == 0) continue;
-      check_case(p.stack, std::string(f) + "/" + roi.name);
-    }
-  }
+  strata::test::check_manifold_case(d.stack, "steiner_outside_open_08.cnt");
 }
 
 STRATA_TEST(pixel_phantoms) {
@@ -140,7 +76,7 @@ STRATA_TEST(pixel_phantoms) {
         o.points = size;
         o.sections = size / 4;
         o.seed = seed;
-        check_case(m.first(o).stack,
+        strata::test::check_manifold_case(m.first(o).stack,
                    std::string(m.second) + "/" + std::to_string(seed) + "/" + std::to_string(size));
       }
     }
@@ -162,7 +98,7 @@ STRATA_TEST(lone_contour_becomes_a_half_spacing_slab) {
     stack.sections.push_back(s);
   }
   for (int skeleton = 0; skeleton < 2; ++skeleton) {
-    const slab3d::Reconstruction r = run(stack, skeleton != 0, true);
+    const slab3d::Reconstruction r = strata::test::run_verified(stack, skeleton != 0, true);
     for (const std::string& p : slab3d::check_reconstruction(r)) std::fprintf(stderr, "  %s\n", p.c_str());
     CHECK(slab3d::check_reconstruction(r).empty());
     const geom::SurfaceCheck sc = geom::check_surface(r.surface);
@@ -173,7 +109,7 @@ STRATA_TEST(lone_contour_becomes_a_half_spacing_slab) {
     CHECK_EQ(r.stats.points, std::size_t{16});  // the input's, not the copy's
     CHECK(std::fabs(sc.volume - 40.0) < 1e-9);
     // Without the repair B is flat: uncovered, and not part of the surface.
-    const slab3d::Reconstruction off = run(stack, skeleton != 0, false);
+    const slab3d::Reconstruction off = strata::test::run_verified(stack, skeleton != 0, false);
     CHECK(off.stats.uncovered_region_triangles > 0);
     CHECK(std::fabs(geom::check_surface(off.surface).volume - 32.0) < 1e-9);
   }
