@@ -163,6 +163,7 @@ class Repairer {
       propose_cone_copies(v);
       propose_hole_copies(v);
     }
+    propose_cover_copies();
 #ifdef STRATA_DEBUG_MANIFOLD
     for (std::uint32_t v = 0; v < failed_.size(); ++v)
         if (failed_[v]) dump(v);
@@ -928,6 +929,22 @@ class Repairer {
       if (!node.kept || !cone[ku.find(j)]) continue;
       const std::uint32_t p = facet_triangle(node.slab, node.tet).first;
       (p > i ? result_.copy_below[p] : result_.copy_above[p]) = 1;
+    }
+  }
+
+  // A region triangle left uncovered because its t1 / t2 hangs from a point strictly
+  // outside the other plane's region (a Steiner point a hole asked for: the point takes
+  // every tet whose sphere holds it, the hole's and, where the hole is surrounded by t1 /
+  // t2 with apex v, some of those too; elimination (b) removes them) and nothing covers it
+  // from the other side (e.g. the last section): a copy of its plane on that side covers
+  // it from the copy with a prism instead. Sets copy_below / copy_above of its plane.
+  void propose_cover_copies() {
+    for (std::uint32_t i = 0; i < planes_.size(); ++i) {
+      for (std::uint32_t t = 0; t < planes_[i].triangle_count(); ++t) {
+        if (!uncovered({i, t})) continue;
+        if (i + 1 < planes_.size() && has(i) && !admissible(i, t)) result_.copy_above[i] = 1;  // t1 over t
+        if (i >= 1 && has(i - 1) && !admissible(i - 1, slabs_[i - 1].g.t1_count + t)) result_.copy_below[i] = 1;
+      }
     }
   }
 

@@ -255,10 +255,17 @@ Reconstruction reconstruct(const geom::ContourStack& stack, const ReconstructOpt
   // the same triangulation), so the section has solid on both sides (or, for a lone
   // contour, a slab of half the spacing). Up to kCopyRounds passes, each kept only if it
   // has fewer defects.
-  std::size_t inserted_total = 0;
+  // A pass that does not lower the defects may still ask for copies a further pass needs
+  // (a copy moves a hole to the copy, whose Steiner point then uncovers triangles of the
+  // next section that only a copy of that section covers): one such pass is built on
+  // (`pending`) before giving up; its result is kept only if it has fewer defects.
+  std::size_t inserted_total = 0, inserted_pending = 0;
+  PlaneSet pending;
+  PlaneSet* base = &set;
+  bool looked_ahead = false;
   for (int round = 0; round < kCopyRounds && options.manifold_repair && defects(r.stats) > 0 && n > 1; ++round) {
     std::size_t inserted = 0;
-    PlaneSet thick = with_copies(set, options, proposals, inserted);
+    PlaneSet thick = with_copies(*base, options, proposals, inserted);
     if (inserted == 0) break;
     RepairProposals next;
     Reconstruction t = solve(thick, options, meter, &next, planes_seconds);
@@ -266,14 +273,24 @@ Reconstruction reconstruct(const geom::ContourStack& stack, const ReconstructOpt
     std::fprintf(stderr, "copy pass: %zu sections inserted, defects %zu -> %zu\n", inserted, defects(r.stats),
                  defects(t.stats));
 #endif
-    if (defects(t.stats) >= defects(r.stats)) break;
-    inserted_total += inserted;
+    if (defects(t.stats) >= defects(r.stats)) {
+      if (looked_ahead) break;
+      looked_ahead = true;
+      inserted_pending += inserted;
+      pending = std::move(thick);
+      base = &pending;
+      proposals = std::move(next);
+      continue;
+    }
+    inserted_total += inserted_pending + inserted;
+    inserted_pending = 0;
     t.stats.inserted_sections = inserted_total;
     t.stats.seconds.graph += r.stats.seconds.graph;
     t.stats.seconds.elimination += r.stats.seconds.elimination;
     t.stats.seconds.surface += r.stats.seconds.surface;
     r = std::move(t);
     set = std::move(thick);
+    base = &set;
     proposals = std::move(next);
   }
   r.stats.sections = n;
