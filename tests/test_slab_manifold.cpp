@@ -111,6 +111,20 @@ STRATA_TEST(regress_hole_beyond_the_other_section_gets_a_steiner_point) {
   check_case(d.stack, "steiner_outside_open_08.cnt");
 }
 
+// A fuzz_reconstruct input (rnd3 e0025, as .cnt) where a triangular hole of the last
+// section sits right over a sharp corner v of the region below, and every region triangle
+// around the hole has its t2 at v. The repair copies v's section (v is a cap); in the copy
+// the hole still reaches v only, and its Steiner point (outside the region) also takes the
+// t2 of neighbouring triangles of the last section, which nothing else covers: the round
+// was rejected. Those triangles now ask for a copy of the last section below it, and the
+// copy passes build on the pass that did not help: two copies, every promise kept.
+STRATA_TEST(regress_steiner_point_taking_covers_gets_a_copy_of_their_section) {
+  const io::CntDocument d = io::read_cnt(std::string(STRATA_TEST_DATA_DIR) + "/regress/copy_cover_open_25.cnt");
+  check_case(d.stack, "copy_cover_open_25.cnt");
+  const slab3d::Reconstruction r = run(d.stack, true, true);
+  CHECK(r.stats.inserted_sections >= 2);
+}
+
 // dicompyler_rtss.dcm's BODY (52k points) and Lt Lung (20k) are in
 // test_rtstruct_large_slow.cpp (for time).
 STRATA_TEST(rtstruct_structures) {

@@ -42,7 +42,10 @@
 //     vw, the t12 over it gone below and above), the middle of vw;
 //   - a copy of its plane on the solid side for a vertex of a cap (solid on one side);
 //   - a copy of the next plane for a cone of t1 / t2 hanging from the vertex;
-//   - a copy of its plane for holes reaching the vertex from both sides.
+//   - a copy of its plane for holes reaching the vertex from both sides;
+//   - for a region triangle left uncovered because its t1 / t2 hangs from a point outside
+//     the other plane's region (a Steiner point that took it with a hole's tet), a copy of
+//     the triangle's plane on that side, to cover it with a prism.
 #pragma once
 
 #include <cstddef>
