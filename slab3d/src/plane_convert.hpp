@@ -15,11 +15,11 @@ constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 /// The finite triangles of tri as a PlaneMesh; classify(t, f, m) fills inside/contour of
 /// finite triangle t (dense id f).
 template <class Classify>
-PlaneMesh convert(const delaunay2d::Triangulation& tri, double z, std::uint32_t section,
+PlaneMesh convert(const delaunay2d::Triangulation& tri, double z, geom::Rank rank_base,
                   Classify&& classify) {
   PlaneMesh m;
   m.z = z;
-  m.rank_base = section_rank_base(section);
+  m.rank_base = rank_base;
   m.points = tri.points();
   std::vector<std::uint32_t> dense(tri.triangle_count(), kNone);
   std::uint32_t finite = 0;

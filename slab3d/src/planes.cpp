@@ -13,7 +13,7 @@ void set_out_edges(PlaneMesh& m) {
 }
 
 PlaneMesh plane_mesh_from(const delaunay2d::Triangulation& tri, double z, std::uint32_t section) {
-  return detail::convert(tri, z, section,
+  return detail::convert(tri, z, section_rank_base(section),
                  [](delaunay2d::TriangleId, std::uint32_t f, PlaneMesh& m) { m.inside[f] = 1; });
 }
 

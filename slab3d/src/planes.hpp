@@ -16,11 +16,13 @@ namespace strata::slab3d {
 
 class ProgressMeter;  // parallel.hpp
 
-/// The finite triangles of a refined, classified plane; rank base section_rank_base(section).
-PlaneMesh plane_mesh_from(const delaunay2d::PlaneTriangulation& plane, std::uint32_t section);
+/// The finite triangles of a refined, classified plane, with the given rank base
+/// (section_rank_base or copy_rank_base, plane_mesh.hpp).
+PlaneMesh plane_mesh_from(const delaunay2d::PlaneTriangulation& plane, geom::Rank rank_base);
 
 /// The finite triangles of a bare triangulation (no contours: every triangle inside, no
-/// contour edge), at height z. For tests and benchmarks of graph G.
+/// contour edge), at height z, ranked as section `section`. For tests and benchmarks of
+/// graph G.
 PlaneMesh plane_mesh_from(const delaunay2d::Triangulation& tri, double z, std::uint32_t section);
 
 /// The refined planes, one per section (kept so that points can be added later).

@@ -15,8 +15,8 @@ std::string located(const char* what, std::size_t section, const std::exception&
 
 }  // namespace
 
-PlaneMesh plane_mesh_from(const delaunay2d::PlaneTriangulation& plane, std::uint32_t section) {
-  return detail::convert(plane.triangulation(), plane.z(), section,
+PlaneMesh plane_mesh_from(const delaunay2d::PlaneTriangulation& plane, geom::Rank rank_base) {
+  return detail::convert(plane.triangulation(), plane.z(), rank_base,
                  [&](delaunay2d::TriangleId t, std::uint32_t f, PlaneMesh& m) {
                    m.inside[f] = plane.is_inside(t) ? 1 : 0;
                    for (int j = 0; j < 3; ++j)
@@ -75,7 +75,7 @@ RefinedPlanes refine_planes(const geom::ContourStack& stack, const ReconstructOp
 std::vector<PlaneMesh> plane_meshes(const RefinedPlanes& planes, unsigned threads) {
   std::vector<PlaneMesh> meshes(planes.size());
   parallel_for(planes.size(), threads, [&](std::size_t i) {
-    meshes[i] = plane_mesh_from(*planes[i], static_cast<std::uint32_t>(i));
+    meshes[i] = plane_mesh_from(*planes[i], section_rank_base(static_cast<std::uint32_t>(i)));
   });
   return meshes;
 }

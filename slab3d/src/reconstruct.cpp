@@ -80,9 +80,8 @@ void ensure_refined(PlaneSet& set, const ReconstructOptions& options) {
 }
 
 PlaneMesh mesh_of(const PlaneSet& set, std::size_t i) {
-  PlaneMesh m = plane_mesh_from(*set.refined[i], static_cast<std::uint32_t>(i));
+  PlaneMesh m = plane_mesh_from(*set.refined[i], set.rank_base[i]);
   m.z = set.z[i];
-  m.rank_base = set.rank_base[i];
   return m;
 }
 
