@@ -428,17 +428,17 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
     if (apex_upper[t] == kNone) apex_upper[t] = x;
     else if (apex_upper[t] != x) inconsistent("two apexes for one upper triangle");
   };
+  // The t2 of the triangle of upper half-edge h (kT2Slot[h % 3] is its face holding h).
+  auto t2_tet = [&](std::uint32_t h) { return g.t1_count + h / 3; };
   for (std::uint32_t f = 0; f < upper.corner.size(); ++f) {
     const std::int32_t tf = upper.twin[f];
     if (tf >= 0 && static_cast<std::uint32_t>(tf) < f) continue;
-    const std::uint32_t t2_left = g.t1_count + f / 3;
-    const int slot_left = kT2Slot[f % 3];
+    const std::uint32_t ft = static_cast<std::uint32_t>(tf);  // valid when tf >= 0
     if (offset[f] == offset[f + 1]) {
       if (tf >= 0) {
-        const std::uint32_t ft = static_cast<std::uint32_t>(tf);
-        link(g, t2_left, slot_left, g.t1_count + ft / 3, kT2Slot[ft % 3]);
+        link(g, t2_tet(f), kT2Slot[f % 3], t2_tet(ft), kT2Slot[ft % 3]);
       } else {
-        g.n[t2_left][slot_left] = kHullFace;
+        g.n[t2_tet(f)][kT2Slot[f % 3]] = kHullFace;
       }
       continue;
     }
@@ -462,11 +462,10 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
         end_found[side] = true;
         if (side == 0) {
           set_apex(f / 3, x.vertex);
-          link(g, x.tet, x.slot, t2_left, slot_left);
+          link(g, x.tet, x.slot, t2_tet(f), kT2Slot[f % 3]);
         } else if (tf >= 0) {
-          const std::uint32_t ft = static_cast<std::uint32_t>(tf);
           set_apex(ft / 3, x.vertex);
-          link(g, x.tet, x.slot, g.t1_count + ft / 3, kT2Slot[ft % 3]);
+          link(g, x.tet, x.slot, t2_tet(ft), kT2Slot[ft % 3]);
         } else {
           g.n[x.tet][x.slot] = kHullFace;
         }
