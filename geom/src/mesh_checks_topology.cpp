@@ -32,7 +32,12 @@ namespace {
 
 class UnionFind {
  public:
-  explicit UnionFind(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0u); }
+  explicit UnionFind(std::size_t n) { reset(n); }
+  /// n singletons again (keeps the capacity).
+  void reset(std::size_t n) {
+    parent_.resize(n);
+    std::iota(parent_.begin(), parent_.end(), 0u);
+  }
   std::uint32_t find(std::uint32_t x) {
     while (parent_[x] != x) {
       parent_[x] = parent_[parent_[x]];
@@ -59,7 +64,8 @@ bool index_degenerate(const std::array<std::uint32_t, 3>& f) {
 // Is the link of a vertex (its edges (a, b), one per incident triangle) a single cycle or
 // a single path? The vectors are scratch space, reused from vertex to vertex.
 struct LinkScratch {
-  std::vector<std::uint32_t> ids, degree, parent;
+  std::vector<std::uint32_t> ids, degree;
+  UnionFind uf{0};
 };
 bool link_is_one_fan(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& link, LinkScratch& w) {
   w.ids.clear();
@@ -74,24 +80,18 @@ bool link_is_one_fan(const std::vector<std::pair<std::uint32_t, std::uint32_t>>&
   };
   const std::size_t n = w.ids.size();
   w.degree.assign(n, 0);
-  w.parent.resize(n);
-  std::iota(w.parent.begin(), w.parent.end(), 0u);
-  const auto find = [&](std::uint32_t x) {
-    while (w.parent[x] != x) x = w.parent[x] = w.parent[w.parent[x]];
-    return x;
-  };
+  w.uf.reset(n);
   for (const auto& [a, b] : link) {
     const auto la = local(a), lb = local(b);
     ++w.degree[la];
     ++w.degree[lb];
-    const std::uint32_t ra = find(la), rb = find(lb);
-    if (ra != rb) w.parent[std::max(ra, rb)] = std::min(ra, rb);
+    w.uf.unite(la, lb);
   }
   std::size_t ends = 0;
   for (std::uint32_t i = 0; i < n; ++i) {
     if (w.degree[i] > 2) return false;
     if (w.degree[i] == 1) ++ends;
-    if (find(i) != 0) return false;
+    if (w.uf.find(i) != 0) return false;
   }
   return ends == 0 || ends == 2;
 }
