@@ -130,15 +130,7 @@ void PlaneTriangulation::build(const std::vector<geom::Contour>& contours) {
     const std::vector<geom::Point2>& pts = contours[c].points;
     // Range check without a branch per coordinate; the culprit is looked for on failure.
     bool in_range = true;
-    for (const geom::Point2& q : pts) {
-      const double mx = std::fabs(q.x);
-      const double my = std::fabs(q.y);
-      const int x_ok = static_cast<int>(mx < geom::kMaxMagnitude) &
-                       (static_cast<int>(mx >= geom::kMinMagnitude) | static_cast<int>(q.x == 0.0));
-      const int y_ok = static_cast<int>(my < geom::kMaxMagnitude) &
-                       (static_cast<int>(my >= geom::kMinMagnitude) | static_cast<int>(q.y == 0.0));
-      in_range &= (x_ok & y_ok) != 0;
-    }
+    for (const geom::Point2& q : pts) in_range &= geom::in_exact_range(q);
     if (!in_range) {
       for (std::size_t k = 0; k < pts.size(); ++k) {
         if (!geom::in_exact_range(pts[k])) {

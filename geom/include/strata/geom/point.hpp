@@ -40,11 +40,14 @@ using Rank = std::uint64_t;
 inline constexpr double kMaxMagnitude = 0x1p+150;
 inline constexpr double kMinMagnitude = 0x1p-150;
 
+// (Bitwise, not short-circuit: no branch per coordinate when a loop checks many.)
 inline bool in_exact_range(double c) {
   const double m = std::fabs(c);
-  return c == 0.0 || (m >= kMinMagnitude && m < kMaxMagnitude);
+  return (static_cast<int>(c == 0.0) | (static_cast<int>(m >= kMinMagnitude) & static_cast<int>(m < kMaxMagnitude))) != 0;
 }
-inline bool in_exact_range(const Point2& p) { return in_exact_range(p.x) && in_exact_range(p.y); }
+inline bool in_exact_range(const Point2& p) {
+  return (static_cast<int>(in_exact_range(p.x)) & static_cast<int>(in_exact_range(p.y))) != 0;
+}
 inline bool in_exact_range(const Point3& p) {
   return in_exact_range(p.x) && in_exact_range(p.y) && in_exact_range(p.z);
 }
