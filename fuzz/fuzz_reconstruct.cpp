@@ -223,6 +223,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       for (const auto& c : section.contours) ++contours, vertices += c.points.size();
     std::fprintf(stderr, "%zu sections, %zu contours, %zu vertices\n", stack.sections.size(),
                  contours, vertices);
+    // The options below, as `strata reconstruct` spells them (its default computes
+    // skeleton points: an odd-sized input needs --no-skeleton to be reproduced).
+    std::fprintf(stderr, "skeleton points %s (strata reconstruct%s)\n", size % 2 == 0 ? "on" : "off",
+                 size % 2 == 0 ? "" : " --no-skeleton");
     if (std::string(trace_env) == "cnt") {
       std::printf("s %zu\n", stack.sections.size());
       for (const auto& section : stack.sections) {

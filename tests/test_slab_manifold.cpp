@@ -78,6 +78,25 @@ STRATA_TEST(regress_steiner_point_taking_covers_gets_a_copy_of_their_section) {
   CHECK(r.stats.inserted_sections >= 2);
 }
 
+// fuzz_reconstruct inputs (as .cnt) where a hole of one section (a diamond or a right
+// triangle of a star hole or a box's hole) is centred exactly on a contour vertex v of the
+// next section: the hole's t1 / t2 hangs from v, and its sphere centre projected on v's
+// plane -- the only Steiner point the repair proposed -- is v itself, so nothing was
+// inserted. The repair now proposes, where that point adds nothing, a point inside the
+// hole's facet in the hole's own plane; later rounds (and copies) move the hole off v.
+// ext_boxes is the former reconstruct_open/open_ext_boxes_half_steps_with_holes (a cap);
+// e0246 has solid on both sides of v; in e0370 and e0553 v is a vertex of a copy; r512
+// from the first random set. s0643: the projected centre lies on a contour edge of v's
+// own plane (skipped when inserted), and the same alternative fixes it.
+STRATA_TEST(regress_hole_centred_on_a_vertex_gets_a_point_in_its_own_plane) {
+  for (const char* f : {"steiner_centred_hole_ext_boxes.cnt", "steiner_centred_hole_e0246.cnt",
+                        "steiner_centred_hole_e0370.cnt", "steiner_centred_hole_e0553.cnt",
+                        "steiner_centred_hole_r512.cnt", "steiner_on_contour_s0643.cnt"}) {
+    const io::CntDocument d = io::read_cnt(std::string(STRATA_TEST_DATA_DIR) + "/regress/" + f);
+    strata::test::check_manifold_case(d.stack, f);
+  }
+}
+
 STRATA_TEST(pixel_phantoms) {
   using Make = phantoms::Phantom (*)(const phantoms::Options&);
   const std::pair<Make, const char*> makers[] = {

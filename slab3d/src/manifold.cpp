@@ -985,7 +985,28 @@ class Repairer {
     const geom::Point2& a = planes_[i].points[v - offset_[i]];
     const geom::Point2& b = planes_[i].points[pinch_ - offset_[i]];
     const geom::Point2 x{a.x * 0.5 + b.x * 0.5, a.y * 0.5 + b.y * 0.5};
-    if (geom::in_exact_range(x)) result_.steiner[i].push_back(x);
+    if (geom::in_exact_range(x)) push_steiner(i, x, {});
+  }
+
+  // Proposes Steiner point x in plane i, and `alternative` where x adds nothing.
+  void push_steiner(std::uint32_t i, const geom::Point2& x, const SteinerAlternative& alternative) {
+    result_.steiner[i].push_back(x);
+    result_.steiner_alternative.resize(planes_.size());
+    result_.steiner_alternative[i].resize(result_.steiner[i].size() - 1);
+    result_.steiner_alternative[i].push_back(alternative);
+  }
+
+  // The centroid of the facet triangle of t1 / t2 t of slab s, as a point of the facet's
+  // plane (placement only: rounded), or none if out of the exact range.
+  SteinerAlternative facet_centroid(std::uint32_t s, std::uint32_t t) const {
+    const auto tr = facet_triangle(s, t);
+    const PlaneMesh& p = planes_[tr.first];
+    const geom::Point2& a = p.points[p.corner[3 * tr.second]];
+    const geom::Point2& b = p.points[p.corner[3 * tr.second + 1]];
+    const geom::Point2& c = p.points[p.corner[3 * tr.second + 2]];
+    const geom::Point2 x{a.x / 3 + b.x / 3 + c.x / 3, a.y / 3 + b.y / 3 + c.y / 3};
+    if (!std::isfinite(x.x) || !std::isfinite(x.y) || !geom::in_exact_range(x)) return {};
+    return {tr.first, x};
   }
 
   // The tets of the holes at v (complement components of v's link that reach neither
@@ -1024,7 +1045,12 @@ class Repairer {
       const geom::Point2 lo{std::min(lo_[i].x, lo_[o].x), std::min(lo_[i].y, lo_[o].y)};
       const geom::Point2 hi{std::max(hi_[i].x, hi_[o].x), std::max(hi_[i].y, hi_[o].y)};
       if (x.x < lo.x || x.y < lo.y || x.x > hi.x || x.y > hi.y) continue;
-      result_.steiner[i].push_back(x);
+      // A t1 / t2 of the hole hangs from v over a facet of the other plane: if v is the
+      // facet's circumcentre, x is v itself (inserting it adds nothing; reconstruct.cpp
+      // then inserts the alternative): a point inside the facet, in the hole's plane,
+      // splits the hole's triangle so that its pieces have other circumcentres.
+      const bool hangs = is_facet_tet(node.slab, node.tet) && facet_triangle(node.slab, node.tet).first != i;
+      push_steiner(i, x, hangs ? facet_centroid(node.slab, node.tet) : SteinerAlternative{});
     }
   }
 
@@ -1093,7 +1119,7 @@ class Repairer {
       const Node& n = nodes_[j];
       const SlabTets& g = slabs_[n.slab].g;
       const char* kind = n.tet < g.t1_count ? "t1" : n.tet < g.first_t12() ? "t2" : "t12";
-      std::fprintf(stderr, "  [%2zu] slab %u %-3s %s%s%s tri(", j, n.slab, kind, n.kept ? "K" : "-", n.admissible ? "a" : "x",
+      std::fprintf(stderr, "  [%2zu] slab %u tet %u %-3s %s%s%s tri(", j, n.slab, n.tet, kind, n.kept ? "K" : "-", n.admissible ? "a" : "x",
                    keep_after_c_[n.slab][n.tet] ? "c" : " ");
       for (int e = 0; e < 3; ++e) std::fprintf(stderr, " %u-%u:%d", n.edge[e][0], n.edge[e][1], n.nb[e]);
       std::fprintf(stderr, " )\n");

@@ -37,7 +37,10 @@
 // vertex order), independent of the thread count. When no move helps, the vertex stays
 // non-manifold and is counted, and the repair proposes (reconstruct.cpp acts on them):
 //   - Steiner points under the notches of a vertex with solid on both sides (the
-//     projected sphere centres of the tets of each hole), or, where it has no hole but
+//     projected sphere centres of the tets of each hole; where a hole's t1 / t2 hangs
+//     from v because v is exactly the circumcentre of its facet -- the centre is v
+//     itself -- a point inside that facet, in the hole's own plane, instead: the hole's
+//     triangles then have other circumcentres and later rounds move them off v), or, where it has no hole but
 //     is pinched at a vertex w of its own plane (the solid slit along the region edge
 //     vw, the t12 over it gone below and above), the middle of vw;
 //   - a copy of its plane on the solid side for a vertex of a cap (solid on one side);
@@ -58,6 +61,13 @@
 
 namespace strata::slab3d {
 
+/// A point of plane `plane` to insert instead of a Steiner point that adds nothing.
+struct SteinerAlternative {
+  static constexpr std::uint32_t kNoPlane = 0xFFFFFFFFu;
+  std::uint32_t plane = kNoPlane;
+  geom::Point2 point{};
+};
+
 struct ManifoldRepair {
   std::size_t removed_tets = 0;         ///< tets removed by the repair
   std::size_t added_tets = 0;           ///< tets put back by the repair
@@ -66,6 +76,11 @@ struct ManifoldRepair {
   /// vertex (an exterior notch of the other plane touching the vertex only): the
   /// projected centres of their spheres. Placement only.
   std::vector<std::vector<geom::Point2>> steiner;
+  /// Per plane, parallel to steiner: where inserting steiner[i][k] adds no point (it
+  /// lands on an existing vertex, e.g. v itself when v is the circumcentre of the hole's
+  /// facet, or on a contour), insert steiner_alternative[i][k] instead (plane kNoPlane:
+  /// none). Placement only.
+  std::vector<std::vector<SteinerAlternative>> steiner_alternative;
   /// Per plane: insert a copy of the plane just above / below it (see the list above).
   std::vector<std::uint8_t> copy_above, copy_below;
 };

@@ -148,18 +148,38 @@ Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressM
     ensure_refined(set, options);
     std::size_t inserted = 0;
     cache.plane_changed.assign(n, 0);
+    // Each proposed point in turn (add_steiner_points takes a list one point at a time,
+    // so this is the same as passing the plane's list); where one adds nothing (it lands
+    // on a vertex or a contour: exact location), its alternative goes in after all of them.
+    std::vector<std::vector<geom::Point2>> alternatives(n);
     for (std::size_t i = 0; i < round_proposals.steiner.size(); ++i) {
-      if (round_proposals.steiner[i].empty()) continue;
-      const std::size_t k = set.refined[i]->add_steiner_points(round_proposals.steiner[i]);
+      const std::vector<geom::Point2>& points = round_proposals.steiner[i];
+      for (std::size_t k = 0; k < points.size(); ++k) {
+        const std::size_t added = set.refined[i]->add_steiner_points({points[k]});
+        inserted += added;
+        if (added > 0) cache.plane_changed[i] = 1;
+        const auto& alt = round_proposals.steiner_alternative;
+        if (added == 0 && i < alt.size() && k < alt[i].size() && alt[i][k].plane < n)
+          alternatives[alt[i][k].plane].push_back(alt[i][k].point);
 #ifdef STRATA_DEBUG_MANIFOLD
-      for (const geom::Point2& q : round_proposals.steiner[i]) std::fprintf(stderr, "steiner plane %zu: (%.17g %.17g)\n", i, q.x, q.y);
-      std::fprintf(stderr, "  %zu inserted, plane now %zu points\n", k, set.refined[i]->triangulation().points().size());
+        std::fprintf(stderr, "steiner plane %zu: (%.17g %.17g) %s\n", i, points[k].x, points[k].y,
+                     added ? "inserted" : "not inserted");
 #endif
-      if (k == 0) continue;
-      inserted += k;
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (alternatives[i].empty()) continue;
+      const std::size_t added = set.refined[i]->add_steiner_points(alternatives[i]);
+#ifdef STRATA_DEBUG_MANIFOLD
+      for (const geom::Point2& q : alternatives[i]) std::fprintf(stderr, "alternative plane %zu: (%.17g %.17g)\n", i, q.x, q.y);
+#endif
+      inserted += added;
+      if (added > 0) cache.plane_changed[i] = 1;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!cache.plane_changed[i]) continue;
       set.source = nullptr;  // no longer what refine_planes makes
       set.stats[i] = set.refined[i]->stats();
-      cache.plane_changed[i] = 1;
       planes[i] = mesh_of(set, i);
     }
     planes_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
