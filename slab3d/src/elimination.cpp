@@ -38,15 +38,17 @@ bool touches_facet_tet(const SlabTets& g, const std::vector<std::uint8_t>& keep,
 }  // namespace
 
 TetCounts count_kept(const SlabTets& g, const std::vector<std::uint8_t>& keep) {
+  // The kinds are in ranges (t1, then t2, then t12: SlabTets), so this sums keep over
+  // each range instead of reading the kind of every tet.
+  auto kept_in = [&](std::size_t from, std::size_t to) {
+    std::size_t c = 0;
+    for (std::size_t t = from; t < to; ++t) c += keep[t] != 0;
+    return c;
+  };
   TetCounts c;
-  for (std::size_t t = 0; t < g.size(); ++t) {
-    if (!keep[t]) continue;
-    switch (g.kind[t]) {
-      case geom::TetKind::T1: ++c.t1; break;
-      case geom::TetKind::T2: ++c.t2; break;
-      case geom::TetKind::T12: ++c.t12; break;
-    }
-  }
+  c.t1 = kept_in(0, g.t1_count);
+  c.t2 = kept_in(g.t1_count, g.first_t12());
+  c.t12 = kept_in(g.first_t12(), g.size());
   return c;
 }
 
@@ -74,11 +76,9 @@ std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::vector<std::uint
   std::uint32_t search = 0;
   // After the first pass only a tet whose sigma lies in a removed tet can change its
   // verdict: else no tet holding sigma was removed and its component is the same.
-  // dirty[x] == pass: slab vertex x belongs to a tet removed by the previous pass.
-  std::uint32_t vertices = g.lower_vertices;
-  for (const auto& tv : g.v)
-    for (std::uint32_t x : tv) vertices = std::max(vertices, x + 1);
-  std::vector<std::uint32_t> dirty(vertices, 0);
+  // dirty[x] == pass: slab vertex x belongs to a tet removed by the previous pass (sized
+  // on demand: a vertex beyond its end is not dirty).
+  std::vector<std::uint32_t> dirty;
   std::vector<std::uint32_t> component, removed;
   for (std::uint32_t pass = 1;; ++pass) {
     removed.clear();
@@ -91,7 +91,10 @@ std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::vector<std::uint
         if (g.kind[t] == facet_kind) continue;
         const int size = meets_in(g.kind[t], facet_kind);
         const std::uint32_t sigma[2] = {g.v[t][size == 1 ? 3 : 2 * p], g.v[t][size == 1 ? 3 : 2 * p + 1]};
-        if (pass > 1 && (dirty[sigma[0]] != pass || (size == 2 && dirty[sigma[1]] != pass))) continue;
+        if (pass > 1) {
+          auto is_dirty = [&](std::uint32_t x) { return x < dirty.size() && dirty[x] == pass; };
+          if (!is_dirty(sigma[0]) || (size == 2 && !is_dirty(sigma[1]))) continue;
+        }
         if (touches_facet_tet(g, keep, t, p, size, facet_kind)) continue;  // the common case
         // The kept tets around sigma reachable across faces containing sigma.
         ++search;
@@ -121,12 +124,15 @@ std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::vector<std::uint
         }
       }
     }
-    for (std::uint32_t u : removed) {
-      keep[u] = 0;
-      for (std::uint32_t x : g.v[u]) dirty[x] = pass + 1;
-    }
+    for (std::uint32_t u : removed) keep[u] = 0;
     passes.push_back(count_kept(g, keep));
     if (removed.empty()) break;
+    for (std::uint32_t u : removed) {
+      for (std::uint32_t x : g.v[u]) {
+        if (x >= dirty.size()) dirty.resize(x + 1, 0);  // grows geometrically
+        dirty[x] = pass + 1;
+      }
+    }
   }
   return passes;
 }
