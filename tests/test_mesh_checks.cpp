@@ -125,6 +125,89 @@ STRATA_TEST(two_cubes_sharing_a_vertex_are_not_vertex_manifold) {
   CHECK(!c.passes());
 }
 
+// The vertex-link test against a brute force written here: the link of v (the edge
+// opposite v of each triangle at v, undirected) is manifold when it is one cycle or one
+// path: connected, no vertex of degree above 2, and 0 or 2 of degree 1. The meshes are
+// fans around vertex 0 (closed or open, either orientation per triangle, some with a
+// second fan pinched in at a link vertex or at vertex 0) plus random triangles, so links
+// of every shape occur: a directed cycle, cycles with a flipped triangle, figure eights,
+// two cycles, paths.
+namespace {
+bool brute_force_link_is_manifold(const SurfaceMesh& m, std::uint32_t v) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  for (const auto& f : m.triangles)
+    for (int k = 0; k < 3; ++k)
+      if (f[k] == v) edges.emplace_back(f[(k + 1) % 3], f[(k + 2) % 3]);
+  if (edges.empty()) return true;
+  std::vector<int> degree(m.vertices.size(), 0);
+  for (const auto& [a, b] : edges) ++degree[a], ++degree[b];
+  std::vector<std::uint32_t> reached = {edges[0].first};  // a search over the link's edges
+  std::vector<bool> seen(m.vertices.size(), false);
+  seen[edges[0].first] = true;
+  for (std::size_t head = 0; head < reached.size(); ++head)
+    for (const auto& [a, b] : edges)
+      for (const auto& [from, to] : {std::pair{a, b}, std::pair{b, a}})
+        if (from == reached[head] && !seen[to]) {
+          seen[to] = true;
+          reached.push_back(to);
+        }
+  int ends = 0;
+  for (std::uint32_t x = 0; x < m.vertices.size(); ++x) {
+    if (degree[x] == 0) continue;
+    if (degree[x] > 2 || !seen[x]) return false;
+    if (degree[x] == 1) ++ends;
+  }
+  return ends == 0 || ends == 2;
+}
+}  // namespace
+
+STRATA_TEST(vertex_link_test_matches_brute_force_on_fans_and_soups) {
+  Rng rng{2026};
+  int manifold = 0, nonmanifold = 0, cycles = 0;
+  for (int round = 0; round < 3000; ++round) {
+    SurfaceMesh m;
+    const int nv = 10;
+    for (int i = 0; i < nv; ++i) m.vertices.push_back({rng.unit(), rng.unit(), rng.unit()});
+    auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+      if (rng.below(8) == 0) std::swap(b, c);  // sometimes flipped
+      m.triangles.push_back({a, b, c});
+    };
+    const int k = 2 + rng.below(6);  // a fan of k triangles around vertex 0 over 1..k (+1)
+    const bool closed = rng.below(3) != 0;
+    for (int i = 0; i < k; ++i) {
+      const auto a = static_cast<std::uint32_t>(1 + i);
+      const auto b = static_cast<std::uint32_t>(closed ? 1 + (i + 1) % k : 2 + i);
+      add(0, a, b);
+    }
+    if (rng.below(4) == 0) {  // a second fan at vertex 0, sharing link vertex 1 or none
+      const std::uint32_t w = rng.below(2) ? 1 : 8;
+      add(0, w, 9);
+      add(0, 9, 7);
+      add(0, 7, w);
+    }
+    for (int extra = rng.below(3); extra > 0; --extra) {
+      const auto a = static_cast<std::uint32_t>(rng.below(nv));
+      const auto b = static_cast<std::uint32_t>(rng.below(nv));
+      const auto c = static_cast<std::uint32_t>(rng.below(nv));
+      if (a != b && b != c && c != a) add(a, b, c);
+    }
+    std::uint32_t expected = 0;
+    for (std::uint32_t v = 0; v < static_cast<std::uint32_t>(nv); ++v)
+      if (!brute_force_link_is_manifold(m, v)) ++expected;
+    CHECK_EQ(g::analyze_topology(m).nonmanifold_vertices, expected);
+    if (brute_force_link_is_manifold(m, 0)) {
+      ++manifold;
+      if (closed) ++cycles;
+    } else {
+      ++nonmanifold;
+    }
+  }
+  // Both kinds of link at vertex 0, closed ones among them, occur often.
+  CHECK(manifold > 500);
+  CHECK(nonmanifold > 500);
+  CHECK(cycles > 300);
+}
+
 STRATA_TEST(three_triangles_on_one_edge_are_not_edge_manifold) {
   SurfaceMesh m;
   m.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}};

@@ -61,13 +61,42 @@ bool index_degenerate(const std::array<std::uint32_t, 3>& f) {
   return f[0] == f[1] || f[1] == f[2] || f[2] == f[0];
 }
 
-// Is the link of a vertex (its edges (a, b), one per incident triangle) a single cycle or
-// a single path? The vectors are scratch space, reused from vertex to vertex.
+// Scratch space of the link tests, reused from vertex to vertex.
 struct LinkScratch {
   std::vector<std::uint32_t> ids, degree;
+  std::vector<std::uint8_t> used;
   UnionFind uf{0};
 };
+
+// The fast test of link_is_one_fan for the common case, a closed disk around the vertex: the edges, as
+// the triangles orient them, chain a -> b into one directed cycle through all of them.
+// It follows the chain from the first edge, each step taking the first edge leaving the
+// current vertex, and gives up (to the general test below) at an edge used twice or an
+// end. If it returns to the start having used every edge once, every link vertex is the
+// tail of exactly one edge (the first edge leaving it was the one taken) and the head of
+// exactly one, so the link is one cycle and the general test would say so too.
+bool link_is_one_directed_cycle(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& link,
+                                LinkScratch& w) {
+  const std::size_t n = link.size();
+  w.used.assign(n, 0);
+  std::size_t e = 0, used = 0;
+  for (;;) {
+    if (w.used[e]) return false;
+    w.used[e] = 1;
+    ++used;
+    const std::uint32_t x = link[e].second;
+    if (x == link[0].first) return used == n;
+    std::size_t k = 0;
+    while (k < n && link[k].first != x) ++k;
+    if (k == n) return false;
+    e = k;
+  }
+}
+
+// Is the link of a vertex (its edges (a, b), one per incident triangle) a single cycle or
+// a single path?
 bool link_is_one_fan(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& link, LinkScratch& w) {
+  if (link_is_one_directed_cycle(link, w)) return true;
   w.ids.clear();
   for (const auto& [a, b] : link) {
     w.ids.push_back(a);
