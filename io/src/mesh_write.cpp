@@ -1,6 +1,7 @@
 // Mesh writers: OBJ, OFF, PLY, STL, VTK polydata (surfaces); VTK unstructured grid and
 // Medit .mesh (tetrahedra). See mesh_io.hpp for the promises (exact text round trip,
 // deterministic bytes).
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -20,40 +21,53 @@ using geom::Point3;
 using geom::SurfaceMesh;
 using geom::TetMesh;
 
-// Text buffer with the number formats every text writer shares.
+// Text buffer with the number formats every text writer shares. It writes into a
+// string it grows in large steps (the unused tail is cut off by data()), so that a
+// number costs its formatting and no per-character append.
 class Text {
  public:
   // The shortest text that reads back as exactly v (std::to_chars; "0.1", not
   // "0.10000000000000001"), independent of the locale.
   Text& num(double v) {
-    char buf[40];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    s_.append(buf, static_cast<std::size_t>(r.ptr - buf));
+    char* p = room(kNumberRoom);
+    used_ += static_cast<std::size_t>(std::to_chars(p, p + kNumberRoom, v).ptr - p);
     return *this;
   }
   Text& num(std::uint64_t v) {
-    char buf[24];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    s_.append(buf, static_cast<std::size_t>(r.ptr - buf));
+    char* p = room(kNumberRoom);
+    used_ += static_cast<std::size_t>(std::to_chars(p, p + kNumberRoom, v).ptr - p);
     return *this;
   }
   Text& point(const Point3& p) { return num(p.x).sp().num(p.y).sp().num(p.z); }
-  Text& sp() {
-    s_ += ' ';
-    return *this;
-  }
-  Text& nl() {
-    s_ += '\n';
-    return *this;
-  }
+  Text& sp() { return put(' '); }
+  Text& nl() { return put('\n'); }
   Text& str(const char* t) {
-    s_ += t;
+    const std::size_t k = std::strlen(t);
+    std::memcpy(room(k), t, k);
+    used_ += k;
     return *this;
   }
-  std::string& data() { return s_; }
+  /// The text written so far (the buffer is cut to it).
+  std::string& data() {
+    s_.resize(used_);
+    return s_;
+  }
 
  private:
+  // Enough for any double in shortest form (at most 24 characters) or any uint64 (20).
+  static constexpr std::size_t kNumberRoom = 32;
+  Text& put(char c) {
+    *room(1) = c;
+    ++used_;
+    return *this;
+  }
+  // Room for k more characters at the end of the text.
+  char* room(std::size_t k) {
+    if (s_.size() - used_ < k) s_.resize(std::max(2 * s_.size(), used_ + k + 4096));
+    return &s_[used_];
+  }
   std::string s_;
+  std::size_t used_ = 0;
 };
 
 // Little-endian byte encoding, independent of the host.
