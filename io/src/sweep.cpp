@@ -170,8 +170,15 @@ class Sweep {
   Id next(Id v) const { return v + 1 == start_[cid_[v] + 1] ? start_[cid_[v]] : v + 1; }
   Id prev(Id v) const { return v == start_[cid_[v]] ? start_[cid_[v] + 1] - 1 : v - 1; }
 
-  // +1 if q lies above the line of s (left of lo -> hi), -1 below, 0 on it.
-  int side(Id s, const Point2& q) const { return geom::orient2d(p_[lo_[s]], p_[hi_[s]], q); }
+  // +1 if q lies above the line of s (left of lo -> hi), -1 below, 0 on it. An endpoint
+  // of s is on it: the sweep asks that at every event (of the segments ending there),
+  // where the float filter of orient2d cannot decide an exact zero.
+  int side(Id s, const Point2& q) const {
+    const Point2& lo = p_[lo_[s]];
+    const Point2& hi = p_[hi_[s]];
+    if (q == hi || q == lo) return 0;
+    return geom::orient2d(lo, hi, q);
+  }
 
   bool below_at_sweep(Id s, Id t) const {
     if (s == t) return false;
