@@ -97,6 +97,17 @@ STRATA_TEST(regress_hole_centred_on_a_vertex_gets_a_point_in_its_own_plane) {
   }
 }
 
+// rnd3 e0198 of fuzz_reconstruct (as .cnt; the defect needs skeleton points off, which the
+// replay uses for odd-sized inputs and `strata reconstruct` only with --no-skeleton). After
+// the repair's section copies, a diamond vertex v of a copy is reached by a hole made of two
+// admissible t12s on a contour edge ab of the next section, which elimination (c) removed
+// (an outside edge of v's plane cuts them off from ab's facet tet); filling them pinches a
+// and b. Their sphere centres, in ab's plane (outside its region), now open the hole there.
+STRATA_TEST(regress_hole_of_cut_off_t12s_gets_points_in_the_other_plane) {
+  const io::CntDocument d = io::read_cnt(std::string(STRATA_TEST_DATA_DIR) + "/regress/steiner_cut_off_hole_e0198.cnt");
+  strata::test::check_manifold_case(d.stack, "steiner_cut_off_hole_e0198.cnt");
+}
+
 STRATA_TEST(pixel_phantoms) {
   using Make = phantoms::Phantom (*)(const phantoms::Options&);
   const std::pair<Make, const char*> makers[] = {

@@ -1033,6 +1033,7 @@ class Repairer {
       const auto tr = facet_triangle(node.slab, node.tet);
       if (tr.first == i && !planes_[i].inside[tr.second]) reaches[cu.find(j)] = 1;
     }
+    bool proposed = false;
     for (std::uint32_t j = 0; j < n; ++j) {
       const Node& node = nodes_[j];
       if (node.kept || node.admissible || reaches[cu.find(j)]) continue;
@@ -1051,6 +1052,28 @@ class Repairer {
       // splits the hole's triangle so that its pieces have other circumcentres.
       const bool hangs = is_facet_tet(node.slab, node.tet) && facet_triangle(node.slab, node.tet).first != i;
       push_steiner(i, x, hangs ? facet_centroid(node.slab, node.tet) : SteinerAlternative{});
+      proposed = true;
+    }
+    if (proposed) return;
+    manifold();  // sets pinch_
+    if (pinch_ != kNone) return;  // pinched: propose_slit_split's case
+    // Holes made only of admissible tets that elimination (c) removed (e.g. t12s on a
+    // contour edge ab of the other plane, cut off from ab's own facet tets by an outside
+    // edge of v's plane around ab), and that the repair could not fill: each such t12's
+    // sphere centre, projected on the other plane, as a Steiner point there. Nearer to
+    // that centre than a and b, the point takes the t12 off ab; where it falls outside
+    // that plane's region, elimination (b) opens the hole to the exterior there.
+    for (std::uint32_t j = 0; j < n; ++j) {
+      const Node& node = nodes_[j];
+      if (node.kept || !node.admissible || reaches[cu.find(j)] || is_facet_tet(node.slab, node.tet)) continue;
+      geom::Point2 x;
+      if (!sphere_centre(node.slab, node.tet, x)) continue;
+      if (!std::isfinite(x.x) || !std::isfinite(x.y) || !geom::in_exact_range(x)) continue;
+      const std::uint32_t o = node.slab == i ? i + 1 : i - 1;
+      const geom::Point2 lo{std::min(lo_[i].x, lo_[o].x), std::min(lo_[i].y, lo_[o].y)};
+      const geom::Point2 hi{std::max(hi_[i].x, hi_[o].x), std::max(hi_[i].y, hi_[o].y)};
+      if (x.x < lo.x || x.y < lo.y || x.x > hi.x || x.y > hi.y) continue;
+      push_steiner(o, x, {});
     }
   }
 

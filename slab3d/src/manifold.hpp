@@ -40,7 +40,9 @@
 //     projected sphere centres of the tets of each hole; where a hole's t1 / t2 hangs
 //     from v because v is exactly the circumcentre of its facet -- the centre is v
 //     itself -- a point inside that facet, in the hole's own plane, instead: the hole's
-//     triangles then have other circumcentres and later rounds move them off v), or, where it has no hole but
+//     triangles then have other circumcentres and later rounds move them off v); for a
+//     hole made only of admissible t12s that (c) removed (cut off around their edge of
+//     the other plane), their sphere centres in that other plane; or, where it has no hole but
 //     is pinched at a vertex w of its own plane (the solid slit along the region edge
 //     vw, the t12 over it gone below and above), the middle of vw;
 //   - a copy of its plane on the solid side for a vertex of a cap (solid on one side);
