@@ -10,12 +10,14 @@
 // contour the region stays on the same side.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <utility>
 
 #include "hilbert.hpp"
 #include "strata/delaunay2d/plane.hpp"
 #include "strata/geom/predicates.hpp"
+#include "predicates_inline.hpp"  // geom::fast
 
 namespace strata::delaunay2d {
 
@@ -811,12 +813,15 @@ double exit_parameter(const Triangulation& t, const Triangle& tr, const geom::Po
                       int* edge = nullptr) {
   double best = INFINITY;
   leaves = false;
+  // (Each vertex read once; per edge the same operations, in the same order, as the
+  // textbook loop over edges (p, q) = (v[i + 1], v[i + 2]).)
+  const bool finite = std::max(tr.v[0], std::max(tr.v[1], tr.v[2])) != kInfiniteVertex;
+  const int skip = finite ? -1 : tr.v[0] == kInfiniteVertex ? 0 : tr.v[1] == kInfiniteVertex ? 1 : 2;
   for (int i = 0; i < 3; ++i) {
-    const VertexId p = tr.v[kNext[i]];
-    const VertexId q = tr.v[kPrev[i]];
-    if (p == kInfiniteVertex || q == kInfiniteVertex) continue;
-    const geom::Point2& pp = t.point(p);
-    const geom::Point2& pq = t.point(q);
+    // The finite edges: all three, or the one opposite the infinite vertex.
+    if (skip >= 0 && i != skip) continue;
+    const geom::Point2& pp = t.point(tr.v[kNext[i]]);
+    const geom::Point2& pq = t.point(tr.v[kPrev[i]]);
     const double ex = pq.x - pp.x;
     const double ey = pq.y - pp.y;
     // side(s) = e x (a + d s - pp), s = u / len; positive on the left (inside, ccw).
@@ -826,8 +831,9 @@ double exit_parameter(const Triangulation& t, const Triangle& tr, const geom::Po
     const double s = -at0 / slope;
     const double cross_u = s * len;
     leaves = true;
-    if (std::max(cross_u, u) < best && edge != nullptr) *edge = i;
-    best = std::min(best, std::max(cross_u, u));
+    const double at = std::max(cross_u, u);
+    if (at < best && edge != nullptr) *edge = i;
+    best = std::min(best, at);
   }
   return best;
 }
@@ -846,6 +852,103 @@ struct PieceCrossing {
   geom::Point2 x;
   std::uint32_t walk;  // 2 * segment index + direction of the walk that found it
 };
+
+// A segment clipped to the bounding box: the part walked.
+struct ClippedSegment {
+  geom::Point2 a;
+  geom::Point2 b;
+  bool walked;  // finite and meets the box
+};
+
+// One sample of a phase-0 walk from a to b, kept for phase 1, which walks the same
+// segment from the same end with the same steps while it is outside the region: the
+// location of the sample at parameter u, found by tri_.locate(x, hint), and where the
+// segment leaves that triangle.
+struct WalkSample {
+  double u;
+  Location loc;
+  TriangleId hint;
+  double out;
+  int edge;
+  bool leaves;
+};
+
+// Points already located strictly inside a triangle (the triangulation does not change
+// while the walks run, so such a point is still there): the walks of step (d) start at
+// the segments' ends, and the ends are Voronoi vertices shared by two or three segments.
+// Open addressing on the coordinates' bits; a point matches only an equal point.
+class FaceCache {
+ public:
+  explicit FaceCache(std::size_t points) {
+    std::size_t size = 16;
+    while (size < 2 * points) size <<= 1;
+    slots_.assign(size, Slot{{0, 0}, kNoTriangle});
+    mask_ = size - 1;
+  }
+  // The triangle holding x strictly inside, if recorded; else kNoTriangle.
+  TriangleId find(const geom::Point2& x) const {
+    for (std::size_t i = slot(x);; i = (i + 1) & mask_) {
+      const Slot& s = slots_[i];
+      if (s.triangle == kNoTriangle || s.x == x) return s.triangle;
+    }
+  }
+  // Records x strictly inside t (at most `points` distinct points).
+  void add(const geom::Point2& x, TriangleId t) {
+    for (std::size_t i = slot(x);; i = (i + 1) & mask_) {
+      Slot& s = slots_[i];
+      if (s.triangle == kNoTriangle) {
+        s = Slot{x, t};
+        return;
+      }
+      if (s.x == x) return;
+    }
+  }
+
+ private:
+  struct Slot {
+    geom::Point2 x;
+    TriangleId triangle;
+  };
+  std::size_t slot(const geom::Point2& x) const {
+    std::uint64_t bx = 0;
+    std::uint64_t by = 0;
+    std::memcpy(&bx, &x.x, sizeof bx);
+    std::memcpy(&by, &x.y, sizeof by);
+    const std::uint64_t h = (bx ^ (by * 0x9E3779B97F4A7C15ull)) * 0xC2B2AE3D27D4EB4Full;
+    return static_cast<std::size_t>(h >> 32) & mask_;
+  }
+  std::vector<Slot> slots_;
+  std::size_t mask_ = 0;
+};
+
+bool same_location(const Location& l, const Location& r) {
+  return l.kind == r.kind && l.triangle == r.triangle && l.index == r.index;
+}
+
+// Point location for the walks of step (d), equal to t.locate(x, hint) (the walks'
+// results, and the hint of the next call, are those of locate): when x is strictly
+// inside the finite triangle `guess` (the neighbour across the edge the walk left by,
+// exactly: three orientation predicates), locate finds that triangle too, from any start
+// (a point strictly inside one triangle is in no other); else locate itself is asked.
+Location locate_along(const Triangulation& t, const geom::Point2& x, TriangleId hint,
+                      TriangleId guess) {
+  if (guess != kNoTriangle) {
+    const Triangle& tr = t.triangle(guess);
+    if (std::max(tr.v[0], std::max(tr.v[1], tr.v[2])) != kInfiniteVertex) {
+      const geom::Point2& p0 = t.point(tr.v[0]);
+      const geom::Point2& p1 = t.point(tr.v[1]);
+      const geom::Point2& p2 = t.point(tr.v[2]);
+      if (geom::fast::orient2d(p0, p1, x) > 0 && geom::fast::orient2d(p1, p2, x) > 0 &&
+          geom::fast::orient2d(p2, p0, x) > 0) {
+        Location loc;
+        loc.kind = Location::Kind::Face;
+        loc.triangle = guess;
+        return loc;
+      }
+    }
+  }
+  return t.locate(x, hint);
+}
 
 }  // namespace
 
@@ -874,32 +977,66 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
   // starts near where the last one ended: the location cost is then linear. Points and
   // crossings are inserted in the segments' given order, as they come from the caller.
   std::vector<std::uint32_t> walk_order;
+  std::vector<ClippedSegment> clipped(segments.size());
   {
     std::vector<geom::Point2> middles(segments.size(), geom::Point2{0, 0});
     for (std::size_t k = 0; k < segments.size(); ++k) {
       const Segment2& s = segments[k];
-      if (finite_point(s.a) && finite_point(s.b))
-        middles[k] = {s.a.x * 0.5 + s.b.x * 0.5, s.a.y * 0.5 + s.b.y * 0.5};
+      ClippedSegment& c = clipped[k];
+      c.walked = false;
+      if (!finite_point(s.a) || !finite_point(s.b)) continue;
+      middles[k] = {s.a.x * 0.5 + s.b.x * 0.5, s.a.y * 0.5 + s.b.y * 0.5};
+      const geom::Point2 d{s.b.x - s.a.x, s.b.y - s.a.y};
+      double t0 = 0.0;
+      double t1 = 1.0;
+      if (!clip(box, s.a, d, t0, t1)) continue;
+      c.a = {s.a.x + d.x * t0, s.a.y + d.y * t0};
+      c.b = {s.a.x + d.x * t1, s.a.y + d.y * t1};
+      c.walked = true;
     }
     walk_order = hilbert_order(middles);
   }
+  // The forward walks of phase 0, sample by sample, for phase 1 (see WalkSample).
+  std::vector<WalkSample> samples;
+  std::vector<std::uint32_t> samples_from(segments.size(), 0);
+  std::vector<std::uint32_t> samples_to(segments.size(), 0);
   std::uint32_t walk = 0;  // tag of the walk in progress
-  const auto find_crossings = [&](const geom::Point2& a, const geom::Point2& b) {
+  // Location of a sample (= tri_.locate(x, hint)); a walk's first sample is an end of its
+  // segment, looked up among the ends located before.
+  FaceCache ends(3 * segments.size());
+  const auto locate_sample = [&](const geom::Point2& x, TriangleId guess, bool first) {
+    if (first) {
+      const TriangleId t = ends.find(x);
+      if (t != kNoTriangle) {
+        Location loc;
+        loc.kind = Location::Kind::Face;
+        loc.triangle = t;
+        return loc;
+      }
+    }
+    const Location loc = locate_along(tri_, x, hint, guess);
+    if (first && loc.kind == Location::Kind::Face) ends.add(x, loc.triangle);
+    return loc;
+  };
+  const auto find_crossings = [&](const geom::Point2& a, const geom::Point2& b, bool keep) {
     const geom::Point2 ab{b.x - a.x, b.y - a.y};
     const double len = std::sqrt(dist2(a, b));
     if (!(len > 0)) return;
     const double nudge = std::max(len * 1e-9, diag * 1e-12);
     const double min_step = std::max(len / 1024, diag * 1e-6);  // along an edge, say
+    TriangleId guess = kNoTriangle;
     for (double u = 0; u <= len;) {
       const geom::Point2 x = lerp(a, b, u / len);
       if (!geom::in_exact_range(x)) break;
-      const Location loc = tri_.locate(x, hint);
+      const TriangleId from = hint;
+      const Location loc = locate_sample(x, guess, u == 0);
       if (loc.kind == Location::Kind::None) break;
       hint = loc.triangle;
       const Triangle& tr = tri_.triangle(loc.triangle);
       bool leaves = false;
       int edge = -1;
       const double out = exit_parameter(tri_, tr, a, ab, len, u, leaves, &edge);
+      if (keep) samples.push_back({u, loc, from, out, edge, leaves});
       if (!leaves || out > len) break;
       if (edge >= 0 && ((contour_bits(loc.triangle) >> edge) & 1u)) {
         VertexId p = tr.v[kNext[edge]];
@@ -912,41 +1049,61 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
         if (next_[p] == q && t > 0.25 && t < 0.75) crossings.push_back({p, q, lerp(pp, pq, t), walk});
       }
       // Progress: past the exit, or (x on an edge or a vertex, the exit behind it) one step.
-      u = out > u ? out + nudge : u + min_step;
+      if (out > u) {
+        u = out + nudge;
+        guess = edge >= 0 ? tr.n[edge] : kNoTriangle;
+      } else {
+        u = u + min_step;
+        guess = kNoTriangle;
+      }
     }
   };
   for (const std::uint32_t k : walk_order) {
-    const Segment2& s = segments[k];
-    if (!s.separates || !finite_point(s.a) || !finite_point(s.b)) continue;
-    const geom::Point2 d{s.b.x - s.a.x, s.b.y - s.a.y};
-    double t0 = 0.0;
-    double t1 = 1.0;
-    if (!clip(box, s.a, d, t0, t1)) continue;
-    const geom::Point2 a{s.a.x + d.x * t0, s.a.y + d.y * t0};
-    const geom::Point2 b{s.a.x + d.x * t1, s.a.y + d.y * t1};
+    const ClippedSegment& c = clipped[k];
+    if (!segments[k].separates || !c.walked) continue;
+    samples_from[k] = static_cast<std::uint32_t>(samples.size());
     walk = 2 * k;
-    find_crossings(a, b);
+    find_crossings(c.a, c.b, true);
+    samples_to[k] = static_cast<std::uint32_t>(samples.size());
     walk = 2 * k + 1;
-    find_crossings(b, a);
+    find_crossings(c.b, c.a, false);
   }
   for (const std::uint32_t k : walk_order) {
-    const Segment2& s = segments[k];
-    if (!finite_point(s.a) || !finite_point(s.b)) continue;
-    const geom::Point2 d{s.b.x - s.a.x, s.b.y - s.a.y};
-    double t0 = 0.0;
-    double t1 = 1.0;
-    if (!clip(box, s.a, d, t0, t1)) continue;
-    const geom::Point2 a{s.a.x + d.x * t0, s.a.y + d.y * t0};
-    const geom::Point2 b{s.a.x + d.x * t1, s.a.y + d.y * t1};
+    const ClippedSegment& c = clipped[k];
+    if (!c.walked) continue;
+    const geom::Point2& a = c.a;
+    const geom::Point2& b = c.b;
     const geom::Point2 ab{b.x - a.x, b.y - a.y};
     const double len = std::sqrt(dist2(a, b));
     if (!(len > 0)) continue;
     const double min_step = std::max(len / 1024, diag * 1e-6);
     const double nudge = std::max(len * 1e-9, diag * 1e-12);  // progress past an edge
+    // Phase 0's samples of this segment (forward walk), while this walk repeats them.
+    const WalkSample* kept = nullptr;
+    const WalkSample* kept_end = nullptr;
+    if (segments[k].separates) {
+      kept = samples.data() + samples_from[k];
+      kept_end = samples.data() + samples_to[k];
+    }
+    TriangleId guess = kNoTriangle;
     for (double u = 0; u <= len;) {
       const geom::Point2 x = lerp(a, b, u / len);
       if (!geom::in_exact_range(x)) break;
-      const Location loc = tri_.locate(x, hint);
+      // The sample is phase 0's if at the same u (the same point) and located from the
+      // same hint, or inside one triangle (then any hint finds it).
+      Location loc;
+      const WalkSample* same = nullptr;
+      if (kept != kept_end && kept->u == u) {
+        if (kept->loc.kind == Location::Kind::Face || kept->hint == hint) {
+          loc = kept->loc;
+        } else {
+          loc = locate_sample(x, guess, u == 0);
+        }
+        if (same_location(loc, kept->loc)) same = kept++;
+      } else {
+        loc = locate_sample(x, guess, u == 0);
+      }
+      if (same == nullptr) kept = kept_end;
       if (loc.kind == Location::Kind::None) break;
       hint = loc.triangle;
       const Triangle& tr = tri_.triangle(loc.triangle);
@@ -958,11 +1115,21 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
         // (beyond the hull: to where it crosses the line of this hull edge; if it never
         // does, the rest of the segment is beyond the hull).
         bool leaves = false;
-        const double out = exit_parameter(tri_, tr, a, ab, len, u, leaves);
+        int edge = -1;
+        double out;
+        if (same != nullptr) {
+          out = same->out;
+          leaves = same->leaves;
+          edge = same->edge;
+        } else {
+          out = exit_parameter(tri_, tr, a, ab, len, u, leaves, &edge);
+        }
         if (!leaves) break;
+        guess = out > u && edge >= 0 ? tr.n[edge] : kNoTriangle;
         u = std::max(out, u) + nudge;
         continue;
       }
+      guess = kNoTriangle;
       VertexId start = tr.v[0] != kInfiniteVertex ? tr.v[0] : tr.v[1];
       const VertexId near = nearest_vertex(tri_, x, start);
       // Distance to the contour, estimated from the pieces at the nearest vertex and at
