@@ -1,6 +1,8 @@
 // The Hilbert key behind the spatial insertion orders (delaunay2d/src/hilbert.cpp, a
 // table-driven state machine) against the textbook rotate-and-reflect loop, and the
 // defining property of the curve: consecutive keys are neighbouring cells.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <utility>
@@ -10,6 +12,7 @@
 #include "hilbert.hpp"
 
 using strata::delaunay2d::hilbert_key;
+using strata::delaunay2d::hilbert_order;
 using strata::delaunay2d::kHilbertBits;
 
 namespace {
@@ -87,6 +90,57 @@ STRATA_TEST(hilbert_keys_of_a_corner_block_are_a_path_of_neighbours) {
     if (dx + dy != 1) ++jumps;
   }
   CHECK_EQ(jumps, 0);
+}
+
+// hilbert_order against its definition: indices sorted by (key, index), the key of a point
+// being that of its cell on the grid hilbert_order lays over the bounding box (the same
+// mapping, restated; the order of the pairs is what the radix sort must reproduce).
+std::vector<std::uint32_t> reference_order(const std::vector<strata::geom::Point2>& points) {
+  double lo_x = points[0].x, hi_x = points[0].x, lo_y = points[0].y, hi_y = points[0].y;
+  for (const auto& p : points) {
+    lo_x = std::min(lo_x, p.x);
+    hi_x = std::max(hi_x, p.x);
+    lo_y = std::min(lo_y, p.y);
+    hi_y = std::max(hi_y, p.y);
+  }
+  const double span = std::max(hi_x * 0.5 - lo_x * 0.5, hi_y * 0.5 - lo_y * 0.5);
+  const double cells = static_cast<double>(kSide - 1);
+  const double scale = span > 0 ? cells / span * 0.5 : 0.0;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
+  for (std::uint32_t i = 0; i < points.size(); ++i) {
+    const double fx = (points[i].x * 0.5 - lo_x * 0.5) * scale;
+    const double fy = (points[i].y * 0.5 - lo_y * 0.5) * scale;
+    keyed.push_back({reference_key(static_cast<std::uint32_t>(std::clamp(fx, 0.0, cells)),
+                                   static_cast<std::uint32_t>(std::clamp(fy, 0.0, cells))),
+                     i});
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::uint32_t> order;
+  for (const auto& k : keyed) order.push_back(k.second);
+  return order;
+}
+
+STRATA_TEST(hilbert_order_sorts_by_key_then_index) {
+  // Sizes on both sides of the switch to the radix sort, with repeated points (equal
+  // keys: ties by index), clustered points (keys sharing their high digits) and spread ones.
+  std::uint64_t state = 0x2545F4914F6CDD1Dull;
+  int mismatches = 0;
+  for (const std::size_t n : {1u, 2u, 7u, 255u, 256u, 257u, 1000u, 5000u, 20000u}) {
+    for (int kind = 0; kind < 3; ++kind) {
+      std::vector<strata::geom::Point2> pts;
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::uint64_t r = next_random(state);
+        const double x = static_cast<double>(r & 0xFFFF) / 7.0;
+        const double y = static_cast<double>((r >> 16) & 0xFFFF) / 3.0;
+        if (kind == 0) pts.push_back({x, y});
+        if (kind == 1) pts.push_back({std::floor(x / 512), std::floor(y / 1024)});  // repeats
+        if (kind == 2) pts.push_back({1e6 + x * 1e-6, -5.0 + y * 1e-9});           // a cluster
+      }
+      if (hilbert_order(pts) != reference_order(pts)) ++mismatches;
+    }
+  }
+  CHECK_EQ(mismatches, 0);
+  CHECK(hilbert_order({}).empty());
 }
 
 STRATA_TEST_MAIN()

@@ -47,16 +47,77 @@ constexpr HilbertTables make_hilbert_tables() {
 
 constexpr HilbertTables kHilbert = make_hilbert_tables();
 
+// Three levels per lookup: from a state and the cell's three bits of x and of y (high
+// to low), the six key bits those levels append and the state after them; each entry is
+// the three one-level steps above, composed. 21 levels = 7 lookups.
+constexpr int kLevelsPerStep = 3;
+static_assert(kBits % kLevelsPerStep == 0, "whole steps");
+struct HilbertTables3 {
+  std::uint8_t digits[256];  // [state << 6 | x3 << 3 | y3]
+  std::uint8_t next[256];
+};
+
+constexpr HilbertTables3 make_hilbert_tables3() {
+  HilbertTables3 t{};
+  for (int state = 0; state < 4; ++state) {
+    for (int x3 = 0; x3 < 8; ++x3) {
+      for (int y3 = 0; y3 < 8; ++y3) {
+        unsigned st = static_cast<unsigned>(state);
+        unsigned digits = 0;
+        for (int level = kLevelsPerStep - 1; level >= 0; --level) {
+          const unsigned cell = (((x3 >> level) & 1u) << 1) | ((y3 >> level) & 1u);
+          digits = digits * 4 + kHilbert.digit[st * 4 + cell];
+          st = kHilbert.next[st * 4 + cell];
+        }
+        const int index = state << 6 | x3 << 3 | y3;
+        t.digits[index] = static_cast<std::uint8_t>(digits);
+        t.next[index] = static_cast<std::uint8_t>(st);
+      }
+    }
+  }
+  return t;
+}
+
+constexpr HilbertTables3 kHilbert3 = make_hilbert_tables3();
+
+// Sorts (key, index) pairs by key, keeping the given order among equal keys (LSD radix
+// sort, 11 bits a pass; passes whose digit is the same for every key are skipped). The
+// pairs come in index order, so the result is the lexicographic order of the pairs.
+void radix_sort(std::vector<std::pair<std::uint64_t, std::uint32_t>>& keyed) {
+  constexpr int kDigitBits = 11;
+  constexpr int kPasses = (2 * kBits + kDigitBits - 1) / kDigitBits;
+  constexpr std::size_t kBuckets = std::size_t{1} << kDigitBits;
+  const std::size_t n = keyed.size();
+  std::vector<std::uint32_t> count(kPasses * kBuckets, 0);
+  for (const auto& e : keyed) {
+    for (int p = 0; p < kPasses; ++p) {
+      ++count[p * kBuckets + ((e.first >> (p * kDigitBits)) & (kBuckets - 1))];
+    }
+  }
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> other(n);
+  for (int p = 0; p < kPasses; ++p) {
+    std::uint32_t* const c = count.data() + p * kBuckets;
+    if (c[(keyed[0].first >> (p * kDigitBits)) & (kBuckets - 1)] == n) continue;  // one digit
+    std::uint32_t sum = 0;
+    for (std::size_t b = 0; b < kBuckets; ++b) {
+      const std::uint32_t k = c[b];
+      c[b] = sum;
+      sum += k;
+    }
+    for (const auto& e : keyed) other[c[(e.first >> (p * kDigitBits)) & (kBuckets - 1)]++] = e;
+    keyed.swap(other);
+  }
+}
+
 }  // namespace
 
 std::uint64_t hilbert_key(std::uint32_t x, std::uint32_t y) {
   std::uint64_t key = 0;
   unsigned state = 0;
-  for (int level = kBits - 1; level >= 0; --level) {
-    const unsigned cell = (((x >> level) & 1u) << 1) | ((y >> level) & 1u);
-    const unsigned index = state * 4 + cell;
-    key = key * 4 + kHilbert.digit[index];
-    state = kHilbert.next[index];
+  for (int level = kBits - kLevelsPerStep; level >= 0; level -= kLevelsPerStep) {
+    const unsigned index = state << 6 | ((x >> level) & 7u) << 3 | ((y >> level) & 7u);
+    key = key << 6 | kHilbert3.digits[index];
+    state = kHilbert3.next[index];
   }
   return key;
 }
@@ -85,7 +146,13 @@ std::vector<std::uint32_t> hilbert_order(const std::vector<geom::Point2>& points
     const auto cy = static_cast<std::uint32_t>(std::clamp(fy, 0.0, cells));
     keyed[i] = {hilbert_key(cx, cy), static_cast<std::uint32_t>(i)};
   }
-  std::sort(keyed.begin(), keyed.end());
+  // Sorted by key, ties by index (a radix sort keeps the index order of equal keys;
+  // std::sort on the pairs for few points, where the passes' counters would dominate).
+  if (n < 256) {
+    std::sort(keyed.begin(), keyed.end());
+  } else {
+    radix_sort(keyed);
+  }
   for (std::size_t i = 0; i < n; ++i) order[i] = keyed[i].second;
   return order;
 }
