@@ -19,6 +19,12 @@
 #include "strata/geom/predicates.hpp"
 #include "predicates_inline.hpp"  // geom::fast
 
+#if defined(__GNUC__)
+#define STRATA_ALWAYS_INLINE __attribute__((always_inline))
+#else
+#define STRATA_ALWAYS_INLINE
+#endif
+
 namespace strata::delaunay2d {
 
 namespace {
@@ -42,6 +48,13 @@ geom::Point2 snap(geom::Point2 p) {
 
 geom::Point2 lerp(const geom::Point2& a, const geom::Point2& b, double t) {
   return snap({a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t});
+}
+
+// geom::in_exact_range(p) for a snapped point p (each coordinate 0, NaN or at least
+// kMinMagnitude in magnitude): the magnitudes below kMaxMagnitude (false for NaN).
+bool snapped_in_range(const geom::Point2& p) {
+  return (static_cast<int>(std::fabs(p.x) < geom::kMaxMagnitude) &
+          static_cast<int>(std::fabs(p.y) < geom::kMaxMagnitude)) != 0;
 }
 
 double segment_distance(const geom::Point2& x, const geom::Point2& a, const geom::Point2& b) {
@@ -808,9 +821,10 @@ namespace {
 // from parameter u inside or on it: the least crossing ahead of u of an edge line the
 // line goes out by. Placement only (the next triangle is located again exactly).
 // For an infinite triangle only its finite edge is a wall: the hull is beyond it.
-double exit_parameter(const Triangulation& t, const Triangle& tr, const geom::Point2& a,
-                      const geom::Point2& d, double len, double u, bool& leaves,
-                      int* edge = nullptr) {
+STRATA_ALWAYS_INLINE inline double exit_parameter(const Triangulation& t, const Triangle& tr,
+                                                 const geom::Point2& a, const geom::Point2& d,
+                                                 double len, double u, bool& leaves,
+                                                 int* edge = nullptr) {
   double best = INFINITY;
   leaves = false;
   // (Each vertex read once; per edge the same operations, in the same order, as the
@@ -998,6 +1012,7 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
   }
   // The forward walks of phase 0, sample by sample, for phase 1 (see WalkSample).
   std::vector<WalkSample> samples;
+  samples.reserve(4 * segments.size());
   std::vector<std::uint32_t> samples_from(segments.size(), 0);
   std::vector<std::uint32_t> samples_to(segments.size(), 0);
   std::uint32_t walk = 0;  // tag of the walk in progress
@@ -1027,7 +1042,7 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
     TriangleId guess = kNoTriangle;
     for (double u = 0; u <= len;) {
       const geom::Point2 x = lerp(a, b, u / len);
-      if (!geom::in_exact_range(x)) break;
+      if (!snapped_in_range(x)) break;
       const TriangleId from = hint;
       const Location loc = locate_sample(x, guess, u == 0);
       if (loc.kind == Location::Kind::None) break;
@@ -1088,7 +1103,7 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
     TriangleId guess = kNoTriangle;
     for (double u = 0; u <= len;) {
       const geom::Point2 x = lerp(a, b, u / len);
-      if (!geom::in_exact_range(x)) break;
+      if (!snapped_in_range(x)) break;
       // The sample is phase 0's if at the same u (the same point) and located from the
       // same hint, or inside one triangle (then any hint finds it).
       Location loc;
