@@ -729,29 +729,48 @@ geom::Point2 PlaneTriangulation::circumcenter(TriangleId t) const {
 
 std::vector<Segment2> PlaneTriangulation::external_skeleton_segments(const Box& box) const {
   std::vector<Segment2> out;
-  for (const VoronoiEdge& e : external_skeleton()) {
-    const geom::Point2 c0 = circumcenter(e.t0);
+  // The Voronoi edges of external_skeleton(), in its order, without building that list;
+  // each outside triangle's circumcentre computed once (it ends up to three edges).
+  const std::size_t f = tri_.triangle_count();
+  std::vector<geom::Point2> centre(f);
+  for (TriangleId t = 0; t < f; ++t) {
+    if (!is_inside(t) && !tri_.is_infinite(t)) centre[t] = circumcenter(t);
+  }
+  for (TriangleId t = 0; t < f; ++t) {
+    if (is_inside(t) || tri_.is_infinite(t)) continue;
+    const Triangle& tr = tri_.triangle(t);
+    const geom::Point2 c0 = centre[t];
     if (!finite_point(c0)) continue;
-    geom::Point2 d;
-    double t0 = 0.0;
-    double t1 = 1.0;
-    if (tri_.is_infinite(e.t1)) {
-      const geom::Point2& a = tri_.point(e.a);
-      const geom::Point2& b = tri_.point(e.b);
-      d = {b.y - a.y, -(b.x - a.x)};  // right of a->b: out of the hull
-      t1 = INFINITY;
-    } else {
-      const geom::Point2 c1 = circumcenter(e.t1);
-      if (!finite_point(c1)) continue;
-      d = {c1.x - c0.x, c1.y - c0.y};
+    for (int i = 0; i < 3; ++i) {
+      const TriangleId u = tr.n[i];
+      if ((contour_bits(t) >> i) & 1u) continue;
+      const bool ray = tri_.is_infinite(u);
+      if (!ray && u < t) continue;
+      const VertexId ea = tr.v[kNext[i]];
+      const VertexId eb = tr.v[kPrev[i]];
+      geom::Point2 d;
+      double t0 = 0.0;
+      double t1 = 1.0;
+      if (ray) {
+        const geom::Point2& a = tri_.point(ea);
+        const geom::Point2& b = tri_.point(eb);
+        d = {b.y - a.y, -(b.x - a.x)};  // right of a->b: out of the hull
+        t1 = INFINITY;
+      } else {
+        // (u is outside too, across an edge that is not a contour piece; were it not, its
+        // centre is computed here.)
+        const geom::Point2 c1 = is_inside(u) ? circumcenter(u) : centre[u];
+        if (!finite_point(c1)) continue;
+        d = {c1.x - c0.x, c1.y - c0.y};
+      }
+      if (!clip(box, c0, d, t0, t1)) continue;
+      const geom::Point2 p{c0.x + d.x * t0, c0.y + d.y * t0};
+      const geom::Point2 q{c0.x + d.x * t1, c0.y + d.y * t1};
+      const std::uint32_t ca = contour(ea);
+      const std::uint32_t cb = contour(eb);
+      const bool separates = ca != kNoContour && cb != kNoContour && ca != cb;
+      if (finite_point(p) && finite_point(q)) out.push_back({p, q, separates});
     }
-    if (!clip(box, c0, d, t0, t1)) continue;
-    const geom::Point2 p{c0.x + d.x * t0, c0.y + d.y * t0};
-    const geom::Point2 q{c0.x + d.x * t1, c0.y + d.y * t1};
-    const std::uint32_t ca = contour(e.a);
-    const std::uint32_t cb = contour(e.b);
-    const bool separates = ca != kNoContour && cb != kNoContour && ca != cb;
-    if (finite_point(p) && finite_point(q)) out.push_back({p, q, separates});
   }
   return out;
 }
