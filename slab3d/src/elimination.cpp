@@ -5,32 +5,40 @@
 namespace strata::slab3d {
 namespace {
 
-// How many vertices a tet of kind `kind` has in the plane where the tets of kind
-// facet_kind have their facet (T1: the lower plane, T2: the upper): 3, 2 for a t12, or 1
-// (the apex of the other single-plane kind). Where they are: see SlabTets.
-inline int meets_in(geom::TetKind kind, geom::TetKind facet_kind) {
-  return kind == facet_kind ? 3 : kind == geom::TetKind::T12 ? 2 : 1;
-}
+// The kinds are in ranges (SlabTets): t1 in [0, n1), t2 in [n1, n12), t12 in [n12, n). A t1
+// has its facet in the lower plane (p = 0) and its apex (slot 3) in the upper one, a t2 the
+// reverse; a t12 has its edge in plane p in slots 2p, 2p + 1. Elimination never reads the
+// kinds: it tests these ranges.
+struct KindRanges {
+  std::uint32_t n1, n12;
+  explicit KindRanges(const SlabTets& g) : n1(g.t1_count), n12(g.first_t12()) {}
+  /// u has its facet in plane p.
+  bool facet(std::uint32_t u, int p) const { return p == 0 ? u < n1 : u >= n1 && u < n12; }
+  /// u meets plane p in one vertex (its apex).
+  bool vertex(std::uint32_t u, int p) const { return facet(u, 1 - p); }
+  bool t12(std::uint32_t u) const { return u >= n12; }
+};
 
 /// A quick sufficient test: a kept tet with a facet in plane p is reachable from t
 /// across faces containing sigma = t's vertices in p in at most two steps (one for a t12:
 /// its neighbours across the faces holding its edge; two for a t1 / t2 at its apex,
 /// through a t12 holding the apex). When it fails, the full search decides.
-bool touches_facet_tet(const SlabTets& g, const std::vector<std::uint8_t>& keep, std::uint32_t t, int p,
-                       int size, geom::TetKind facet_kind) {
-  auto kept_kind = [&](std::int32_t nb, geom::TetKind kind) {
-    return nb >= 0 && keep[static_cast<std::uint32_t>(nb)] && g.kind[static_cast<std::uint32_t>(nb)] == kind;
+bool touches_facet_tet(const SlabTets& g, const KindRanges& r, const std::uint8_t* keep, std::uint32_t t,
+                       int p, bool edge) {
+  auto kept_facet = [&](std::int32_t nb) {
+    return nb >= 0 && keep[static_cast<std::uint32_t>(nb)] && r.facet(static_cast<std::uint32_t>(nb), p);
   };
   // Slots of a t12 whose faces hold its edge in plane p: the faces opposite its two
   // vertices in the other plane (lower vertices are slots 0, 1; upper 2, 3).
   const int other0 = p == 0 ? 2 : 0;
-  if (size == 2) return kept_kind(g.n[t][other0], facet_kind) || kept_kind(g.n[t][other0 + 1], facet_kind);
+  if (edge) return kept_facet(g.n[t][other0]) || kept_facet(g.n[t][other0 + 1]);
   // A t1 (apex in the upper plane) or a t2 (apex in the lower plane): slot 3 is the apex.
   for (int k = 0; k < 3; ++k) {
     const std::int32_t u = g.n[t][k];
-    if (!kept_kind(u, geom::TetKind::T12)) continue;
+    if (u < 0) continue;
     const std::uint32_t w = static_cast<std::uint32_t>(u);
-    if (kept_kind(g.n[w][other0], facet_kind) || kept_kind(g.n[w][other0 + 1], facet_kind)) return true;
+    if (!r.t12(w) || !keep[w]) continue;
+    if (kept_facet(g.n[w][other0]) || kept_facet(g.n[w][other0 + 1])) return true;
   }
   return false;
 }
@@ -70,9 +78,15 @@ void remove_outside(const PlaneMesh& lower, const PlaneMesh& upper, const SlabTe
 
 std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::vector<std::uint8_t>& keep) {
   std::vector<TetCounts> passes;
-  const std::size_t n = g.size();
-  std::vector<std::uint32_t> decided(2 * n, 0);  // pass stamp per (tet, plane)
-  std::vector<std::uint32_t> visited(n, 0);      // search stamp per tet
+  const std::uint32_t n = static_cast<std::uint32_t>(g.size());
+  const KindRanges r(g);
+  // Pass stamp per (tet, plane) where the tet meets the plane in a vertex or an edge: a
+  // t1 / t2 in one plane (index t), a t12 in both (t for the lower, n + t - n12 for the upper).
+  std::vector<std::uint32_t> decided(std::size_t{n} + (n - r.n12), 0);
+  auto decided_at = [&](std::uint32_t t, int p) -> std::uint32_t& {
+    return decided[p == 1 && r.t12(t) ? n + (t - r.n12) : t];
+  };
+  std::vector<std::uint32_t> visited(n, 0);  // search stamp per tet
   std::uint32_t search = 0;
   // After the first pass only a tet whose sigma lies in a removed tet can change its
   // verdict: else no tet holding sigma was removed and its component is the same.
@@ -80,49 +94,61 @@ std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::vector<std::uint
   // on demand: a vertex beyond its end is not dirty).
   std::vector<std::uint32_t> dirty;
   std::vector<std::uint32_t> component, removed;
-  for (std::uint32_t pass = 1;; ++pass) {
-    removed.clear();
-    for (std::uint32_t t = 0; t < n; ++t) {
-      if (!keep[t]) continue;
-      for (int p = 0; p < 2; ++p) {
-        if (decided[2 * t + p] == pass) continue;
-        // sigma = the vertices of t in plane p; a facet there needs no test.
-        const geom::TetKind facet_kind = p == 0 ? geom::TetKind::T1 : geom::TetKind::T2;
-        if (g.kind[t] == facet_kind) continue;
-        const int size = meets_in(g.kind[t], facet_kind);
-        const std::uint32_t sigma[2] = {g.v[t][size == 1 ? 3 : 2 * p], g.v[t][size == 1 ? 3 : 2 * p + 1]};
-        if (pass > 1) {
-          auto is_dirty = [&](std::uint32_t x) { return x < dirty.size() && dirty[x] == pass; };
-          if (!is_dirty(sigma[0]) || (size == 2 && !is_dirty(sigma[1]))) continue;
+  std::uint32_t pass = 1;
+  // Decides t in plane p, where it meets the plane in sigma = {s0, s1} (an edge) or s0 == s1
+  // (a vertex).
+  auto decide = [&](std::uint32_t t, int p, std::uint32_t s0, std::uint32_t s1) {
+    const bool edge = s0 != s1;
+    if (pass > 1) {
+      auto is_dirty = [&](std::uint32_t x) { return x < dirty.size() && dirty[x] == pass; };
+      if (!is_dirty(s0) || (edge && !is_dirty(s1))) return;
+    }
+    if (touches_facet_tet(g, r, keep.data(), t, p, edge)) return;  // the common case
+    // The kept tets around sigma reachable across faces containing sigma.
+    ++search;
+    component.clear();
+    component.push_back(t);
+    visited[t] = search;
+    // It stops at the first tet with a facet in plane p: the tets found so far are
+    // connected to it, hence solid; the others are decided by their own test.
+    bool solid = false;
+    for (std::size_t head = 0; head < component.size() && !solid; ++head) {
+      const std::uint32_t u = component[head];
+      const std::array<std::uint32_t, 4>& vu = g.v[u];
+      const std::array<std::int32_t, 4>& nu = g.n[u];
+      for (int k = 0; k < 4; ++k) {
+        const std::uint32_t x = vu[k];
+        if (x == s0 || x == s1) continue;  // face lacks sigma
+        const std::int32_t nb = nu[k];
+        if (nb < 0) continue;
+        const std::uint32_t w = static_cast<std::uint32_t>(nb);
+        if (!keep[w] || visited[w] == search) continue;
+        if (r.facet(w, p)) {
+          solid = true;
+          break;
         }
-        if (touches_facet_tet(g, keep, t, p, size, facet_kind)) continue;  // the common case
-        // The kept tets around sigma reachable across faces containing sigma.
-        ++search;
-        component.clear();
-        component.push_back(t);
-        visited[t] = search;
-        bool solid = false;
-        for (std::size_t head = 0; head < component.size(); ++head) {
-          const std::uint32_t u = component[head];
-          if (g.kind[u] == facet_kind) solid = true;
-          for (int k = 0; k < 4; ++k) {
-            const std::uint32_t x = g.v[u][k];
-            if (x == sigma[0] || (size == 2 && x == sigma[1])) continue;  // face lacks sigma
-            const std::int32_t nb = g.n[u][k];
-            if (nb < 0) continue;
-            const std::uint32_t w = static_cast<std::uint32_t>(nb);
-            if (!keep[w] || visited[w] == search) continue;
-            visited[w] = search;
-            component.push_back(w);
-          }
-        }
-        // Every tet of the component meeting plane p exactly in sigma gets the same verdict.
-        for (std::uint32_t u : component) {
-          if (meets_in(g.kind[u], facet_kind) != size) continue;
-          decided[2 * u + p] = pass;
-          if (!solid) removed.push_back(u);
-        }
+        visited[w] = search;
+        component.push_back(w);
       }
+    }
+    // Every tet of the component (found) meeting plane p exactly in sigma gets the same verdict.
+    for (std::uint32_t u : component) {
+      if (edge ? !r.t12(u) : !r.vertex(u, p)) continue;
+      decided_at(u, p) = pass;
+      if (!solid) removed.push_back(u);
+    }
+  };
+  for (;; ++pass) {
+    removed.clear();
+    // t1: the apex in the upper plane; t2: the apex in the lower plane; t12: both edges.
+    for (std::uint32_t t = 0; t < r.n1; ++t)
+      if (keep[t] && decided[t] != pass) decide(t, 1, g.v[t][3], g.v[t][3]);
+    for (std::uint32_t t = r.n1; t < r.n12; ++t)
+      if (keep[t] && decided[t] != pass) decide(t, 0, g.v[t][3], g.v[t][3]);
+    for (std::uint32_t t = r.n12; t < n; ++t) {
+      if (!keep[t]) continue;
+      if (decided[t] != pass) decide(t, 0, g.v[t][0], g.v[t][1]);
+      if (decided[n + (t - r.n12)] != pass) decide(t, 1, g.v[t][2], g.v[t][3]);
     }
     for (std::uint32_t u : removed) keep[u] = 0;
     passes.push_back(count_kept(g, keep));
