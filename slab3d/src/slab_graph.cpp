@@ -53,13 +53,13 @@ void link(SlabTets& g, std::uint32_t t, int slot, std::uint32_t u, int uslot) {
   throw std::logic_error(std::string("slab3d::build_graph: inconsistent overlay: ") + what);
 }
 
-struct ChainEnd {
-  std::uint32_t vertex;  // the vertex of the other plane the face contains
-  std::uint32_t tet;
-  int slot;
-  bool operator<(const ChainEnd& o) const {
-    return vertex != o.vertex ? vertex < o.vertex : tet < o.tet;
-  }
+// A face c d u of a t12 around upper edge cd whose other t12 is not found yet: per lower
+// vertex u, valid while edge == the upper edge being linked.
+struct PendingFace {
+  std::uint32_t edge = kNone;
+  std::uint32_t tet = 0;
+  int slot = 0;
+  bool linked = false;
 };
 
 /// The Voronoi cells of the upper plane as rings: for each site s, its outgoing
@@ -357,6 +357,9 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
   g.v.reserve(expected);
   g.n.reserve(expected);
   g.kind.reserve(expected);
+  const std::size_t expected_t12 = expected - g.t1_count - g.t2_count;
+  g.t12_lower_edge.reserve(expected_t12);
+  g.t12_upper_edge.reserve(expected_t12);
   for (std::uint32_t t = 0; t < g.t1_count; ++t) {
     const std::uint32_t* c = &lower.corner[3 * t];
     g.v.push_back({c[0], c[2], c[1], kNone});  // apex set by the walks
@@ -376,6 +379,7 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
   // sw) crossed is the tet a b s w. Consecutive tets of the walk share the face a b s.
   EdgeWalker walker(lower, upper);
   std::vector<std::uint32_t> near_left;  // per t12, see walk_lower_edge
+  near_left.reserve(expected_t12);
   // Lower triangles in breadth-first order: the first gets its apex by a greedy walk,
   // every other one from the walk along the Voronoi edge it was discovered across.
   std::vector<std::uint32_t> queue;
@@ -423,7 +427,8 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
   // u0 and uk (a vertex held by one t12 only) are the apexes of the two t2 across cd, and
   // near_left tells which is which: that t2 shares the face c d u with the chain's end.
   // Without t12, cd lies in one lower cell and its two t2 share their apex and the face.
-  std::vector<ChainEnd> ends;
+  std::vector<PendingFace> pending(nl);
+  std::vector<std::uint32_t> chain_ends;  // the lower vertices of the current chain's faces
   auto set_apex = [&](std::uint32_t t, std::uint32_t x) {
     if (apex_upper[t] == kNone) apex_upper[t] = x;
     else if (apex_upper[t] != x) inconsistent("two apexes for one upper triangle");
@@ -442,37 +447,42 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
       }
       continue;
     }
-    ends.clear();
+    // Faces c d u of the chain: a vertex u held by two t12 links them; one held by a
+    // single t12 is an end of the chain.
+    chain_ends.clear();
     for (std::uint32_t k = offset[f]; k < offset[f + 1]; ++k) {
       const std::uint32_t t = by_edge[k];
-      ends.push_back({g.v[t][0], t, 1});  // face c d v0, opposite v1
-      ends.push_back({g.v[t][1], t, 0});  // face c d v1, opposite v0
-    }
-    std::sort(ends.begin(), ends.end());
-    bool end_found[2] = {false, false};
-    for (std::size_t i = 0; i < ends.size();) {
-      std::size_t j = i + 1;
-      while (j < ends.size() && ends[j].vertex == ends[i].vertex) ++j;
-      if (j - i == 2) {
-        link(g, ends[i].tet, ends[i].slot, ends[i + 1].tet, ends[i + 1].slot);
-      } else if (j - i == 1) {
-        const ChainEnd& x = ends[i];
-        const int side = near_left[x.tet - first_t12] == x.vertex ? 0 : 1;
-        if (end_found[side]) inconsistent("a chain around an edge has two ends on one side");
-        end_found[side] = true;
-        if (side == 0) {
-          set_apex(f / 3, x.vertex);
-          link(g, x.tet, x.slot, t2_tet(f), kT2Slot[f % 3]);
-        } else if (tf >= 0) {
-          set_apex(ft / 3, x.vertex);
-          link(g, x.tet, x.slot, t2_tet(ft), kT2Slot[ft % 3]);
+      for (int i = 0; i < 2; ++i) {
+        const std::uint32_t u = g.v[t][i];
+        const int slot = 1 - i;  // face c d v_i, opposite v_{1-i}
+        PendingFace& pf = pending[u];
+        if (pf.edge != f) {
+          pf = {f, t, slot, false};
+          chain_ends.push_back(u);
+        } else if (!pf.linked) {
+          link(g, pf.tet, pf.slot, t, slot);
+          pf.linked = true;
         } else {
-          g.n[x.tet][x.slot] = kHullFace;
+          inconsistent("three tets share a face");
         }
-      } else {
-        inconsistent("three tets share a face");
       }
-      i = j;
+    }
+    bool end_found[2] = {false, false};
+    for (std::uint32_t u : chain_ends) {
+      const PendingFace& x = pending[u];
+      if (x.linked) continue;
+      const int side = near_left[x.tet - first_t12] == u ? 0 : 1;
+      if (end_found[side]) inconsistent("a chain around an edge has two ends on one side");
+      end_found[side] = true;
+      if (side == 0) {
+        set_apex(f / 3, u);
+        link(g, x.tet, x.slot, t2_tet(f), kT2Slot[f % 3]);
+      } else if (tf >= 0) {
+        set_apex(ft / 3, u);
+        link(g, x.tet, x.slot, t2_tet(ft), kT2Slot[ft % 3]);
+      } else {
+        g.n[x.tet][x.slot] = kHullFace;
+      }
     }
     if (!end_found[0] || !end_found[1]) inconsistent("a chain around an edge is not closed");
   }
@@ -507,11 +517,11 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
     for (std::uint32_t t = 0; t < g.t2_count; ++t) g.v[g.t1_count + t][3] = apex_upper[t];
   }
 
+  bool unlinked = false;  // one test at the end: the loop has no branch
   for (const auto& nb : g.n) {
-    for (std::int32_t x : nb) {
-      if (x == kUnlinked) inconsistent("a face has no neighbour");
-    }
+    for (std::int32_t x : nb) unlinked |= x == kUnlinked;
   }
+  if (unlinked) inconsistent("a face has no neighbour");
   return g;
 }
 
