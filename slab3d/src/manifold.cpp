@@ -62,41 +62,20 @@ struct UnionFind {
 
 class Repairer {
  public:
-  Repairer(const std::vector<PlaneMesh>& planes, std::vector<SlabWork>& slabs) : planes_(planes), slabs_(slabs) {
+  // Cheap: the per-slab structures of the link tests (prepare()) are built on first use,
+  // for the slabs around vertices the fast test (fast_verdicts) cannot clear; a repair that
+  // finds nothing to do builds none of them.
+  Repairer(const std::vector<PlaneMesh>& planes, std::vector<SlabWork>& slabs, bool audit,
+           const std::vector<SlabOutput>* finished)
+      : planes_(planes), slabs_(slabs), finished_(finished), audit_(audit) {
     offset_.assign(planes.size() + 1, 0);
-    lo_.assign(planes.size(), {0, 0});
-    hi_.assign(planes.size(), {0, 0});
-    for (std::size_t i = 0; i < planes.size(); ++i) {
-      if (planes[i].points.empty()) continue;
-      lo_[i] = hi_[i] = planes[i].points[0];
-      for (const geom::Point2& q : planes[i].points) {
-        lo_[i] = {std::min(lo_[i].x, q.x), std::min(lo_[i].y, q.y)};
-        hi_[i] = {std::max(hi_[i].x, q.x), std::max(hi_[i].y, q.y)};
-      }
-    }
     for (std::size_t i = 0; i < planes.size(); ++i)
       offset_[i + 1] = offset_[i] + static_cast<std::uint32_t>(planes[i].vertex_count());
-    // Vertex -> tets incidence per slab (CSR over slab vertex ids).
-    start_.resize(slabs.size());
-    list_.resize(slabs.size());
     slot_of_.resize(slabs.size());
+    mark_.resize(slabs.size());
     admissible_.resize(slabs.size());
-    for (std::size_t s = 0; s < slabs.size(); ++s) {
-      const SlabTets& g = slabs[s].g;
-      if (g.size() == 0) continue;
-      const std::size_t nv = planes[s].vertex_count() + planes[s + 1].vertex_count();
-      std::vector<std::uint32_t>& st = start_[s];
-      st.assign(nv + 1, 0);
-      for (const auto& t : g.v)
-        for (std::uint32_t x : t) ++st[x + 1];
-      for (std::size_t x = 0; x < nv; ++x) st[x + 1] += st[x];
-      list_[s].resize(st[nv]);
-      std::vector<std::uint32_t> fill(st.begin(), st.end() - 1);
-      for (std::uint32_t t = 0; t < g.size(); ++t)
-        for (std::uint32_t x : g.v[t]) list_[s][fill[x]++] = t;
-      slot_of_[s].assign(g.size(), -1);
-      remove_outside(planes[s], planes[s + 1], g, admissible_[s]);  // passes (b)
-    }
+    ready_.assign(slabs.size(), 0);
+    result_.changed.assign(slabs.size(), 0);
   }
 
   ManifoldRepair run() {
@@ -104,10 +83,10 @@ class Repairer {
     for (const SlabWork& w : slabs_) keep_after_c_.push_back(w.keep);
 #endif
     const std::uint32_t total = offset_.back();
+    fast_verdicts();
     queued_.assign(total, 1);
     failed_.assign(total, 0);
-    queue_.resize(total);
-    std::iota(queue_.begin(), queue_.end(), 0u);
+    seed_ = 0;  // the queue starts as every vertex in order (seed_ .. total - 1), then queue_
     // Phase 1: single moves, to a fixed point. Phase 2 (deep_): the vertices still failing
     // may also take a move followed by fixes at the vertices it breaks (try_move). The
     // phases keep phase 1's result where phase 2 finds nothing better.
@@ -172,6 +151,212 @@ class Repairer {
   }
 
  private:
+  // Slab s's node slots for gather() and which of its tets pass elimination (b).
+  void prepare(std::uint32_t s) {
+    if (ready_[s]) return;
+    ready_[s] = 1;
+    const SlabTets& g = slabs_[s].g;
+    if (g.size() == 0) return;
+    slot_of_[s].assign(g.size(), -1);
+    mark_[s].assign(g.size(), 0);
+    if (slabs_[s].admissible.size() == g.size()) admissible_[s] = slabs_[s].admissible;
+    else remove_outside(planes_[s], planes_[s + 1], g, admissible_[s]);  // passes (b)
+  }
+
+  // The tets of slab s holding its vertex y (global vertex v; side 0: s = plane(v) - 1,
+  // side 1: s = plane(v)), in increasing order. Found by a walk from a tet holding y
+  // across the faces through y: the tets of the slab triangulate the convex hull of its
+  // two planes' points and y lies on its boundary (in a plane), so the tets around y are
+  // connected across faces through y (their link is a disk); and y, a corner of a
+  // triangle of its plane (every point of a plane with triangles is one), lies in that
+  // triangle's t1 (lower plane: tet = triangle) or t2 (upper plane: t1_count + triangle).
+  // Computed once per vertex and side; the audit checks it against a full incidence.
+  std::pair<const std::uint32_t*, const std::uint32_t*> star(std::uint32_t v, int side, std::uint32_t s,
+                                                              std::uint32_t y) {
+    if (star_.empty()) star_.assign(2 * std::size_t{offset_.back()}, {kNone, 0});
+    std::array<std::uint32_t, 2>& r = star_[2 * std::size_t{v} + static_cast<std::size_t>(side)];
+    if (r[0] == kNone) {
+      prepare(s);
+      const SlabTets& g = slabs_[s].g;
+      const std::uint32_t lv = g.lower_vertices;
+      const std::uint32_t first = y < lv ? planes_[s].out_edge[y] / 3 : g.t1_count + planes_[s + 1].out_edge[y - lv] / 3;
+      std::vector<std::uint32_t>& mark = mark_[s];
+      const std::uint32_t stamp = ++stamp_;
+      r[0] = static_cast<std::uint32_t>(star_pool_.size());
+      star_pool_.push_back(first);
+      mark[first] = stamp;
+      for (std::size_t head = r[0]; head < star_pool_.size(); ++head) {
+        const std::uint32_t u = star_pool_[head];
+        for (int k = 0; k < 4; ++k) {
+          const std::int32_t nb = g.n[u][k];
+          if (g.v[u][k] == y || nb < 0 || mark[static_cast<std::uint32_t>(nb)] == stamp) continue;
+          mark[static_cast<std::uint32_t>(nb)] = stamp;
+          star_pool_.push_back(static_cast<std::uint32_t>(nb));
+        }
+      }
+      r[1] = static_cast<std::uint32_t>(star_pool_.size());
+      std::sort(star_pool_.begin() + r[0], star_pool_.end());
+      if (audit_) audit_star(s, y, r);
+    }
+    return {star_pool_.data() + r[0], star_pool_.data() + r[1]};
+  }
+
+  // The audit of star(): the tets of slab s holding y, by brute force over the slab.
+  void audit_star(std::uint32_t s, std::uint32_t y, const std::array<std::uint32_t, 2>& r) {
+    const SlabTets& g = slabs_[s].g;
+    std::size_t k = r[0];
+    bool same = true;
+    for (std::uint32_t t = 0; t < g.size() && same; ++t) {
+      if (std::find(g.v[t].begin(), g.v[t].end(), y) == g.v[t].end()) continue;
+      same = k < r[1] && star_pool_[k] == t;
+      ++k;
+    }
+    if (!same || k != r[1]) ++result_.fast_mismatches;
+  }
+
+  // The bounding box of each plane's points (propose_steiner), on first use.
+  void prepare_boxes() {
+    if (!lo_.empty()) return;
+    lo_.assign(planes_.size(), {0, 0});
+    hi_.assign(planes_.size(), {0, 0});
+    for (std::size_t i = 0; i < planes_.size(); ++i) {
+      if (planes_[i].points.empty()) continue;
+      lo_[i] = hi_[i] = planes_[i].points[0];
+      for (const geom::Point2& q : planes_[i].points) {
+        lo_[i] = {std::min(lo_[i].x, q.x), std::min(lo_[i].y, q.y)};
+        hi_[i] = {std::max(hi_[i].x, q.x), std::max(hi_[i].y, q.y)};
+      }
+    }
+  }
+
+  // The fast vertex test. quick_manifold(v) collects the boundary edges of v's kept link:
+  // per kept tet t around v and face f of t through v whose other side is not kept (a tet
+  // not kept, the hull, or a plane face whose twin is missing or not kept), the edge of
+  // f's two other vertices; v is manifold iff those edges (as unordered pairs) are none or
+  // one simple cycle in which every link vertex has exactly two of them. Every such face f
+  // is a face of the surface, and it holds three vertices; one pass over the surface
+  // faces of all slabs therefore collects, for every vertex at once, the same edges --
+  // each directed as the outward face (p, q, r) orders them: q -> r at p, r -> p at q,
+  // p -> q at r. The faces: per slab, those of its kept tets not in a plane whose other
+  // side is not kept (finished_[s].faces when given, made from the same keep, else found
+  // here), and per plane, the triangles whose t1 or t2, not both, is kept.
+  // fast_ok_[v] = 1 when v has no such edge, or when following them from the first,
+  // always by the first edge leaving the vertex reached, comes back to the start after
+  // exactly as many steps as v has edges, and not earlier. Then the tails met are
+  // distinct (were one met twice before the return, the walk, being deterministic, would
+  // cycle among vertices met after the start and never return), so the walk used every
+  // edge once: the edges form one directed cycle through distinct vertices, each vertex
+  // the tail of one and the head of one, i.e. exactly two edges at every link vertex and
+  // one cycle -- what quick_manifold() accepts. So fast_ok_[v] = 1 implies
+  // quick_manifold(v); fast_ok_[v] = 0 decides nothing (the full test runs). Outward
+  // faces orient the boundary of a region of the link sphere consistently, so every
+  // vertex with a disk (or empty, or full) kept link passes, unless it has more than
+  // kFastEdges edges. Vertices are decided plane by plane: plane i's edges come from
+  // slabs i - 1 and i and plane i's faces, held in two buffers that alternate.
+  static constexpr std::uint32_t kFastEdges = 16;
+  void fast_verdicts() {
+    const std::uint32_t planes = static_cast<std::uint32_t>(planes_.size());
+    fast_ok_.assign(offset_.back(), 0);
+    std::vector<std::uint8_t> count[2];
+    std::vector<std::array<std::uint32_t, 2>> edges[2];
+    auto reset = [&](int b, std::uint32_t i) {
+      count[b].assign(planes_[i].vertex_count(), 0);
+      edges[b].resize(planes_[i].vertex_count() * std::size_t{kFastEdges});
+    };
+    int cur = 0;
+    // Face (global ids) of planes i (buffer cur) and i + 1 (the other buffer).
+    std::uint32_t split = 0, lower_offset = 0, upper_offset = 0;
+    auto add_face = [&](const std::array<std::uint32_t, 3>& id) {
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t y = id[k];
+        const int b = y < split ? cur : 1 - cur;
+        const std::uint32_t x = y - (y < split ? lower_offset : upper_offset);
+        std::uint8_t& c = count[b][x];
+        if (c < kFastEdges) edges[b][x * std::size_t{kFastEdges} + c] = {id[(k + 1) % 3], id[(k + 2) % 3]};
+        if (c <= kFastEdges) ++c;  // kFastEdges + 1: too many, undecided
+      }
+    };
+    if (planes > 0) reset(cur, 0);
+    for (std::uint32_t i = 0; i < planes; ++i) {
+      if (i + 1 < planes) reset(1 - cur, i + 1);
+      split = offset_[i + 1];
+      lower_offset = offset_[i];
+      upper_offset = offset_[i + 1];
+      if (has(i)) {  // slab i: faces of plane i (lower) and plane i + 1 (upper) vertices
+        const SlabTets& g = slabs_[i].g;
+        const std::vector<std::uint8_t>& keep = slabs_[i].keep;
+        if (finished_) {
+          for (const std::array<std::uint32_t, 3>& f : (*finished_)[i].faces) add_face(f);
+        } else {
+          const std::uint32_t lv = g.lower_vertices;
+          const std::uint32_t size = static_cast<std::uint32_t>(g.size());
+          for (std::uint32_t t = 0; t < size; ++t) {
+            if (!keep[t]) continue;
+            for (int f = 0; f < 4; ++f) {
+              const std::int32_t nb = g.n[t][f];
+              if (nb == kPlaneFace || (nb >= 0 && keep[static_cast<std::uint32_t>(nb)])) continue;
+              const std::array<std::uint32_t, 3> face = outward_face(g.v[t], f);
+              std::array<std::uint32_t, 3> id;
+              for (int k = 0; k < 3; ++k) id[k] = face[k] + (face[k] < lv ? lower_offset : upper_offset - lv);
+              add_face(id);
+            }
+          }
+        }
+      }
+      // Plane i's triangles kept from one side only (a t1 faces down, a t2 up; a t1 / t2
+      // whose twin slab is missing counts as kept from one side).
+      const PlaneMesh& p = planes_[i];
+      const std::uint32_t triangles = static_cast<std::uint32_t>(p.triangle_count());
+      const bool above = has(i), below = i >= 1 && has(i - 1);
+      if (above || below) {
+        const std::uint8_t* up = above ? slabs_[i].keep.data() : nullptr;
+        const std::uint8_t* down = below ? slabs_[i - 1].keep.data() + slabs_[i - 1].g.t1_count : nullptr;
+        for (std::uint32_t t = 0; t < triangles; ++t) {
+          const bool a = up && up[t], b = down && down[t];
+          if (a == b) continue;
+          const std::uint32_t* c = &p.corner[3 * t];
+          const std::uint32_t o = offset_[i];
+          if (a) add_face({o + c[0], o + c[2], o + c[1]});
+          else add_face({o + c[0], o + c[1], o + c[2]});
+        }
+      }
+      const std::uint32_t nv = static_cast<std::uint32_t>(planes_[i].vertex_count());
+      for (std::uint32_t x = 0; x < nv; ++x) {
+        const std::uint32_t c = count[cur][x];
+        if (c > kFastEdges) continue;
+        bool ok = c == 0;
+        if (!ok) {
+          const std::array<std::uint32_t, 2>* e = &edges[cur][x * std::size_t{kFastEdges}];
+          const std::uint32_t start = e[0][0];
+          std::uint32_t at = e[0][1], steps = 1;
+          while (at != start && steps < c) {
+            std::uint32_t j = 0;
+            while (j < c && e[j][0] != at) ++j;
+            if (j == c) break;  // no edge leaves `at`
+            at = e[j][1];
+            ++steps;
+          }
+          ok = at == start && steps == c;
+        }
+        fast_ok_[offset_[i] + x] = ok ? 1 : 0;
+        result_.fast_vertices += ok ? 1 : 0;
+      }
+      cur = 1 - cur;
+    }
+  }
+
+  // quick_manifold(v), answered by the fast test while it holds (fast_ok_[v]: no tet
+  // around v has changed since fast_verdicts(); apply() clears it). Same result and, on
+  // true, the same side effect (pinch_ = kNone). With audit_, every fast answer is
+  // checked against the full test.
+  bool manifold_at(std::uint32_t v) {
+    if (!fast_ok_[v]) return quick_manifold(v);
+    ++result_.fast_decisions;
+    if (audit_ && !quick_manifold(v)) ++result_.fast_mismatches;
+    pinch_ = kNone;
+    return true;
+  }
+
   std::uint32_t global(std::uint32_t s, std::uint32_t y) const {
     const std::uint32_t lv = slabs_[s].g.lower_vertices;
     return y < lv ? offset_[s] + y : offset_[s + 1] + (y - lv);
@@ -181,7 +366,10 @@ class Repairer {
     return static_cast<std::uint32_t>(std::upper_bound(offset_.begin(), offset_.end(), v) - offset_.begin()) - 1;
   }
 
-  bool admissible(std::uint32_t s, std::uint32_t t) const { return admissible_[s][t] != 0; }
+  bool admissible(std::uint32_t s, std::uint32_t t) {
+    prepare(s);
+    return admissible_[s][t] != 0;
+  }
 
   // The tet of the adjacent slab across the plane facet of a t1 / t2 (kNone: none).
   std::pair<std::uint32_t, std::uint32_t> twin(std::uint32_t s, std::uint32_t t) const {
@@ -209,7 +397,8 @@ class Repairer {
     return plane >= 1 && has(plane - 1) && slabs_[plane - 1].keep[slabs_[plane - 1].g.t1_count + tri];
   }
 
-  std::int32_t lookup(std::uint32_t s, std::uint32_t t) const { return slot_of_[s][t]; }
+  // A slab not prepared has no node in nodes_ (gather prepares the slabs it takes nodes from).
+  std::int32_t lookup(std::uint32_t s, std::uint32_t t) const { return ready_[s] ? slot_of_[s][t] : -1; }
 
   // Builds nodes_ = the tets around global vertex v with their link adjacency.
   void gather(std::uint32_t v) {
@@ -223,10 +412,11 @@ class Repairer {
       const std::uint32_t s = side == 0 ? i - 1 : i;
       if (!has(s)) continue;
       sv[side] = side == 0 ? slabs_[s].g.lower_vertices + x : x;
-      for (std::uint32_t k = start_[s][sv[side]]; k < start_[s][sv[side] + 1]; ++k) {
+      const auto tets = star(v, side, s, sv[side]);
+      for (const std::uint32_t* k = tets.first; k != tets.second; ++k) {
         Node n;
         n.slab = s;
-        n.tet = list_[s][k];
+        n.tet = *k;
         slot_of_[s][n.tet] = static_cast<std::int32_t>(nodes_.size());
         nodes_.push_back(n);
       }
@@ -261,17 +451,27 @@ class Repairer {
     }
   }
 
-  bool bad(std::uint32_t u) { return !quick_manifold(u); }
+  bool bad(std::uint32_t u) { return !manifold_at(u); }
+
+  // The front of the queue: the vertices not yet seeded, in order, then queue_.
+  bool pop(std::uint32_t& v) {
+    if (seed_ < failed_.size()) {
+      v = seed_++;
+      return true;
+    }
+    if (queue_.empty()) return false;
+    v = queue_.front();
+    queue_.pop_front();
+    return true;
+  }
 
   // Phase 1's loop: each queued vertex takes the first of its moves that helps, then the
   // cover pass; until nothing is queued.
   void settle() {
     for (;;) {
-      while (!queue_.empty()) {
-        const std::uint32_t v = queue_.front();
-        queue_.pop_front();
+      for (std::uint32_t v; pop(v);) {
         queued_[v] = 0;
-        if (quick_manifold(v)) {
+        if (manifold_at(v)) {
           failed_[v] = 0;
           continue;
         }
@@ -291,7 +491,7 @@ class Repairer {
         }
       }
       cover_pass();
-      if (queue_.empty()) break;
+      if (seed_ == failed_.size() && queue_.empty()) break;
     }
   }
 
@@ -324,7 +524,7 @@ class Repairer {
       bool applied = false;
       for (std::uint32_t v = 0; v < failed_.size(); ++v) {
         if (!failed_[v]) continue;
-        if (quick_manifold(v)) {
+        if (manifold_at(v)) {
           failed_[v] = 0;
           continue;
         }
@@ -413,8 +613,9 @@ class Repairer {
       const SlabTets& g = slabs_[s].g;
       const std::vector<std::uint8_t>& keep = slabs_[s].keep;
       const std::uint32_t me = side == 0 ? g.lower_vertices + x : x;
-      for (std::uint32_t k = start_[s][me]; k < start_[s][me + 1]; ++k) {
-        const std::uint32_t t = list_[s][k];
+      const auto tets = star(v, side, s, me);
+      for (const std::uint32_t* k = tets.first; k != tets.second; ++k) {
+        const std::uint32_t t = *k;
         if (!keep[t]) continue;
         const auto& tv = g.v[t];
         int kv = 0;
@@ -561,6 +762,7 @@ class Repairer {
         bool seen = false;
         for (const auto& e : x.vertices) seen = seen || e.first == u;
         if (!seen) x.vertices.push_back({u, static_cast<std::uint8_t>(bad(u) ? 1 : 0)});
+        fast_ok_[u] = 0;  // the link of u changes: the fast verdict no longer holds
       }
       if (is_facet_tet(t.slab, t.tet)) {
         const auto tr = facet_triangle(t.slab, t.tet);
@@ -634,7 +836,10 @@ class Repairer {
       rollback(x);
       return false;
     }
-    for (const Toggle& t : x.undo) (t.keep ? result_.removed_tets : result_.added_tets) += 1;
+    for (const Toggle& t : x.undo) {
+      (t.keep ? result_.removed_tets : result_.added_tets) += 1;
+      result_.changed[t.slab] = 1;
+    }
     for (const auto& e : x.vertices) {
       const std::uint32_t u = e.first;
       failed_[u] = 0;
@@ -651,12 +856,12 @@ class Repairer {
   // A kept node may leave the link without uncovering a region triangle (a t12, or a
   // t1 / t2 whose facet the other side covers); with `swap`, also a t1 / t2 whose
   // triangle is then covered from the other side instead.
-  bool leavable(const Node& n, bool swap) const {
+  bool leavable(const Node& n, bool swap) {
     if (!is_facet_tet(n.slab, n.tet) || twin_kept(n.slab, n.tet)) return true;
     const auto w = twin(n.slab, n.tet);
     return swap && w.first != kNone && admissible(w.first, w.second);  // the twin's apex in the region
   }
-  void add_removal(Move& m, const Node& n) const {
+  void add_removal(Move& m, const Node& n) {
     m.push_back(set(n, false));
     if (is_facet_tet(n.slab, n.tet) && !twin_kept(n.slab, n.tet)) {
       const auto w = twin(n.slab, n.tet);
@@ -1000,6 +1205,7 @@ class Repairer {
   // new point are exact later. A point outside v's region is fine: elimination (b)
   // removes every tet with its apex there, which opens the hole to the exterior.
   void propose_steiner(std::uint32_t v) {
+    prepare_boxes();
     gather(v);
     const std::uint32_t i = plane_of(v);
     const std::uint32_t n = static_cast<std::uint32_t>(nodes_.size());
@@ -1113,9 +1319,13 @@ class Repairer {
 
   const std::vector<PlaneMesh>& planes_;
   std::vector<SlabWork>& slabs_;
+  const std::vector<SlabOutput>* finished_;  // optional: the slabs' faces (fast_verdicts)
   std::vector<std::uint32_t> offset_;
   std::vector<geom::Point2> lo_, hi_;  // bounding box of each plane's points
-  std::vector<std::vector<std::uint32_t>> start_, list_;
+  std::vector<std::vector<std::uint32_t>> mark_;  // per slab, per tet: star()'s walk stamp
+  std::uint32_t stamp_ = 0;
+  std::vector<std::array<std::uint32_t, 2>> star_;  // per vertex and side: star() range in star_pool_
+  std::vector<std::uint32_t> star_pool_;
   std::vector<std::vector<std::int32_t>> slot_of_;
   std::vector<Node> nodes_;
   std::vector<std::array<std::uint32_t, 2>> boundary_;
@@ -1125,17 +1335,22 @@ class Repairer {
   std::vector<std::vector<std::uint8_t>> keep_after_c_;
 #endif
   std::vector<std::vector<std::uint8_t>> admissible_;  // per slab, per tet: passes elimination (b)
+  std::vector<std::uint8_t> ready_;                    // per slab: prepare() done
+  std::vector<std::uint8_t> fast_ok_;                  // per vertex: see fast_verdicts()
+  bool audit_ = false;
   bool deep_ = false;  // phase 2 of run()
   std::size_t search_budget_ = kSearchEvaluations;  // phase 3's moves left to evaluate
   std::vector<std::uint8_t> queued_, failed_;
+  std::uint32_t seed_ = 0;  // see run() and pop()
   std::deque<std::uint32_t> queue_;
   ManifoldRepair result_;
 };
 
 }  // namespace
 
-ManifoldRepair repair_manifold(const std::vector<PlaneMesh>& planes, std::vector<SlabWork>& slabs) {
-  return Repairer(planes, slabs).run();
+ManifoldRepair repair_manifold(const std::vector<PlaneMesh>& planes, std::vector<SlabWork>& slabs, bool audit,
+                               const std::vector<SlabOutput>* finished) {
+  return Repairer(planes, slabs, audit, finished).run();
 }
 
 }  // namespace strata::slab3d

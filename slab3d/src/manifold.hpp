@@ -68,9 +68,24 @@ struct ManifoldRepair {
   std::vector<std::vector<geom::Point2>> steiner;
   /// Per plane: insert a copy of the plane just above / below it (see the list above).
   std::vector<std::uint8_t> copy_above, copy_below;
+  /// Vertices the fast test cleared before the repair (see fast_decisions).
+  std::size_t fast_vertices = 0;
+  /// Vertex tests answered by the fast test (a pass over the kept tets collecting every
+  /// vertex's surface triangles at once) instead of the link of the vertex.
+  std::size_t fast_decisions = 0;
+  /// With `audit`: fast answers the full link test contradicts (0 unless a bug).
+  std::size_t fast_mismatches = 0;
+  /// Per slab: 1 if the repair changed its kept tets (it may have changed them back).
+  std::vector<std::uint8_t> changed;
 };
 
 /// slabs[s] is the slab between planes[s] and planes[s + 1]. Updates slabs[s].keep.
-ManifoldRepair repair_manifold(const std::vector<PlaneMesh>& planes, std::vector<SlabWork>& slabs);
+/// audit: also run the full link test wherever the fast test answers, and count the
+/// disagreements in fast_mismatches (slower; for verify runs and tests). The result is
+/// the same with or without it.
+/// finished (optional): finish_slab() of every slab with the kept tets it has now; its
+/// faces save the repair finding the surface itself. Same result with or without.
+ManifoldRepair repair_manifold(const std::vector<PlaneMesh>& planes, std::vector<SlabWork>& slabs,
+                               bool audit = false, const std::vector<SlabOutput>* finished = nullptr);
 
 }  // namespace strata::slab3d

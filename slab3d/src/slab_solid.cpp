@@ -29,6 +29,7 @@ SlabWork eliminate_slab(const PlaneMesh& lower, const PlaneMesh& upper, bool ver
   }
   clock = std::chrono::steady_clock::now();
   remove_outside(lower, upper, g, w.keep);  // (b) outside edges and facets
+  w.admissible = w.keep;
   w.after_outside = count_kept(g, w.keep);
   w.after_non_solid = remove_non_solid(g, w.keep);  // (c) non-solid connections
   w.elimination_seconds = seconds_since(clock);

@@ -36,6 +36,9 @@ struct SlabOutput {
 struct SlabWork {
   SlabTets g;
   std::vector<std::uint8_t> keep;
+  /// Per tet: it passes elimination (b) (keep after remove_outside), for the manifold
+  /// repair. May be left empty: the repair then computes it.
+  std::vector<std::uint8_t> admissible;
   TetCounts graph, after_outside;
   std::vector<TetCounts> after_non_solid;
   double graph_seconds = 0.0, elimination_seconds = 0.0;

@@ -41,20 +41,27 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
     c.keep_after_c.assign(slab_count, {});
   }
   std::vector<SlabWork>& work = c.work;
+  // (d) comes before the repair too: the repair takes the slabs' faces for its fast
+  // vertex test, and only the slabs it changes are finished again.
+  std::vector<SlabOutput> slabs(slab_count);
   parallel_for(slab_count, threads, [&](std::size_t i) {
     if (meter && meter->stopped()) return;
     if (reuse && !c.plane_changed[i] && !c.plane_changed[i + 1]) {
       work[i].keep = c.keep_after_c[i];
-      return;
+    } else {
+      work[i] = eliminate_slab(planes[i], planes[i + 1], options.verify);
+      c.keep_after_c[i] = work[i].keep;
     }
-    work[i] = eliminate_slab(planes[i], planes[i + 1], options.verify);
-    c.keep_after_c[i] = work[i].keep;
+    slabs[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], work[i], options.keep_tets,
+                           options.verify);
+    if (meter) meter->step("slabs");
   });
   if (meter && meter->stopped()) return;
   // Across slabs, sequentially (deterministic): removals that make the boundary a
   // 2-manifold at every vertex (manifold.hpp).
   const auto repair_clock = std::chrono::steady_clock::now();
-  ManifoldRepair repair = options.manifold_repair ? repair_manifold(planes, work) : ManifoldRepair{};
+  ManifoldRepair repair =
+      options.manifold_repair ? repair_manifold(planes, work, options.verify, &slabs) : ManifoldRepair{};
   if (proposals) {
     *proposals = RepairProposals{};
     proposals->copy_above.assign(n, 0);
@@ -67,14 +74,14 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   }
   const double repair_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - repair_clock).count();
-  std::vector<SlabOutput> slabs(slab_count);
-  parallel_for(slab_count, threads, [&](std::size_t i) {
-    if (meter && meter->stopped()) return;
-    slabs[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], work[i],
-                           options.keep_tets, options.verify);
-    if (meter) meter->step("slabs");
+  std::vector<std::size_t> changed;
+  for (std::size_t i = 0; i < repair.changed.size(); ++i)
+    if (repair.changed[i]) changed.push_back(i);
+  parallel_for(changed.size(), threads, [&](std::size_t k) {
+    const std::size_t i = changed[k];
+    slabs[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], work[i], options.keep_tets,
+                           options.verify);
   });
-  if (meter && meter->stopped()) return;
 
   // The surface: slab faces, then the caps, plane by plane.
   const auto clock = std::chrono::steady_clock::now();
@@ -104,6 +111,11 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   st.manifold_removed_tets = repair.removed_tets;
   st.manifold_added_tets = repair.added_tets;
   st.nonmanifold_vertices = repair.unrepaired_vertices;
+  if (repair.fast_mismatches > 0) {  // audited (verify) only
+    st.verification.push_back("manifold repair: the fast vertex test contradicts the link test at " +
+                              std::to_string(repair.fast_mismatches) + " of " +
+                              std::to_string(repair.fast_decisions) + " decisions");
+  }
   if (options.verify && repair.unrepaired_vertices > 0) {
     st.verification.push_back("manifold repair: " + std::to_string(repair.unrepaired_vertices) +
                               " vertices stay non-manifold (no repair found)");
