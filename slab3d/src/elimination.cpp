@@ -38,15 +38,16 @@ bool touches_facet_tet(const SlabTets& g, const std::vector<std::uint8_t>& keep,
 }  // namespace
 
 TetCounts count_kept(const SlabTets& g, const std::vector<std::uint8_t>& keep) {
+  // Tets are numbered t1, then t2, then t12 (SlabTets): each kind is a range of keep.
+  auto kept = [&](std::size_t from, std::size_t to) {
+    std::size_t c = 0;
+    for (std::size_t t = from; t < to; ++t) c += keep[t] != 0 ? 1 : 0;
+    return c;
+  };
   TetCounts c;
-  for (std::size_t t = 0; t < g.size(); ++t) {
-    if (!keep[t]) continue;
-    switch (g.kind[t]) {
-      case geom::TetKind::T1: ++c.t1; break;
-      case geom::TetKind::T2: ++c.t2; break;
-      case geom::TetKind::T12: ++c.t12; break;
-    }
-  }
+  c.t1 = kept(0, g.t1_count);
+  c.t2 = kept(g.t1_count, g.first_t12());
+  c.t12 = kept(g.first_t12(), g.size());
   return c;
 }
 

@@ -1,5 +1,6 @@
 #include "slab_solid.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "elimination.hpp"
@@ -21,7 +22,9 @@ SlabWork eliminate_slab(const PlaneMesh& lower, const PlaneMesh& upper, bool ver
   w.g = build_graph(lower, upper);  // (a) graph G
   const SlabTets& g = w.g;
   w.graph_seconds = seconds_since(clock);
-  w.graph = count_kept(g, std::vector<std::uint8_t>(g.size(), 1));
+  w.graph.t1 = g.t1_count;  // every tet, by kind (SlabTets numbers t1, t2, then t12)
+  w.graph.t2 = g.t2_count;
+  w.graph.t12 = g.size() - g.first_t12();
   if (verify) {
     const bool exhaustive = lower.vertex_count() + upper.vertex_count() <= 4000;
     const SlabCheck c = check_slab_tiling(lower, upper, g, exhaustive);
@@ -56,24 +59,24 @@ SlabOutput finish_slab(const PlaneMesh& lower, const PlaneMesh& upper, std::uint
   out.kept = count_kept(g, keep);
 
   auto clock = std::chrono::steady_clock::now();
-  auto global = [&](std::uint32_t x) {
-    return x < g.lower_vertices ? lower_offset + x : upper_offset + (x - g.lower_vertices);
-  };
+  const std::uint32_t lv = g.lower_vertices, upper_shift = upper_offset - lv;  // mod 2^32
+  auto global = [&](std::uint32_t x) { return x + (x < lv ? lower_offset : upper_shift); };
   out.lower_covered.assign(lower.triangle_count(), 0);
   out.upper_covered.assign(upper.triangle_count(), 0);
-  for (std::uint32_t t = 0; t < g.t1_count; ++t) out.lower_covered[t] = keep[t];
-  for (std::uint32_t t = 0; t < g.t2_count; ++t) out.upper_covered[t] = keep[g.t1_count + t];
+  std::copy(keep.begin(), keep.begin() + g.t1_count, out.lower_covered.begin());
+  std::copy(keep.begin() + g.t1_count, keep.begin() + g.first_t12(), out.upper_covered.begin());
   for (std::uint32_t t = 0; t < g.size(); ++t) {  // (d) faces no other kept tet shares
     if (!keep[t]) continue;
-    std::array<std::uint32_t, 4> v{global(g.v[t][0]), global(g.v[t][1]), global(g.v[t][2]),
-                                   global(g.v[t][3])};
+    const std::array<std::uint32_t, 4>& tv = g.v[t];
+    const std::array<std::int32_t, 4>& tn = g.n[t];
     for (int k = 0; k < 4; ++k) {
-      const std::int32_t nb = g.n[t][k];
+      const std::int32_t nb = tn[k];
       if (nb == kPlaneFace || (nb >= 0 && keep[static_cast<std::uint32_t>(nb)])) continue;
-      out.faces.push_back(outward_face(v, k));
+      const std::array<std::uint32_t, 3> f = outward_face(tv, k);
+      out.faces.push_back({global(f[0]), global(f[1]), global(f[2])});
     }
     if (keep_tets) {
-      out.tets.push_back(v);
+      out.tets.push_back({global(tv[0]), global(tv[1]), global(tv[2]), global(tv[3])});
       out.kinds.push_back(g.kind[t]);
     }
   }
