@@ -52,6 +52,9 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
       work[i] = eliminate_slab(planes[i], planes[i + 1], options.verify);
       c.keep_after_c[i] = work[i].keep;
     }
+  });
+  parallel_for(slab_count, threads, [&](std::size_t i) {
+    if (meter && meter->stopped()) return;
     slabs[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], work[i], options.keep_tets,
                            options.verify);
     if (meter) meter->step("slabs");
