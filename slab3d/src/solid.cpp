@@ -173,19 +173,20 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   std::vector<std::uint32_t> index(total, 0xFFFFFFFFu);
   for (const auto& f : faces)
     for (std::uint32_t x : f) index[x] = 0;
-  auto point_of = [&](std::uint32_t x) {
-    std::size_t i = static_cast<std::size_t>(std::upper_bound(offset.begin(), offset.end(), x) - offset.begin()) - 1;
-    const geom::Point2& q = planes[i].points[x - offset[i]];
-    return geom::Point3{q.x, q.y, planes[i].z};
-  };
-  {
+  // Numbers the marked vertices (ids[x] == 0) in global order, plane by plane, and lists
+  // their points.
+  auto number = [&](std::vector<std::uint32_t>& ids, std::vector<geom::Point3>& points) {
     std::uint32_t next = 0;
-    for (std::uint32_t x = 0; x < total; ++x) {
-      if (index[x] != 0) continue;
-      index[x] = next++;
-      r.surface.vertices.push_back(point_of(x));
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::uint32_t x = offset[i]; x < offset[i + 1]; ++x) {
+        if (ids[x] != 0) continue;
+        ids[x] = next++;
+        const geom::Point2& q = planes[i].points[x - offset[i]];
+        points.push_back({q.x, q.y, planes[i].z});
+      }
     }
-  }
+  };
+  number(index, r.surface.vertices);
   r.surface.triangles.reserve(faces.size());
   for (const auto& f : faces) r.surface.triangles.push_back({index[f[0]], index[f[1]], index[f[2]]});
   st.surface_triangles = r.surface.triangles.size();
@@ -195,12 +196,7 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
     for (const SlabOutput& s : slabs)
       for (const auto& t : s.tets)
         for (std::uint32_t x : t) tindex[x] = 0;
-    std::uint32_t next = 0;
-    for (std::uint32_t x = 0; x < total; ++x) {
-      if (tindex[x] != 0) continue;
-      tindex[x] = next++;
-      r.tets.vertices.push_back(point_of(x));
-    }
+    number(tindex, r.tets.vertices);
     for (std::size_t i = 0; i < slab_count; ++i) {
       for (std::size_t k = 0; k < slabs[i].tets.size(); ++k) {
         const auto& t = slabs[i].tets[k];
