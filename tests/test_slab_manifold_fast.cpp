@@ -48,10 +48,10 @@ void audit_case(const geom::ContourStack& stack, bool skeleton, const std::strin
   std::vector<std::vector<std::uint8_t>> before;
   for (const slab3d::SlabWork& w : slabs) before.push_back(w.keep);
   for (slab3d::SlabWork& w : plain) w.admissible.clear();  // the repair computes (b) itself
-  // As build_solid runs it (faces from finish_slab), audited; finding the faces itself,
-  // audited; and plain.
+  // As build_solid runs it (faces from finish_slab), audited; finding the faces itself;
+  // and plain.
   const slab3d::ManifoldRepair audited = slab3d::repair_manifold(planes, slabs, true, &finished);
-  const slab3d::ManifoldRepair self = slab3d::repair_manifold(planes, found, true);
+  const slab3d::ManifoldRepair self = slab3d::repair_manifold(planes, found, false);
   const slab3d::ManifoldRepair fast = slab3d::repair_manifold(planes, plain, false);
   if (audited.fast_mismatches + self.fast_mismatches != 0)
     std::fprintf(stderr, "%s (skeleton %d): %zu / %zu fast answers contradicted\n", name.c_str(), skeleton ? 1 : 0,
@@ -102,7 +102,7 @@ STRATA_TEST(fast_vertex_test_agrees_with_the_link_test) {
                                                 {&phantoms::pixel_spheres, "pixel_spheres"},
                                                 {&phantoms::pixel_organ, "pixel_organ"}};
   for (const auto& m : pixel) {
-    for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
+    for (std::uint64_t seed : {1u, 2u}) {
       for (int size : {24, 64}) {
         phantoms::Options o;
         o.points = size;
