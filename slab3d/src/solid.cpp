@@ -41,20 +41,30 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
     c.keep_after_c.assign(slab_count, {});
   }
   std::vector<SlabWork>& work = c.work;
+  // (d) comes before the repair too: the repair takes the slabs' faces for its fast
+  // vertex test, and only the slabs it changes are finished again.
+  std::vector<SlabOutput> slabs(slab_count);
   parallel_for(slab_count, threads, [&](std::size_t i) {
     if (meter && meter->stopped()) return;
     if (reuse && !c.plane_changed[i] && !c.plane_changed[i + 1]) {
       work[i].keep = c.keep_after_c[i];
-      return;
+    } else {
+      work[i] = eliminate_slab(planes[i], planes[i + 1], options.verify);
+      c.keep_after_c[i] = work[i].keep;
     }
-    work[i] = eliminate_slab(planes[i], planes[i + 1], options.verify);
-    c.keep_after_c[i] = work[i].keep;
+  });
+  parallel_for(slab_count, threads, [&](std::size_t i) {
+    if (meter && meter->stopped()) return;
+    slabs[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], work[i], options.keep_tets,
+                           options.verify);
+    if (meter) meter->step("slabs");
   });
   if (meter && meter->stopped()) return;
   // Across slabs, sequentially (deterministic): removals that make the boundary a
   // 2-manifold at every vertex (manifold.hpp).
   const auto repair_clock = std::chrono::steady_clock::now();
-  ManifoldRepair repair = options.manifold_repair ? repair_manifold(planes, work) : ManifoldRepair{};
+  ManifoldRepair repair =
+      options.manifold_repair ? repair_manifold(planes, work, options.verify, &slabs) : ManifoldRepair{};
   if (proposals) {
     *proposals = RepairProposals{};
     proposals->copy_above.assign(n, 0);
@@ -68,14 +78,14 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   }
   const double repair_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - repair_clock).count();
-  std::vector<SlabOutput> slabs(slab_count);
-  parallel_for(slab_count, threads, [&](std::size_t i) {
-    if (meter && meter->stopped()) return;
-    slabs[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], work[i],
-                           options.keep_tets, options.verify);
-    if (meter) meter->step("slabs");
+  std::vector<std::size_t> changed;
+  for (std::size_t i = 0; i < repair.changed.size(); ++i)
+    if (repair.changed[i]) changed.push_back(i);
+  parallel_for(changed.size(), threads, [&](std::size_t k) {
+    const std::size_t i = changed[k];
+    slabs[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], work[i], options.keep_tets,
+                           options.verify);
   });
-  if (meter && meter->stopped()) return;
 
   // The surface: slab faces, then the caps, plane by plane.
   const auto clock = std::chrono::steady_clock::now();
@@ -105,6 +115,11 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   st.manifold_removed_tets = repair.removed_tets;
   st.manifold_added_tets = repair.added_tets;
   st.nonmanifold_vertices = repair.unrepaired_vertices;
+  if (repair.fast_mismatches > 0) {  // audited (verify) only
+    st.verification.push_back("manifold repair: the fast vertex test contradicts the link test at " +
+                              std::to_string(repair.fast_mismatches) + " of " +
+                              std::to_string(repair.fast_decisions) + " decisions");
+  }
   if (options.verify && repair.unrepaired_vertices > 0) {
     st.verification.push_back("manifold repair: " + std::to_string(repair.unrepaired_vertices) +
                               " vertices stay non-manifold (no repair found)");
@@ -159,19 +174,20 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   std::vector<std::uint32_t> index(total, 0xFFFFFFFFu);
   for (const auto& f : faces)
     for (std::uint32_t x : f) index[x] = 0;
-  auto point_of = [&](std::uint32_t x) {
-    std::size_t i = static_cast<std::size_t>(std::upper_bound(offset.begin(), offset.end(), x) - offset.begin()) - 1;
-    const geom::Point2& q = planes[i].points[x - offset[i]];
-    return geom::Point3{q.x, q.y, planes[i].z};
-  };
-  {
+  // Numbers the marked vertices (ids[x] == 0) in global order, plane by plane, and lists
+  // their points.
+  auto number = [&](std::vector<std::uint32_t>& ids, std::vector<geom::Point3>& points) {
     std::uint32_t next = 0;
-    for (std::uint32_t x = 0; x < total; ++x) {
-      if (index[x] != 0) continue;
-      index[x] = next++;
-      r.surface.vertices.push_back(point_of(x));
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::uint32_t x = offset[i]; x < offset[i + 1]; ++x) {
+        if (ids[x] != 0) continue;
+        ids[x] = next++;
+        const geom::Point2& q = planes[i].points[x - offset[i]];
+        points.push_back({q.x, q.y, planes[i].z});
+      }
     }
-  }
+  };
+  number(index, r.surface.vertices);
   r.surface.triangles.reserve(faces.size());
   for (const auto& f : faces) r.surface.triangles.push_back({index[f[0]], index[f[1]], index[f[2]]});
   st.surface_triangles = r.surface.triangles.size();
@@ -181,12 +197,7 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
     for (const SlabOutput& s : slabs)
       for (const auto& t : s.tets)
         for (std::uint32_t x : t) tindex[x] = 0;
-    std::uint32_t next = 0;
-    for (std::uint32_t x = 0; x < total; ++x) {
-      if (tindex[x] != 0) continue;
-      tindex[x] = next++;
-      r.tets.vertices.push_back(point_of(x));
-    }
+    number(tindex, r.tets.vertices);
     for (std::size_t i = 0; i < slab_count; ++i) {
       for (std::size_t k = 0; k < slabs[i].tets.size(); ++k) {
         const auto& t = slabs[i].tets[k];
