@@ -201,17 +201,35 @@ class Repairer {
     return {star_pool_.data() + r[0], star_pool_.data() + r[1]};
   }
 
-  // The audit of star(): the tets of slab s holding y, by brute force over the slab.
+  // The audit of star(): the tets of slab s holding y, from the slab's vertex-to-tets
+  // incidence, built by one pass over its tets (on the first audit in the slab; it
+  // lists each vertex's tets in increasing order, as star() sorts them).
   void audit_star(std::uint32_t s, std::uint32_t y, const std::array<std::uint32_t, 2>& r) {
     const SlabTets& g = slabs_[s].g;
-    std::size_t k = r[0];
-    bool same = true;
-    for (std::uint32_t t = 0; t < g.size() && same; ++t) {
-      if (std::find(g.v[t].begin(), g.v[t].end(), y) == g.v[t].end()) continue;
-      same = k < r[1] && star_pool_[k] == t;
-      ++k;
+    if (audit_start_.size() != slabs_.size()) {
+      audit_start_.resize(slabs_.size());
+      audit_tets_.resize(slabs_.size());
     }
-    if (!same || k != r[1]) ++result_.fast_mismatches;
+    std::vector<std::uint32_t>& start = audit_start_[s];
+    std::vector<std::uint32_t>& tets = audit_tets_[s];
+    if (start.empty()) {
+      std::uint32_t vertices = g.lower_vertices;
+      for (const auto& tv : g.v)
+        for (std::uint32_t x : tv) vertices = std::max(vertices, x + 1);
+      start.assign(std::size_t{vertices} + 1, 0);
+      for (const auto& tv : g.v)
+        for (std::uint32_t x : tv) ++start[x + 1];
+      for (std::size_t x = 0; x < vertices; ++x) start[x + 1] += start[x];
+      tets.resize(start[vertices]);
+      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+      for (std::uint32_t t = 0; t < g.size(); ++t)
+        for (std::uint32_t x : g.v[t]) tets[fill[x]++] = t;
+    }
+    const bool known = std::size_t{y} + 1 < start.size();
+    const std::uint32_t from = known ? start[y] : 0, to = known ? start[y + 1] : 0;
+    const bool same = to - from == r[1] - r[0] &&
+                      std::equal(tets.begin() + from, tets.begin() + to, star_pool_.begin() + r[0]);
+    if (!same) ++result_.fast_mismatches;
   }
 
   // The bounding box of each plane's points (propose_steiner), on first use.
@@ -1372,6 +1390,8 @@ class Repairer {
   std::vector<std::uint32_t> offset_;
   std::vector<geom::Point2> lo_, hi_;  // bounding box of each plane's points
   std::vector<std::vector<std::uint32_t>> mark_;  // per slab, per tet: star()'s walk stamp
+  // With audit_, per slab: its vertex-to-tets incidence (CSR), for audit_star().
+  std::vector<std::vector<std::uint32_t>> audit_start_, audit_tets_;
   std::uint32_t stamp_ = 0;
   std::vector<std::array<std::uint32_t, 2>> star_;  // per vertex and side: star() range in star_pool_
   std::vector<std::uint32_t> star_pool_;
