@@ -1262,14 +1262,7 @@ class Repairer {
       const Node& node = nodes_[j];
       if (node.kept || node.admissible || reaches[cu.find(j)]) continue;
       geom::Point2 x;
-      if (!sphere_centre(node.slab, node.tet, x)) continue;
-      if (!std::isfinite(x.x) || !std::isfinite(x.y) || !geom::in_exact_range(x)) continue;
-      // Within the bounding box of the hole tet's two planes: a hole of the other plane
-      // may lie beyond this plane's points (its point is then outside the region here).
-      const std::uint32_t o = node.slab == i ? i + 1 : i - 1;
-      const geom::Point2 lo{std::min(lo_[i].x, lo_[o].x), std::min(lo_[i].y, lo_[o].y)};
-      const geom::Point2 hi{std::max(hi_[i].x, hi_[o].x), std::max(hi_[i].y, hi_[o].y)};
-      if (x.x < lo.x || x.y < lo.y || x.x > hi.x || x.y > hi.y) continue;
+      if (!steiner_candidate(node, i, x)) continue;
       // A t1 / t2 of the hole hangs from v over a facet of the other plane: if v is the
       // facet's circumcentre, x is v itself (inserting it adds nothing; reconstruct.cpp
       // then inserts the alternative): a point inside the facet, in the hole's plane,
@@ -1291,14 +1284,23 @@ class Repairer {
       const Node& node = nodes_[j];
       if (node.kept || !node.admissible || reaches[cu.find(j)] || is_facet_tet(node.slab, node.tet)) continue;
       geom::Point2 x;
-      if (!sphere_centre(node.slab, node.tet, x)) continue;
-      if (!std::isfinite(x.x) || !std::isfinite(x.y) || !geom::in_exact_range(x)) continue;
-      const std::uint32_t o = node.slab == i ? i + 1 : i - 1;
-      const geom::Point2 lo{std::min(lo_[i].x, lo_[o].x), std::min(lo_[i].y, lo_[o].y)};
-      const geom::Point2 hi{std::max(hi_[i].x, hi_[o].x), std::max(hi_[i].y, hi_[o].y)};
-      if (x.x < lo.x || x.y < lo.y || x.x > hi.x || x.y > hi.y) continue;
-      push_steiner(o, x, {});
+      if (!steiner_candidate(node, i, x)) continue;
+      push_steiner(node.slab == i ? i + 1 : i - 1, x, {});
     }
+  }
+
+  // The projected sphere centre x of the hole tet of `node` (a slab of plane i), as a
+  // Steiner point for either of its planes: false if the tet is flat, x is not finite or
+  // not in the exact range, or x lies outside the bounding box of the tet's two planes
+  // (a hole of the other plane may lie beyond plane i's points: its point is then
+  // outside the region in plane i). Needs prepare_boxes().
+  bool steiner_candidate(const Node& node, std::uint32_t i, geom::Point2& x) const {
+    if (!sphere_centre(node.slab, node.tet, x)) return false;
+    if (!std::isfinite(x.x) || !std::isfinite(x.y) || !geom::in_exact_range(x)) return false;
+    const std::uint32_t o = node.slab == i ? i + 1 : i - 1;
+    const geom::Point2 lo{std::min(lo_[i].x, lo_[o].x), std::min(lo_[i].y, lo_[o].y)};
+    const geom::Point2 hi{std::max(hi_[i].x, hi_[o].x), std::max(hi_[i].y, hi_[o].y)};
+    return !(x.x < lo.x || x.y < lo.y || x.x > hi.x || x.y > hi.y);
   }
 
   // The projection of the centre of the sphere through tet t of slab s (false if flat).
