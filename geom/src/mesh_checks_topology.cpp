@@ -3,6 +3,7 @@
 #include <numeric>
 #include <string>
 
+#include "link_cycle.hpp"
 #include "mesh_checks_internal.hpp"
 #include "strata/geom/mesh_checks.hpp"
 
@@ -64,39 +65,14 @@ bool index_degenerate(const std::array<std::uint32_t, 3>& f) {
 // Scratch space of the link tests, reused from vertex to vertex.
 struct LinkScratch {
   std::vector<std::uint32_t> ids, degree;
-  std::vector<std::uint8_t> used;
   UnionFind uf{0};
 };
 
-// The fast test of link_is_one_fan for the common case, a closed disk around the vertex: the edges, as
-// the triangles orient them, chain a -> b into one directed cycle through all of them.
-// It follows the chain from the first edge, each step taking the first edge leaving the
-// current vertex, and gives up (to the general test below) at an edge used twice or an
-// end. If it returns to the start having used every edge once, every link vertex is the
-// tail of exactly one edge (the first edge leaving it was the one taken) and the head of
-// exactly one, so the link is one cycle and the general test would say so too.
-bool link_is_one_directed_cycle(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& link,
-                                LinkScratch& w) {
-  const std::size_t n = link.size();
-  w.used.assign(n, 0);
-  std::size_t e = 0, used = 0;
-  for (;;) {
-    if (w.used[e]) return false;
-    w.used[e] = 1;
-    ++used;
-    const std::uint32_t x = link[e].second;
-    if (x == link[0].first) return used == n;
-    std::size_t k = 0;
-    while (k < n && link[k].first != x) ++k;
-    if (k == n) return false;
-    e = k;
-  }
-}
-
 // Is the link of a vertex (its edges (a, b), one per incident triangle) a single cycle or
-// a single path?
-bool link_is_one_fan(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& link, LinkScratch& w) {
-  if (link_is_one_directed_cycle(link, w)) return true;
+// a single path? First the fast test for the common case, a closed disk around the
+// vertex: the edges, as the triangles orient them, form one directed cycle.
+bool link_is_one_fan(const std::vector<std::array<std::uint32_t, 2>>& link, LinkScratch& w) {
+  if (detail::edges_form_one_directed_cycle(link.data(), link.size())) return true;
   w.ids.clear();
   for (const auto& [a, b] : link) {
     w.ids.push_back(a);
@@ -249,7 +225,7 @@ MeshTopology analyze_topology(const SurfaceMesh& mesh) {
       if (!index_degenerate(tris[t]))
         for (const auto v : tris[t]) incident[fill[v]++] = static_cast<std::uint32_t>(t);
   }
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
+  std::vector<std::array<std::uint32_t, 2>> link;
   LinkScratch scratch;
   for (std::size_t v = 0; v < nv; ++v) {
     if (start[v] == start[v + 1]) continue;
@@ -257,7 +233,7 @@ MeshTopology analyze_topology(const SurfaceMesh& mesh) {
     for (std::uint32_t k = start[v]; k < start[v + 1]; ++k) {
       const auto& f = tris[incident[k]];
       const int at = f[0] == v ? 0 : (f[1] == v ? 1 : 2);
-      link.emplace_back(f[(at + 1) % 3], f[(at + 2) % 3]);
+      link.push_back({f[(at + 1) % 3], f[(at + 2) % 3]});
     }
     if (!link_is_one_fan(link, scratch)) {
       ++topo.nonmanifold_vertices;

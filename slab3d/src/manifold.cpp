@@ -10,6 +10,7 @@
 #endif
 
 #include "elimination.hpp"
+#include "link_cycle.hpp"  // geom (internal): the fast vertex test
 
 namespace strata::slab3d {
 namespace {
@@ -258,14 +259,10 @@ class Repairer {
   // p -> q at r. The faces: per slab, those of its kept tets not in a plane whose other
   // side is not kept (finished_[s].faces when given, made from the same keep, else found
   // here), and per plane, the triangles whose t1 or t2, not both, is kept.
-  // fast_ok_[v] = 1 when v has no such edge, or when following them from the first,
-  // always by the first edge leaving the vertex reached, comes back to the start after
-  // exactly as many steps as v has edges, and not earlier. Then the tails met are
-  // distinct (were one met twice before the return, the walk, being deterministic, would
-  // cycle among vertices met after the start and never return), so the walk used every
-  // edge once: the edges form one directed cycle through distinct vertices, each vertex
-  // the tail of one and the head of one, i.e. exactly two edges at every link vertex and
-  // one cycle -- what quick_manifold() accepts. So fast_ok_[v] = 1 implies
+  // fast_ok_[v] = 1 when v has no such edge, or when they form one directed cycle
+  // (geom::detail::edges_form_one_directed_cycle, which proves it): through distinct
+  // vertices, each the tail of one and the head of one, i.e. exactly two edges at every
+  // link vertex and one cycle -- what quick_manifold() accepts. So fast_ok_[v] = 1 implies
   // quick_manifold(v); fast_ok_[v] = 0 decides nothing (the full test runs). Outward
   // faces orient the boundary of a region of the link sphere consistently, so every
   // vertex with a disk (or empty, or full) kept link passes, unless it has more than
@@ -342,20 +339,7 @@ class Repairer {
       for (std::uint32_t x = 0; x < nv; ++x) {
         const std::uint32_t c = count[cur][x];
         if (c > kFastEdges) continue;
-        bool ok = c == 0;
-        if (!ok) {
-          const std::array<std::uint32_t, 2>* e = &edges[cur][x * std::size_t{kFastEdges}];
-          const std::uint32_t start = e[0][0];
-          std::uint32_t at = e[0][1], steps = 1;
-          while (at != start && steps < c) {
-            std::uint32_t j = 0;
-            while (j < c && e[j][0] != at) ++j;
-            if (j == c) break;  // no edge leaves `at`
-            at = e[j][1];
-            ++steps;
-          }
-          ok = at == start && steps == c;
-        }
+        const bool ok = c == 0 || geom::detail::edges_form_one_directed_cycle(&edges[cur][x * std::size_t{kFastEdges}], c);
         fast_ok_[offset_[i] + x] = ok ? 1 : 0;
         result_.fast_vertices += ok ? 1 : 0;
       }
