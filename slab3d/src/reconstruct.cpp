@@ -93,15 +93,29 @@ Statistics plane_statistics(const PlaneSet& set) {
   return st;
 }
 
+/// ORs the copy requests of `from` into `into` (sized n).
+void merge_copies(const RepairProposals& from, RepairProposals& into, std::size_t n) {
+  into.copy_above.resize(n, 0);
+  into.copy_below.resize(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i < from.copy_above.size()) into.copy_above[i] |= from.copy_above[i];
+    if (i < from.copy_below.size()) into.copy_below[i] |= from.copy_below[i];
+  }
+}
+
 /// Step 2 on refined planes, with the rounds of Steiner points: per slab, (a) graph G
 /// and (b) elimination; then the surface and caps. Where the manifold repair cannot fix
 /// a vertex by choosing tets, it proposes points to insert in that vertex's plane; the
 /// plane is refined again and its slabs rebuilt. A round is kept only if it has fewer
-/// defects than the best so far. `proposals` (optional) receives the section copies any
-/// round asked for.
-/// The planes keep every round's points.
+/// defects than the best so far. `proposals` (optional) receives the section copies the
+/// rounds asked for.
+/// With `best_only`, on return the planes are those of the best round (the points of the
+/// rounds after it, which did not lower the defects, are taken out again) and `proposals`
+/// holds the copies of the rounds up to the best one: the section copies (reconstruct())
+/// start from the planes the kept result was built on. Without it, the planes keep every
+/// round's points and `proposals` every round's copies.
 Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressMeter& meter,
-                     RepairProposals* proposals, double& planes_seconds) {
+                     RepairProposals* proposals, double& planes_seconds, bool best_only) {
   const std::size_t n = set.size();
   const unsigned threads = resolve_threads(options.threads);
   std::vector<PlaneMesh> planes(n);
@@ -115,6 +129,12 @@ Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressM
   bool have_best = false;
   std::size_t best_defects = 0;
   Statistics best_planes;
+  // The best round's planes: a plane's state when the best round was built, saved
+  // before a later round first changes it (empty: unchanged since the best round).
+  RefinedPlanes best_refined(n);
+  std::vector<delaunay2d::PlaneStats> best_stats(n);
+  const geom::ContourStack* best_source = set.source;
+  RepairProposals asked;  // the copies asked for by the rounds so far (best_only)
   for (int round = 0;; ++round) {
     const bool last = round == kSteinerRounds || !options.manifold_repair;
     Reconstruction attempt;
@@ -125,29 +145,37 @@ Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressM
     std::fprintf(stderr, "round %d: %zu defects (%zu non-manifold, %zu uncovered)\n", round, found,
                  attempt.stats.nonmanifold_vertices, attempt.stats.uncovered_region_triangles);
 #endif
-    if (!have_best || found < best_defects) {
+    const bool now_best = !have_best || found < best_defects;
+    if (now_best) {
       have_best = true;
       best_defects = found;
       r.surface = std::move(attempt.surface);
       r.tets = std::move(attempt.tets);
       r.stats = std::move(attempt.stats);
       best_planes = plane_statistics(set);
+      for (auto& p : best_refined) p.reset();  // planes saved from now on are this round's
+      best_source = set.source;
     }
-    // Section copies asked for by any round (the planes are the same in every round; a
-    // defect a Steiner point moved may ask for a copy only in a later round).
-    if (proposals) {
-      proposals->copy_above.resize(n, 0);
-      proposals->copy_below.resize(n, 0);
-      for (std::size_t i = 0; i < n; ++i) {
-        if (i < round_proposals.copy_above.size()) proposals->copy_above[i] |= round_proposals.copy_above[i];
-        if (i < round_proposals.copy_below.size()) proposals->copy_below[i] |= round_proposals.copy_below[i];
+    if (best_only) {
+      merge_copies(round_proposals, asked, n);
+      if (proposals && now_best) {
+        proposals->copy_above = asked.copy_above;
+        proposals->copy_below = asked.copy_below;
       }
     }
+    // Section copies asked for by any round (a defect a Steiner point moved may ask for a
+    // copy only in a later round).
+    if (proposals && !best_only) merge_copies(round_proposals, *proposals, n);
     if (last || found == 0) break;
     const auto clock = std::chrono::steady_clock::now();
     ensure_refined(set, options);
     std::size_t inserted = 0;
     cache.plane_changed.assign(n, 0);
+    auto save = [&](std::size_t i) {
+      if (best_refined[i]) return;
+      best_refined[i] = std::make_unique<delaunay2d::PlaneTriangulation>(*set.refined[i]);
+      best_stats[i] = set.stats[i];
+    };
     // Each proposed point in turn (add_steiner_points takes a list one point at a time,
     // so this is the same as passing the plane's list); where one adds nothing (it lands
     // on a vertex or a contour: exact location), its alternative goes in after all of them.
@@ -155,6 +183,7 @@ Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressM
     for (std::size_t i = 0; i < round_proposals.steiner.size(); ++i) {
       const std::vector<geom::Point2>& points = round_proposals.steiner[i];
       for (std::size_t k = 0; k < points.size(); ++k) {
+        if (best_only) save(i);
         const std::size_t added = set.refined[i]->add_steiner_points({points[k]});
         inserted += added;
         if (added > 0) cache.plane_changed[i] = 1;
@@ -169,6 +198,7 @@ Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressM
     }
     for (std::size_t i = 0; i < n; ++i) {
       if (alternatives[i].empty()) continue;
+      if (best_only) save(i);
       const std::size_t added = set.refined[i]->add_steiner_points(alternatives[i]);
 #ifdef STRATA_DEBUG_MANIFOLD
       for (const geom::Point2& q : alternatives[i]) std::fprintf(stderr, "alternative plane %zu: (%.17g %.17g)\n", i, q.x, q.y);
@@ -184,6 +214,15 @@ Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressM
     }
     planes_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
     if (inserted == 0) break;
+  }
+  if (best_only) {  // back to the best round's planes
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!best_refined[i]) continue;
+      set.refined[i] = std::move(best_refined[i]);
+      set.stats[i] = best_stats[i];
+    }
+    set.source = best_source;
+    if (set.source) set.refined.clear();  // what refine_planes(*source) makes
   }
   r.stats.contours = best_planes.contours;
   r.stats.points = best_planes.points;
@@ -243,30 +282,13 @@ PlaneSet with_copies(PlaneSet& set, const ReconstructOptions& options, const Rep
   return out;
 }
 
-}  // namespace
-
-Reconstruction reconstruct(const geom::ContourStack& stack, const ReconstructOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  validate(stack);
-  const std::size_t n = stack.sections.size();
-  // Units: each plane once for (a)-(c), once more for (d), each slab, the surface. Extra
-  // passes (below) report 1.0 until they end.
-  const bool skeleton_pass = options.skeleton_points && n > 1;
-  ProgressMeter meter(options.progress, n * (skeleton_pass ? 2 : 1) + (n > 1 ? n - 1 : 0) + 1);
-
-  // 1. Per plane, (a)-(d): each section triangulated once, shared by both of its slabs.
-  PlaneSet set;
-  set.refined = refine_planes(stack, options, &meter);
-  if (meter.stopped()) throw Cancelled();
-  for (const geom::Section& s : stack.sections) set.z.push_back(s.z);
-  set.inserted.assign(n, 0);
-  for (std::size_t i = 0; i < n; ++i) set.rank_base.push_back(section_rank_base(static_cast<std::uint32_t>(i)));
-  set.source = &stack;
-  double planes_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  // 2. Per slab: graph G, elimination, repair, surface (with Steiner rounds).
+/// Step 2 on the planes of step 1 (`set`, n > 0 planes): solve(), then the section copies
+/// (below); `best_only` as in solve().
+Reconstruction solve_with_copies(PlaneSet& set, const ReconstructOptions& options, ProgressMeter& meter,
+                                 double& planes_seconds, bool best_only) {
+  const std::size_t n = set.size();
   RepairProposals proposals;
-  Reconstruction r = solve(set, options, meter, options.manifold_repair ? &proposals : nullptr, planes_seconds);
+  Reconstruction r = solve(set, options, meter, options.manifold_repair ? &proposals : nullptr, planes_seconds, best_only);
   // Defects left at caps (a vertex with solid on one side only, e.g. a hole that begins
   // right above the last section of a part), cones hanging from a vertex, and region
   // triangles covered from neither side (a contour with no partner above or below): a
@@ -287,7 +309,7 @@ Reconstruction reconstruct(const geom::ContourStack& stack, const ReconstructOpt
     PlaneSet thick = with_copies(*base, options, proposals, inserted);
     if (inserted == 0) break;
     RepairProposals next;
-    Reconstruction t = solve(thick, options, meter, &next, planes_seconds);
+    Reconstruction t = solve(thick, options, meter, &next, planes_seconds, best_only);
 #ifdef STRATA_DEBUG_MANIFOLD
     std::fprintf(stderr, "copy pass: %zu sections inserted, defects %zu -> %zu\n", inserted, defects(r.stats),
                  defects(t.stats));
@@ -311,6 +333,49 @@ Reconstruction reconstruct(const geom::ContourStack& stack, const ReconstructOpt
     set = std::move(thick);
     base = &set;
     proposals = std::move(next);
+  }
+  return r;
+}
+
+}  // namespace
+
+Reconstruction reconstruct(const geom::ContourStack& stack, const ReconstructOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  validate(stack);
+  const std::size_t n = stack.sections.size();
+  // Units: each plane once for (a)-(c), once more for (d), each slab, the surface. Extra
+  // passes (below) report 1.0 until they end.
+  const bool skeleton_pass = options.skeleton_points && n > 1;
+  ProgressMeter meter(options.progress, n * (skeleton_pass ? 2 : 1) + (n > 1 ? n - 1 : 0) + 1);
+
+  // 1. Per plane, (a)-(d): each section triangulated once, shared by both of its slabs.
+  PlaneSet set;
+  set.refined = refine_planes(stack, options, &meter);
+  if (meter.stopped()) throw Cancelled();
+  for (const geom::Section& s : stack.sections) set.z.push_back(s.z);
+  set.inserted.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) set.rank_base.push_back(section_rank_base(static_cast<std::uint32_t>(i)));
+  set.source = &stack;
+  double planes_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  // 2. Per slab: graph G, elimination, repair, surface (with Steiner rounds and section
+  // copies). The copies start from the planes and requests of the best Steiner round; where
+  // that leaves defects, again from step 1 with the planes and requests of every round
+  // (they fix some inputs the first does not; the first is more faithful: on dummy_ROI-4,
+  // 2 copies and a volume 0.9 % off the trapezoid rule, against 3 copies and 5 %).
+  Reconstruction r = solve_with_copies(set, options, meter, planes_seconds, true);
+  if (options.manifold_repair && defects(r.stats) > 0 && n > 1) {
+    const auto clock = std::chrono::steady_clock::now();
+    PlaneSet again;
+    again.refined = refine_planes(stack, options);
+    for (const geom::Section& s : stack.sections) again.z.push_back(s.z);
+    again.inserted.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i)
+      again.rank_base.push_back(section_rank_base(static_cast<std::uint32_t>(i)));
+    again.source = &stack;
+    planes_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
+    Reconstruction all = solve_with_copies(again, options, meter, planes_seconds, false);
+    if (defects(all.stats) < defects(r.stats)) r = std::move(all);
   }
   r.stats.sections = n;
   r.stats.seconds.planes = planes_seconds;
