@@ -282,6 +282,19 @@ PlaneSet with_copies(PlaneSet& set, const ReconstructOptions& options, const Rep
   return out;
 }
 
+/// Step 1: the refined planes of the input sections (refine_planes), at their z, with
+/// their section rank bases; `meter` (optional) counts them.
+PlaneSet input_planes(const geom::ContourStack& stack, const ReconstructOptions& options, ProgressMeter* meter) {
+  PlaneSet set;
+  set.refined = refine_planes(stack, options, meter);
+  const std::size_t n = stack.sections.size();
+  for (const geom::Section& s : stack.sections) set.z.push_back(s.z);
+  set.inserted.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) set.rank_base.push_back(section_rank_base(static_cast<std::uint32_t>(i)));
+  set.source = &stack;
+  return set;
+}
+
 /// Step 2 on the planes of step 1 (`set`, n > 0 planes): solve(), then the section copies
 /// (below); `best_only` as in solve().
 Reconstruction solve_with_copies(PlaneSet& set, const ReconstructOptions& options, ProgressMeter& meter,
@@ -349,13 +362,8 @@ Reconstruction reconstruct(const geom::ContourStack& stack, const ReconstructOpt
   ProgressMeter meter(options.progress, n * (skeleton_pass ? 2 : 1) + (n > 1 ? n - 1 : 0) + 1);
 
   // 1. Per plane, (a)-(d): each section triangulated once, shared by both of its slabs.
-  PlaneSet set;
-  set.refined = refine_planes(stack, options, &meter);
+  PlaneSet set = input_planes(stack, options, &meter);
   if (meter.stopped()) throw Cancelled();
-  for (const geom::Section& s : stack.sections) set.z.push_back(s.z);
-  set.inserted.assign(n, 0);
-  for (std::size_t i = 0; i < n; ++i) set.rank_base.push_back(section_rank_base(static_cast<std::uint32_t>(i)));
-  set.source = &stack;
   double planes_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   // 2. Per slab: graph G, elimination, repair, surface (with Steiner rounds and section
@@ -366,13 +374,7 @@ Reconstruction reconstruct(const geom::ContourStack& stack, const ReconstructOpt
   Reconstruction r = solve_with_copies(set, options, meter, planes_seconds, true);
   if (options.manifold_repair && defects(r.stats) > 0 && n > 1) {
     const auto clock = std::chrono::steady_clock::now();
-    PlaneSet again;
-    again.refined = refine_planes(stack, options);
-    for (const geom::Section& s : stack.sections) again.z.push_back(s.z);
-    again.inserted.assign(n, 0);
-    for (std::size_t i = 0; i < n; ++i)
-      again.rank_base.push_back(section_rank_base(static_cast<std::uint32_t>(i)));
-    again.source = &stack;
+    PlaneSet again = input_planes(stack, options, nullptr);
     planes_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
     Reconstruction all = solve_with_copies(again, options, meter, planes_seconds, false);
     if (defects(all.stats) < defects(r.stats)) r = std::move(all);
