@@ -1197,10 +1197,7 @@ class Repairer {
 
   // Proposes Steiner point x in plane i, and `alternative` where x adds nothing.
   void push_steiner(std::uint32_t i, const geom::Point2& x, const SteinerAlternative& alternative) {
-    result_.steiner[i].push_back(x);
-    result_.steiner_alternative.resize(planes_.size());
-    result_.steiner_alternative[i].resize(result_.steiner[i].size() - 1);
-    result_.steiner_alternative[i].push_back(alternative);
+    result_.steiner[i].push_back({x, alternative});
   }
 
   // The centroid of the facet triangle of t1 / t2 t of slab s, as a point of the facet's

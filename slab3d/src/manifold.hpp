@@ -70,19 +70,22 @@ struct SteinerAlternative {
   geom::Point2 point{};
 };
 
+/// A proposed Steiner point, and what to insert where inserting it adds no point (it
+/// lands on an existing vertex, e.g. v itself when v is the circumcentre of the hole's
+/// facet, or on a contour; plane kNoPlane: nothing). Placement only.
+struct SteinerPoint {
+  geom::Point2 point{};
+  SteinerAlternative alternative{};
+};
+
 struct ManifoldRepair {
   std::size_t removed_tets = 0;         ///< tets removed by the repair
   std::size_t added_tets = 0;           ///< tets put back by the repair
   std::size_t unrepaired_vertices = 0;  ///< vertices still non-manifold at the end
   /// Per plane: points whose insertion would move the tets of a hole off an unrepaired
   /// vertex (an exterior notch of the other plane touching the vertex only): the
-  /// projected centres of their spheres. Placement only.
-  std::vector<std::vector<geom::Point2>> steiner;
-  /// Per plane, parallel to steiner: where inserting steiner[i][k] adds no point (it
-  /// lands on an existing vertex, e.g. v itself when v is the circumcentre of the hole's
-  /// facet, or on a contour), insert steiner_alternative[i][k] instead (plane kNoPlane:
-  /// none). Placement only.
-  std::vector<std::vector<SteinerAlternative>> steiner_alternative;
+  /// projected centres of their spheres, each with its alternative.
+  std::vector<std::vector<SteinerPoint>> steiner;
   /// Per plane: insert a copy of the plane just above / below it (see the list above).
   std::vector<std::uint8_t> copy_above, copy_below;
   /// Vertices the fast test cleared before the repair (see fast_decisions).

@@ -181,17 +181,14 @@ Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressM
     // on a vertex or a contour: exact location), its alternative goes in after all of them.
     std::vector<std::vector<geom::Point2>> alternatives(n);
     for (std::size_t i = 0; i < round_proposals.steiner.size(); ++i) {
-      const std::vector<geom::Point2>& points = round_proposals.steiner[i];
-      for (std::size_t k = 0; k < points.size(); ++k) {
+      for (const SteinerPoint& p : round_proposals.steiner[i]) {
         if (best_only) save(i);
-        const std::size_t added = set.refined[i]->add_steiner_points({points[k]});
+        const std::size_t added = set.refined[i]->add_steiner_points({p.point});
         inserted += added;
         if (added > 0) cache.plane_changed[i] = 1;
-        const auto& alt = round_proposals.steiner_alternative;
-        if (added == 0 && i < alt.size() && k < alt[i].size() && alt[i][k].plane < n)
-          alternatives[alt[i][k].plane].push_back(alt[i][k].point);
+        if (added == 0 && p.alternative.plane < n) alternatives[p.alternative.plane].push_back(p.alternative.point);
 #ifdef STRATA_DEBUG_MANIFOLD
-        std::fprintf(stderr, "steiner plane %zu: (%.17g %.17g) %s\n", i, points[k].x, points[k].y,
+        std::fprintf(stderr, "steiner plane %zu: (%.17g %.17g) %s\n", i, p.point.x, p.point.y,
                      added ? "inserted" : "not inserted");
 #endif
       }

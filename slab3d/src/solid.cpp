@@ -71,7 +71,6 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
     proposals->copy_below.assign(n, 0);
     if (repair.unrepaired_vertices > 0) {
       proposals->steiner = std::move(repair.steiner);
-      proposals->steiner_alternative = std::move(repair.steiner_alternative);
       proposals->copy_above = std::move(repair.copy_above);
       proposals->copy_below = std::move(repair.copy_below);
     }

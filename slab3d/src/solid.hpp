@@ -25,9 +25,7 @@ class ProgressMeter;  // parallel.hpp
 /// (cache->plane_changed), and is updated for the next call.
 /// What the manifold repair proposes where it leaves defects (see manifold.hpp).
 struct RepairProposals {
-  std::vector<std::vector<geom::Point2>> steiner;   ///< per plane: points to insert
-  /// Per plane, parallel to steiner: what to insert where steiner[i][k] adds no point.
-  std::vector<std::vector<SteinerAlternative>> steiner_alternative;
+  std::vector<std::vector<SteinerPoint>> steiner;  ///< per plane: points to insert
   /// Per plane: insert a copy of the section just above / below it (an unrepaired vertex
   /// of a cap, or a region triangle covered from neither side).
   std::vector<std::uint8_t> copy_above, copy_below;
