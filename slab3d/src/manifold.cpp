@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <deque>
-#include <cmath>
 #include <numeric>
 #ifdef STRATA_DEBUG_MANIFOLD
 #include <cstdio>
@@ -214,10 +213,8 @@ class Repairer {
     std::vector<std::uint32_t>& start = audit_start_[s];
     std::vector<std::uint32_t>& tets = audit_tets_[s];
     if (start.empty()) {
-      std::uint32_t vertices = g.lower_vertices;
-      for (const auto& tv : g.v)
-        for (std::uint32_t x : tv) vertices = std::max(vertices, x + 1);
-      start.assign(std::size_t{vertices} + 1, 0);
+      const std::size_t vertices = planes_[s].vertex_count() + planes_[s + 1].vertex_count();
+      start.assign(vertices + 1, 0);
       for (const auto& tv : g.v)
         for (std::uint32_t x : tv) ++start[x + 1];
       for (std::size_t x = 0; x < vertices; ++x) start[x + 1] += start[x];
@@ -226,8 +223,7 @@ class Repairer {
       for (std::uint32_t t = 0; t < g.size(); ++t)
         for (std::uint32_t x : g.v[t]) tets[fill[x]++] = t;
     }
-    const bool known = std::size_t{y} + 1 < start.size();
-    const std::uint32_t from = known ? start[y] : 0, to = known ? start[y + 1] : 0;
+    const std::uint32_t from = start[y], to = start[y + 1];
     const bool same = to - from == r[1] - r[0] &&
                       std::equal(tets.begin() + from, tets.begin() + to, star_pool_.begin() + r[0]);
     if (!same) ++result_.fast_mismatches;
@@ -1209,7 +1205,7 @@ class Repairer {
     const geom::Point2& b = p.points[p.corner[3 * tr.second + 1]];
     const geom::Point2& c = p.points[p.corner[3 * tr.second + 2]];
     const geom::Point2 x{a.x / 3 + b.x / 3 + c.x / 3, a.y / 3 + b.y / 3 + c.y / 3};
-    if (!std::isfinite(x.x) || !std::isfinite(x.y) || !geom::in_exact_range(x)) return {};
+    if (!geom::in_exact_range(x)) return {};  // (also false for NaN and infinities)
     return {tr.first, x};
   }
 
@@ -1277,7 +1273,7 @@ class Repairer {
   // outside the region in plane i). Needs prepare_boxes().
   bool steiner_candidate(const Node& node, std::uint32_t i, geom::Point2& x) const {
     if (!sphere_centre(node.slab, node.tet, x)) return false;
-    if (!std::isfinite(x.x) || !std::isfinite(x.y) || !geom::in_exact_range(x)) return false;
+    if (!geom::in_exact_range(x)) return false;  // (also false for NaN and infinities)
     const std::uint32_t o = node.slab == i ? i + 1 : i - 1;
     const geom::Point2 lo{std::min(lo_[i].x, lo_[o].x), std::min(lo_[i].y, lo_[o].y)};
     const geom::Point2 hi{std::max(hi_[i].x, hi_[o].x), std::max(hi_[i].y, hi_[o].y)};
