@@ -294,24 +294,10 @@ class Repairer {
       lower_offset = offset_[i];
       upper_offset = offset_[i + 1];
       if (has(i)) {  // slab i: faces of plane i (lower) and plane i + 1 (upper) vertices
-        const SlabTets& g = slabs_[i].g;
-        const std::vector<std::uint8_t>& keep = slabs_[i].keep;
         if (finished_) {
           for (const std::array<std::uint32_t, 3>& f : (*finished_)[i].faces) add_face(f);
         } else {
-          const std::uint32_t lv = g.lower_vertices;
-          const std::uint32_t size = static_cast<std::uint32_t>(g.size());
-          for (std::uint32_t t = 0; t < size; ++t) {
-            if (!keep[t]) continue;
-            for (int f = 0; f < 4; ++f) {
-              const std::int32_t nb = g.n[t][f];
-              if (nb == kPlaneFace || (nb >= 0 && keep[static_cast<std::uint32_t>(nb)])) continue;
-              const std::array<std::uint32_t, 3> face = outward_face(g.v[t], f);
-              std::array<std::uint32_t, 3> id;
-              for (int k = 0; k < 3; ++k) id[k] = face[k] + (face[k] < lv ? lower_offset : upper_offset - lv);
-              add_face(id);
-            }
-          }
+          for_each_surface_face(slabs_[i].g, slabs_[i].keep, lower_offset, upper_offset, add_face);
         }
       }
       // Plane i's triangles kept from one side only (a t1 faces down, a t2 up; a t1 / t2

@@ -65,17 +65,13 @@ SlabOutput finish_slab(const PlaneMesh& lower, const PlaneMesh& upper, std::uint
   out.upper_covered.assign(upper.triangle_count(), 0);
   std::copy(keep.begin(), keep.begin() + g.t1_count, out.lower_covered.begin());
   std::copy(keep.begin() + g.t1_count, keep.begin() + g.first_t12(), out.upper_covered.begin());
-  for (std::uint32_t t = 0; t < g.size(); ++t) {  // (d) faces no other kept tet shares
-    if (!keep[t]) continue;
-    const std::array<std::uint32_t, 4>& tv = g.v[t];
-    const std::array<std::int32_t, 4>& tn = g.n[t];
-    for (int k = 0; k < 4; ++k) {
-      const std::int32_t nb = tn[k];
-      if (nb == kPlaneFace || (nb >= 0 && keep[static_cast<std::uint32_t>(nb)])) continue;
-      const std::array<std::uint32_t, 3> f = outward_face(tv, k);
-      out.faces.push_back({global(f[0]), global(f[1]), global(f[2])});
-    }
-    if (keep_tets) {
+  // (d) faces no other kept tet shares
+  for_each_surface_face(g, keep, lower_offset, upper_offset,
+                        [&](const std::array<std::uint32_t, 3>& f) { out.faces.push_back(f); });
+  if (keep_tets) {
+    for (std::uint32_t t = 0; t < g.size(); ++t) {
+      if (!keep[t]) continue;
+      const std::array<std::uint32_t, 4>& tv = g.v[t];
       out.tets.push_back({global(tv[0]), global(tv[1]), global(tv[2]), global(tv[3])});
       out.kinds.push_back(g.kind[t]);
     }

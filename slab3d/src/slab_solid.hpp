@@ -78,4 +78,27 @@ inline std::array<std::uint32_t, 3> outward_face(const std::array<std::uint32_t,
   }
 }
 
+/// Calls face(f) for every face of a kept tet of g (keep[t] != 0) that no other kept tet
+/// shares and that does not lie in a plane, in tet order: f outward, in global vertex ids
+/// (slab vertex x plus lower_offset below, or upper_offset - g.lower_vertices above).
+template <class Face>
+void for_each_surface_face(const SlabTets& g, const std::vector<std::uint8_t>& keep, std::uint32_t lower_offset,
+                           std::uint32_t upper_offset, Face&& face) {
+  const std::uint32_t lv = g.lower_vertices, upper_shift = upper_offset - lv;  // mod 2^32
+  const std::uint32_t size = static_cast<std::uint32_t>(g.size());
+  for (std::uint32_t t = 0; t < size; ++t) {
+    if (!keep[t]) continue;
+    const std::array<std::uint32_t, 4>& tv = g.v[t];
+    const std::array<std::int32_t, 4>& tn = g.n[t];
+    for (int k = 0; k < 4; ++k) {
+      const std::int32_t nb = tn[k];
+      if (nb == kPlaneFace || (nb >= 0 && keep[static_cast<std::uint32_t>(nb)])) continue;
+      const std::array<std::uint32_t, 3> f = outward_face(tv, k);
+      face(std::array<std::uint32_t, 3>{f[0] + (f[0] < lv ? lower_offset : upper_shift),
+                                        f[1] + (f[1] < lv ? lower_offset : upper_shift),
+                                        f[2] + (f[2] < lv ? lower_offset : upper_shift)});
+    }
+  }
+}
+
 }  // namespace strata::slab3d
