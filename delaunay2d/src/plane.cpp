@@ -958,6 +958,14 @@ bool same_location(const Location& l, const Location& r) {
   return l.kind == r.kind && l.triangle == r.triangle && l.index == r.index;
 }
 
+// The location "strictly inside finite triangle t".
+Location face_location(TriangleId t) {
+  Location loc;
+  loc.kind = Location::Kind::Face;
+  loc.triangle = t;
+  return loc;
+}
+
 // Point location for the walks of step (d), equal to t.locate(x, hint) (the walks'
 // results, and the hint of the next call, are those of locate): when x is strictly
 // inside the finite triangle `guess` (the neighbour across the edge the walk left by,
@@ -972,12 +980,8 @@ Location locate_along(const Triangulation& t, const geom::Point2& x, TriangleId 
       const geom::Point2& p1 = t.point(tr.v[1]);
       const geom::Point2& p2 = t.point(tr.v[2]);
       if (geom::fast::orient2d(p0, p1, x) > 0 && geom::fast::orient2d(p1, p2, x) > 0 &&
-          geom::fast::orient2d(p2, p0, x) > 0) {
-        Location loc;
-        loc.kind = Location::Kind::Face;
-        loc.triangle = guess;
-        return loc;
-      }
+          geom::fast::orient2d(p2, p0, x) > 0)
+        return face_location(guess);
     }
   }
   return t.locate(x, hint);
@@ -1041,12 +1045,7 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
   const auto locate_sample = [&](const geom::Point2& x, TriangleId guess, bool first) {
     if (first) {
       const TriangleId t = ends.find(x);
-      if (t != kNoTriangle) {
-        Location loc;
-        loc.kind = Location::Kind::Face;
-        loc.triangle = t;
-        return loc;
-      }
+      if (t != kNoTriangle) return face_location(t);
     }
     const Location loc = locate_along(tri_, x, hint, guess);
     if (first && loc.kind == Location::Kind::Face) ends.add(x, loc.triangle);
