@@ -64,16 +64,6 @@ double prism_sum(const geom::ContourStack& st) {
   return v;
 }
 
-// Trapezoid rule over [z_first, z_last]: approximates the volume between the planes.
-double trapezoid_sum(const geom::ContourStack& st) {
-  double v = 0.0;
-  for (std::size_t i = 0; i + 1 < st.sections.size(); ++i) {
-    v += 0.5 * (test::region_area(st.sections[i]) + test::region_area(st.sections[i + 1])) *
-         (st.sections[i + 1].z - st.sections[i].z);
-  }
-  return v;
-}
-
 void check_rules(const char* name, const Phantom& p) {
   const std::string why = test::check_stack_rules(p.stack);
   if (!why.empty()) std::fprintf(stderr, "%s: %s\n", name, why.c_str());
@@ -198,7 +188,7 @@ STRATA_TEST(section_areas_approach_the_analytic_volume) {
       const Phantom p = make(name, np, ns < 10 ? 10 : ns);
       REQUIRE(!std::isnan(p.truth.volume));
       const double err = std::fabs(prism_sum(p.stack) - p.truth.volume) / p.truth.volume;
-      const double err_between = std::fabs(trapezoid_sum(p.stack) - p.truth.volume_between_planes) /
+      const double err_between = std::fabs(test::trapezoid_sum(p.stack) - p.truth.volume_between_planes) /
                                  p.truth.volume_between_planes;
       // Four times the points and sections: the error must shrink about 16 times.
       const double tol = 0.1 / (1 << (4 * level));  // 0.1, 0.00625, 0.00039
@@ -292,7 +282,7 @@ STRATA_TEST(pixel_traced_areas_approach_the_analytic_volume) {
       // The outline is off by up to half a pixel, on average much less: the error must
       // shrink at least as fast as the pixel does relative to the object.
       const double tol = 2.0 / np;
-      const double err_between = std::fabs(trapezoid_sum(p.stack) - p.truth.volume_between_planes) /
+      const double err_between = std::fabs(test::trapezoid_sum(p.stack) - p.truth.volume_between_planes) /
                                  p.truth.volume_between_planes;
       if (std::getenv("PHANTOM_VERBOSE") || err > tol || err_between > 2.0 * tol) {
         std::fprintf(stderr, "%s at %d points: error %g, between planes %g, tolerance %g\n", name,

@@ -17,20 +17,6 @@
 
 using namespace strata;
 
-namespace {
-
-// Trapezoid rule over [z_first, z_last] from the contours' areas (independent of the
-// reconstruction): the volume a reconstruction between the planes should be near.
-double trapezoid_sum(const geom::ContourStack& st) {
-  double v = 0.0;
-  for (std::size_t i = 0; i + 1 < st.sections.size(); ++i)
-    v += 0.5 * (test::region_area(st.sections[i]) + test::region_area(st.sections[i + 1])) *
-         (st.sections[i + 1].z - st.sections[i].z);
-  return v;
-}
-
-}  // namespace
-
 STRATA_TEST(roi4_copies_start_from_the_best_round) {
   const io::CntDocument d = io::read_cnt(std::string(STRATA_TEST_DATA_DIR) + "/regress/dummy_ROI-4.cnt");
   const slab3d::Reconstruction r = strata::test::run_verified(d.stack, true, true);
@@ -40,7 +26,7 @@ STRATA_TEST(roi4_copies_start_from_the_best_round) {
   CHECK_EQ(r.stats.uncovered_region_triangles, std::size_t{0});
   double volume = 0.0;
   for (const slab3d::SurfaceComponent& c : rep.components) volume += c.volume;
-  const double trapezoid = trapezoid_sum(d.stack);
+  const double trapezoid = test::trapezoid_sum(d.stack);
   const double error = std::fabs(volume - trapezoid) / trapezoid;
   std::fprintf(stderr, "ROI-4: volume %.3f, trapezoid rule %.3f (%.2f %%), %zu copies\n", volume, trapezoid,
                100 * error, r.stats.inserted_sections);

@@ -175,4 +175,15 @@ inline double region_area(const geom::Section& s) {
   return total;
 }
 
+/// Trapezoid rule over [z_first, z_last] from the region areas (independent of any
+/// reconstruction): approximates the volume between the planes.
+inline double trapezoid_sum(const geom::ContourStack& st) {
+  double v = 0.0;
+  for (std::size_t i = 0; i + 1 < st.sections.size(); ++i) {
+    v += 0.5 * (region_area(st.sections[i]) + region_area(st.sections[i + 1])) *
+         (st.sections[i + 1].z - st.sections[i].z);
+  }
+  return v;
+}
+
 }  // namespace strata::test
