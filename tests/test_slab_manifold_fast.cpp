@@ -3,8 +3,8 @@
 // tets) instead of tracing its link, and the walk that finds the tets around a vertex
 // instead of a vertex -> tets incidence over the whole slab. With `audit` the repair runs
 // the full test wherever a fast one answers -- the fast vertex test at every vertex
-// before the repair and after every change it makes, the walk against a brute-force scan
-// of the slab -- and counts the disagreements. Inputs: the regression stacks of the
+// before the repair and after every change it makes, the walk against the slab's
+// vertex -> tets incidence -- and counts the disagreements. Inputs: the regression stacks of the
 // repair, the pixel phantoms and a few smooth phantoms, with and without skeleton points;
 // many of them have non-manifold vertices after elimination (the repair then changes
 // tets), so a fast test that accepted one would be caught.
