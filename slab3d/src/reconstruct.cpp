@@ -103,19 +103,32 @@ void merge_copies(const RepairProposals& from, RepairProposals& into, std::size_
   }
 }
 
+/// True if `p` asks for any section copy.
+bool asks_copies(const RepairProposals& p) {
+  auto any = [](const std::vector<std::uint8_t>& f) { return std::find(f.begin(), f.end(), 1) != f.end(); };
+  return any(p.copy_above) || any(p.copy_below);
+}
+
 /// Step 2 on refined planes, with the rounds of Steiner points: per slab, (a) graph G
 /// and (b) elimination; then the surface and caps. Where the manifold repair cannot fix
 /// a vertex by choosing tets, it proposes points to insert in that vertex's plane; the
 /// plane is refined again and its slabs rebuilt. A round is kept only if it has fewer
-/// defects than the best so far. `proposals` (optional) receives the section copies the
-/// rounds asked for.
-/// With `best_only`, on return the planes are those of the best round (the points of the
-/// rounds after it, which did not lower the defects, are taken out again) and `proposals`
-/// holds the copies of the rounds up to the best one: the section copies (reconstruct())
-/// start from the planes the kept result was built on. Without it, the planes keep every
-/// round's points and `proposals` every round's copies.
+/// defects than the best so far. `proposals` (optional) receives the section copies
+/// (below).
+/// On return the planes are those of the best round (the points of the rounds after it,
+/// which did not lower the defects, are taken out again) and `proposals` holds the copies
+/// asked for by the rounds up to the best one: the section copies (reconstruct()) start
+/// from the planes the kept result was built on, and take no copy a rejected round asked
+/// for where the best round asked for its own (on dummy_ROI-4 that extra copy costs 5 %
+/// of volume). The exception: where the rounds up to the best asked for no copy at all,
+/// their defects all got Steiner points, which did not help; the defect a point moved (to
+/// the new point, or to a neighbour section) then often has solid on one side only, and a
+/// later round asks for the copy the best round's repair could not see was needed
+/// (tests/data/regress/README.md, "rejected rounds"). `proposals` then holds the copies
+/// of every round, and each plane they copy keeps the points of every round (the requests
+/// were made on the planes with those points).
 Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressMeter& meter,
-                     RepairProposals* proposals, double& planes_seconds, bool best_only) {
+                     RepairProposals* proposals, double& planes_seconds) {
   const std::size_t n = set.size();
   const unsigned threads = resolve_threads(options.threads);
   std::vector<PlaneMesh> planes(n);
@@ -134,7 +147,7 @@ Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressM
   RefinedPlanes best_refined(n);
   std::vector<delaunay2d::PlaneStats> best_stats(n);
   const geom::ContourStack* best_source = set.source;
-  RepairProposals asked;  // the copies asked for by the rounds so far (best_only)
+  RepairProposals asked;  // the copies asked for by the rounds so far
   for (int round = 0;; ++round) {
     const bool last = round == kSteinerRounds || !options.manifold_repair;
     Reconstruction attempt;
@@ -156,16 +169,11 @@ Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressM
       for (auto& p : best_refined) p.reset();  // planes saved from now on are this round's
       best_source = set.source;
     }
-    if (best_only) {
-      merge_copies(round_proposals, asked, n);
-      if (proposals && now_best) {
-        proposals->copy_above = asked.copy_above;
-        proposals->copy_below = asked.copy_below;
-      }
+    merge_copies(round_proposals, asked, n);
+    if (proposals && now_best) {
+      proposals->copy_above = asked.copy_above;
+      proposals->copy_below = asked.copy_below;
     }
-    // Section copies asked for by any round (a defect a Steiner point moved may ask for a
-    // copy only in a later round).
-    if (proposals && !best_only) merge_copies(round_proposals, *proposals, n);
     if (last || found == 0) break;
     const auto clock = std::chrono::steady_clock::now();
     ensure_refined(set, options);
@@ -182,7 +190,7 @@ Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressM
     std::vector<std::vector<geom::Point2>> alternatives(n);
     for (std::size_t i = 0; i < round_proposals.steiner.size(); ++i) {
       for (const SteinerPoint& p : round_proposals.steiner[i]) {
-        if (best_only) save(i);
+        save(i);
         const std::size_t added = set.refined[i]->add_steiner_points({p.point});
         inserted += added;
         if (added > 0) cache.plane_changed[i] = 1;
@@ -195,7 +203,7 @@ Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressM
     }
     for (std::size_t i = 0; i < n; ++i) {
       if (alternatives[i].empty()) continue;
-      if (best_only) save(i);
+      save(i);
       const std::size_t added = set.refined[i]->add_steiner_points(alternatives[i]);
 #ifdef STRATA_DEBUG_MANIFOLD
       for (const geom::Point2& q : alternatives[i]) std::fprintf(stderr, "alternative plane %zu: (%.17g %.17g)\n", i, q.x, q.y);
@@ -212,15 +220,27 @@ Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressM
     planes_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
     if (inserted == 0) break;
   }
-  if (best_only) {  // back to the best round's planes
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!best_refined[i]) continue;
-      set.refined[i] = std::move(best_refined[i]);
-      set.stats[i] = best_stats[i];
-    }
-    set.source = best_source;
-    if (set.source) set.refined.clear();  // what refine_planes(*source) makes
+  // The copies of the rejected rounds, where the best round asked for none (above); the
+  // planes they copy keep every round's points.
+  std::vector<std::uint8_t> keep(n, 0);
+  if (proposals && !asks_copies(*proposals) && asks_copies(asked)) {
+    proposals->copy_above = asked.copy_above;
+    proposals->copy_below = asked.copy_below;
+    for (std::size_t i = 0; i < n; ++i) keep[i] = asked.copy_above[i] | asked.copy_below[i];
   }
+  // Back to the best round's planes.
+  bool kept_points = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!best_refined[i]) continue;
+    if (keep[i]) {
+      kept_points = true;
+      continue;
+    }
+    set.refined[i] = std::move(best_refined[i]);
+    set.stats[i] = best_stats[i];
+  }
+  set.source = kept_points ? nullptr : best_source;
+  if (set.source) set.refined.clear();  // what refine_planes(*source) makes
   r.stats.contours = best_planes.contours;
   r.stats.points = best_planes.points;
   r.stats.added_containment = best_planes.added_containment;
@@ -293,12 +313,12 @@ PlaneSet input_planes(const geom::ContourStack& stack, const ReconstructOptions&
 }
 
 /// Step 2 on the planes of step 1 (`set`, n > 0 planes): solve(), then the section copies
-/// (below); `best_only` as in solve().
+/// (below).
 Reconstruction solve_with_copies(PlaneSet& set, const ReconstructOptions& options, ProgressMeter& meter,
-                                 double& planes_seconds, bool best_only) {
+                                 double& planes_seconds) {
   const std::size_t n = set.size();
   RepairProposals proposals;
-  Reconstruction r = solve(set, options, meter, options.manifold_repair ? &proposals : nullptr, planes_seconds, best_only);
+  Reconstruction r = solve(set, options, meter, options.manifold_repair ? &proposals : nullptr, planes_seconds);
   // Defects left at caps (a vertex with solid on one side only, e.g. a hole that begins
   // right above the last section of a part), cones hanging from a vertex, and region
   // triangles covered from neither side (a contour with no partner above or below): a
@@ -319,7 +339,7 @@ Reconstruction solve_with_copies(PlaneSet& set, const ReconstructOptions& option
     PlaneSet thick = with_copies(*base, options, proposals, inserted);
     if (inserted == 0) break;
     RepairProposals next;
-    Reconstruction t = solve(thick, options, meter, &next, planes_seconds, best_only);
+    Reconstruction t = solve(thick, options, meter, &next, planes_seconds);
 #ifdef STRATA_DEBUG_MANIFOLD
     std::fprintf(stderr, "copy pass: %zu sections inserted, defects %zu -> %zu\n", inserted, defects(r.stats),
                  defects(t.stats));
@@ -364,18 +384,9 @@ Reconstruction reconstruct(const geom::ContourStack& stack, const ReconstructOpt
   double planes_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   // 2. Per slab: graph G, elimination, repair, surface (with Steiner rounds and section
-  // copies). The copies start from the planes and requests of the best Steiner round; where
-  // that leaves defects, again from step 1 with the planes and requests of every round
-  // (they fix some inputs the first does not; the first is more faithful: on dummy_ROI-4,
-  // 2 copies and a volume 0.9 % off the trapezoid rule, against 3 copies and 5 %).
-  Reconstruction r = solve_with_copies(set, options, meter, planes_seconds, true);
-  if (options.manifold_repair && defects(r.stats) > 0 && n > 1) {
-    const auto clock = std::chrono::steady_clock::now();
-    PlaneSet again = input_planes(stack, options, nullptr);
-    planes_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
-    Reconstruction all = solve_with_copies(again, options, meter, planes_seconds, false);
-    if (defects(all.stats) < defects(r.stats)) r = std::move(all);
-  }
+  // copies; the copies start from the planes and requests of the best Steiner round, see
+  // solve()).
+  Reconstruction r = solve_with_copies(set, options, meter, planes_seconds);
   r.stats.sections = n;
   r.stats.seconds.planes = planes_seconds;
   meter.step("surface");
