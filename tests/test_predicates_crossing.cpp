@@ -13,11 +13,18 @@
 //      when orient2d(a,b,e) != 0 and ab is not parallel to cd,
 //          crossing(a,b,c,d,e) * nearer(a,b,e,c,d) = -orient2d(a,b,e) * cross(a,b,c,d).
 //
+// And the split filter graph G uses (detail::CrossingFilter, the part fixed by a, b, e
+// computed once): whenever it decides, its sign is the exact unperturbed sign, and the
+// fast entry built on it equals the public predicate. The near-degenerate and wide
+// families make it fail if its error bound is made too small (checked by scaling the
+// bound by 0).
+//
 // Ranks follow slab3d: (plane << 32) | index. Full counts (>= 10^6) run in Release; see
 // predicate_cases.hpp.
 #include "check.hpp"
 #include "exact_eval.hpp"
 #include "predicate_cases.hpp"
+#include "predicates_internal.hpp"  // detail::CrossingFilter, fast::, the exact stage
 #include "strata/geom/predicates.hpp"
 
 namespace geom = strata::geom;
@@ -39,6 +46,8 @@ int crossing(const cs::CrossCase& c, int a, int b, int cc, int d, int e) {
 STRATA_TEST(crossing_excludes_sos_matches_evaluator_and_relations) {
   cs::Tally exact("crossing_excludes_sos vs evaluator");
   cs::Tally props("crossing_excludes_sos relations");
+  cs::Tally split("CrossingFilter vs exact; fast entry vs public");
+  std::size_t split_decided = 0, split_asked = 0;
   cs::Gen gen(32);
   // Slots: 0 1 = a b and 4 = e on plane P; 2 3 = c d on plane Q (5 unused).
   const bool on_first[6] = {true, true, false, false, true, true};
@@ -55,7 +64,23 @@ STRATA_TEST(crossing_excludes_sos_matches_evaluator_and_relations) {
       // Zero iff parallel, for distinct a, b and distinct c, d.
       if (c.p[0] != c.p[1] && c.p[2] != c.p[3])
         props.check(got == 0, cross == 0, [&] { return "zero iff parallel: " + d(); });
-      if (i % 2 != 0) continue;  // the relations below on every other case (time)
+      if (i % 2 != 0) continue;  // the split filter and the relations on every other case (time)
+      {
+        const geom::detail::CrossingFilter cf(c.p[0], c.p[1], c.p[4]);
+        const int fs = cf.sign(c.p[2], c.p[3]);
+        const bool counted = fam == cs::Family2::uniform;
+        split_asked += counted;
+        if (fs != 0) {
+          split_decided += counted;
+          split.check(fs, geom::detail::crossing_determinant_exact(c.p[0], c.p[1], c.p[2], c.p[3], c.p[4]),
+                      [&] { return "CrossingFilter decides wrongly: " + d(); });
+        }
+        if (cross != 0) {
+          const int fast = geom::fast::crossing_excludes_sos(cf, cross, c.p[0], c.r[0], c.p[1], c.r[1],
+                                                             c.p[2], c.r[2], c.p[3], c.r[3], c.p[4], c.r[4]);
+          split.check(fast, got, [&] { return "fast entry with CrossingFilter: " + d(); });
+        }
+      }
       const Point3 A = c.lifted(0), B = c.lifted(1), C = c.lifted(2), D = c.lifted(3),
                    E = c.lifted(4);
       const int lifted =
@@ -75,8 +100,13 @@ STRATA_TEST(crossing_excludes_sos_matches_evaluator_and_relations) {
   }
   exact.summary();
   props.summary();
+  split.summary();
   CHECK_EQ(exact.mismatches(), 0u);
   CHECK_EQ(props.mismatches(), 0u);
+  CHECK_EQ(split.mismatches(), 0u);
+  // The filter is not vacuous: it decides most uniform cases (a bound scaled up a lot
+  // would not).
+  CHECK(split_decided * 2 > split_asked);
 }
 
 STRATA_TEST_MAIN()

@@ -13,11 +13,18 @@
 //      orient2d(a,b,c) (v inside, w outside the perturbed circle), v is nearer.
 //  (4) Zero iff a, b, c are collinear.
 //
+// And the split filter graph G uses (detail::NearerFilter, the triangle's part computed
+// once): whenever it decides, its sign is the exact unperturbed sign, and the fast entry
+// built on it equals the public predicate on counter-clockwise triangles. The families
+// near_circle, near_circle_far, wide and wide_points make it fail if its error bound is
+// made too small (checked by scaling the bound by 0).
+//
 // Ranks follow slab3d: (plane << 32) | index. Full counts (>= 10^6) run in Release; see
 // predicate_cases.hpp.
 #include "check.hpp"
 #include "exact_eval.hpp"
 #include "predicate_cases.hpp"
+#include "predicates_internal.hpp"  // detail::NearerFilter, fast::, the exact stage
 #include "strata/geom/predicates.hpp"
 
 namespace geom = strata::geom;
@@ -39,6 +46,8 @@ int nearer(const cs::CrossCase& c, int a, int b, int cc, int v, int w) {
 STRATA_TEST(nearer_to_circumcenter_sos_matches_evaluator_and_relations) {
   cs::Tally exact("nearer_to_circumcenter_sos vs evaluator");
   cs::Tally props("nearer_to_circumcenter_sos relations");
+  cs::Tally split("NearerFilter vs exact; fast entry vs public");
+  std::size_t split_decided = 0, split_asked = 0;
   cs::Gen gen(31);
   // Slots: 0 1 2 = a b c on plane P; 3 4 5 = v w u on plane Q.
   const bool on_first[6] = {true, true, true, false, false, false};
@@ -53,7 +62,25 @@ STRATA_TEST(nearer_to_circumcenter_sos_matches_evaluator_and_relations) {
       exact.check(got, want, d);
       const int o = geom::orient2d(c.p[0], c.p[1], c.p[2]);
       props.check(got == 0, o == 0, [&] { return "zero iff collinear: " + d(); });
-      if (i % 2 != 0) continue;  // the relations below on every other case (time)
+      if (i % 2 != 0) continue;  // the split filter and the relations on every other case (time)
+      {
+        // The split filter on (a, b, c) and on (a, c, b), whichever is counter-clockwise.
+        const int j = o < 0 ? 2 : 1, k = o < 0 ? 1 : 2;
+        const geom::detail::NearerFilter nf(c.p[0], c.p[j], c.p[k]);
+        const int fs = nf.sign(c.p[3], c.p[4]);
+        const bool counted = fam == cs::Family2::uniform;
+        split_asked += counted;
+        if (fs != 0) {
+          split_decided += counted;
+          split.check(fs, geom::detail::nearer_determinant_exact(c.p[0], c.p[j], c.p[k], c.p[3], c.p[4]),
+                      [&] { return "NearerFilter decides wrongly: " + d(); });
+        }
+        if (o != 0) {
+          const int fast = geom::fast::nearer_to_circumcenter_ccw_sos(
+              nf, c.p[0], c.r[0], c.p[j], c.r[j], c.p[k], c.r[k], c.p[3], c.r[3], c.p[4], c.r[4]);
+          split.check(fast, got, [&] { return "fast entry with NearerFilter: " + d(); });
+        }
+      }
       const Point3 A = c.lifted(0), B = c.lifted(1), C = c.lifted(2), V = c.lifted(3),
                    W = c.lifted(4);
       const int lifted =
@@ -76,8 +103,13 @@ STRATA_TEST(nearer_to_circumcenter_sos_matches_evaluator_and_relations) {
   }
   exact.summary();
   props.summary();
+  split.summary();
   CHECK_EQ(exact.mismatches(), 0u);
   CHECK_EQ(props.mismatches(), 0u);
+  CHECK_EQ(split.mismatches(), 0u);
+  // The filter is not vacuous: it decides most uniform cases (a bound scaled up a lot
+  // would not).
+  CHECK(split_decided * 2 > split_asked);
 }
 
 STRATA_TEST_MAIN()

@@ -3,12 +3,15 @@
 // graph G (slab3d), which asks them about 40 times per input vertex: there the call into
 // predicates.cpp and the sign factor each public function recomputes (the orientation of
 // a triangle that is counter-clockwise by construction; the direction of two bisectors,
-// the same for every question about one crossing) cost as much as the filter.
+// the same for every question about one crossing) cost as much as the filter. The split
+// filters (NearerFilter, CrossingFilter) go further: the arithmetic that depends only on
+// one triangle, or one lower edge and its far vertex, is done once, with the same proven
+// error bound (derived at each struct).
 //
 // Internal to the strata library, for the reason given in predicates_inline.hpp (the
 // error bounds assume the library's -ffp-contract=off build). Results are exactly those of
-// the public functions: the same filter expression, evaluated in the same order, then the
-// same exact stage and perturbation.
+// the public functions: the same filter expression (or, for the split filters, the same
+// polynomial regrouped, with its own bound), then the same exact stage and perturbation.
 #pragma once
 
 #include <cmath>
@@ -80,6 +83,91 @@ inline int crossing_determinant_filter(const Point2& a, const Point2& b, const P
   return decide(det, kLiftedDifferenceBound * permanent);
 }
 
+/// nearer_determinant_filter split in two: the part that depends only on the triangle
+/// abc, computed once (`NearerFilter f(a, b, c)`), and per question `f.sign(v, w)`. The
+/// determinant is the same polynomial regrouped along the row (v - w, |v-a|^2 - |w-a|^2):
+///     det = y3 * A - x3 * B + h3 * C,   A = h1 x2 - h2 x1,  B = h1 y2 - h2 y1,
+///                                       C = x1 y2 - x2 y1,
+/// which expands into exactly the monomials of the unsplit filter (h1 x2 y3, -h2 x1 y3,
+/// -h1 x3 y2, h2 x3 y1, h3 x1 y2, -h3 x2 y1), and the permanent regroups the same way:
+///     P = |y3| (h1 |x2| + h2 |x1|) + |x3| (h1 |y2| + h2 |y1|) + (hv + hw) (|x1 y2| + |x2 y1|).
+/// Error bound (the rules at the top of predicates.cpp): rounding depths, counting each
+/// translated coordinate as 1: h1, h2, hv, hw 4; h3 = hv - hw 5; A, B 4 + 1 + 1 + 1 = 7;
+/// C 3 + 1 = 4; y3 A, x3 B 1 + 7 + 1 = 9; y3 A - x3 B 10; h3 C 5 + 4 + 1 = 10; the last
+/// sum is not counted, so k = 10, as for the unsplit filter, and every monomial's path
+/// has at most 10 roundings. The permanent's own evaluation has depth at most 11 <= k + 2
+/// (|y3| PA: 1 + 7 + 1; the two sums), all of its terms are non-negative, so P computed
+/// is at least the exact permanent times (1 - u)^11. Hence the same bound
+/// kLiftedDifferenceBound * P certifies the sign. A decision may differ from the unsplit
+/// filter's only in being 0 where the other decides or the reverse; a non-zero answer is
+/// the exact sign either way.
+struct NearerFilter {
+  NearerFilter() = default;
+  NearerFilter(const Point2& a, const Point2& b, const Point2& c) : ax(a.x), ay(a.y) {
+    const double x1 = b.x - a.x, y1 = b.y - a.y;
+    const double x2 = c.x - a.x, y2 = c.y - a.y;
+    const double h1 = x1 * x1 + y1 * y1;
+    const double h2 = x2 * x2 + y2 * y2;
+    ca = h1 * x2 - h2 * x1;
+    cb = h1 * y2 - h2 * y1;
+    const double x1y2 = x1 * y2, x2y1 = x2 * y1;
+    cc = x1y2 - x2y1;
+    pa = h1 * std::fabs(x2) + h2 * std::fabs(x1);
+    pb = h1 * std::fabs(y2) + h2 * std::fabs(y1);
+    pc = std::fabs(x1y2) + std::fabs(x2y1);
+  }
+  /// = the sign nearer_determinant_filter(a, b, c, v, w) proves, or 0.
+  int sign(const Point2& v, const Point2& w) const {
+    const double x3 = v.x - w.x, y3 = v.y - w.y;
+    const double vx = v.x - ax, vy = v.y - ay, wx = w.x - ax, wy = w.y - ay;
+    const double hv = vx * vx + vy * vy, hw = wx * wx + wy * wy;
+    const double h3 = hv - hw;
+    const double det = (y3 * ca - x3 * cb) + h3 * cc;
+    const double permanent = (std::fabs(y3) * pa + std::fabs(x3) * pb) + (hv + hw) * pc;
+    return -decide(det, kLiftedDifferenceBound * permanent);
+  }
+  double ax = 0, ay = 0;     // the corner a the rows are translated by
+  double ca = 0, cb = 0, cc = 0;  // A, B, C above
+  double pa = 0, pb = 0, pc = 0;  // their permanents
+};
+
+/// crossing_determinant_filter split in two the same way: the rows (b - a, |b-a|^2) and
+/// (e - a, |e-a|^2) are fixed (`CrossingFilter f(a, b, e)`), the row (d - c,
+/// |d-a|^2 - |c-a|^2) varies (`f.sign(c, d)`):
+///     det = x2 P - y2 Q - h2 R,   P = h1 y3 - h3 y1,  Q = h1 x3 - h3 x1,  R = x1 y3 - x3 y1,
+///     permanent = |x2| (h1 |y3| + h3 |y1|) + |y2| (h1 |x3| + h3 |x1|) + (hc + hd) (|x1 y3| + |x3 y1|),
+/// the monomials of the unsplit filter regrouped; the depths are those of NearerFilter
+/// (P, Q 7; R 4; h2 = hd - hc 5; k = 10; the permanent 11), so the same bound holds.
+struct CrossingFilter {
+  CrossingFilter() = default;
+  CrossingFilter(const Point2& a, const Point2& b, const Point2& e) : ax(a.x), ay(a.y) {
+    const double x1 = b.x - a.x, y1 = b.y - a.y;
+    const double x3 = e.x - a.x, y3 = e.y - a.y;
+    const double h1 = x1 * x1 + y1 * y1;
+    const double h3 = x3 * x3 + y3 * y3;
+    cp = h1 * y3 - h3 * y1;
+    cq = h1 * x3 - h3 * x1;
+    const double x1y3 = x1 * y3, x3y1 = x3 * y1;
+    cr = x1y3 - x3y1;
+    pp = h1 * std::fabs(y3) + h3 * std::fabs(y1);
+    pq = h1 * std::fabs(x3) + h3 * std::fabs(x1);
+    pr = std::fabs(x1y3) + std::fabs(x3y1);
+  }
+  /// = the sign crossing_determinant_filter(a, b, c, d, e) proves, or 0.
+  int sign(const Point2& c, const Point2& d) const {
+    const double x2 = d.x - c.x, y2 = d.y - c.y;
+    const double cx = c.x - ax, cy = c.y - ay, dx = d.x - ax, dy = d.y - ay;
+    const double hc = cx * cx + cy * cy, hd = dx * dx + dy * dy;
+    const double h2 = hd - hc;
+    const double det = (x2 * cp - y2 * cq) - h2 * cr;
+    const double permanent = (std::fabs(x2) * pp + std::fabs(y2) * pq) + (hc + hd) * pr;
+    return decide(det, kLiftedDifferenceBound * permanent);
+  }
+  double ax = 0, ay = 0;
+  double cp = 0, cq = 0, cr = 0;
+  double pp = 0, pq = 0, pr = 0;
+};
+
 // Out of line (predicates.cpp): the exact stages.
 int cross_exact(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
 /// nearer_to_circumcenter_sos after its filter could not decide, given
@@ -112,6 +200,15 @@ inline int nearer_to_circumcenter_ccw_sos(const Point2& a, Rank ra, const Point2
   return s != 0 ? s : detail::nearer_sos_exact(a, ra, b, rb, c, rc, v, rv, w, rw, 1);
 }
 
+/// The same, with f = detail::NearerFilter(a, b, c) computed beforehand.
+inline int nearer_to_circumcenter_ccw_sos(const detail::NearerFilter& f, const Point2& a, Rank ra,
+                                          const Point2& b, Rank rb, const Point2& c, Rank rc,
+                                          const Point2& v, Rank rv, const Point2& w, Rank rw) {
+  if (rv == rw) return 0;
+  const int s = f.sign(v, w);
+  return s != 0 ? s : detail::nearer_sos_exact(a, ra, b, rb, c, rc, v, rv, w, rw, 1);
+}
+
 /// = geom::crossing_excludes_sos(a, ra, ..., e, re) given
 /// direction = geom::cross_of_differences(a, b, c, d) (precondition: that value, nonzero).
 inline int crossing_excludes_sos(int direction, const Point2& a, Rank ra, const Point2& b, Rank rb,
@@ -119,6 +216,15 @@ inline int crossing_excludes_sos(int direction, const Point2& a, Rank ra, const 
                                  Rank re) {
   if (re == ra || re == rb) return 0;
   const int s = detail::crossing_determinant_filter(a, b, c, d, e);
+  return s != 0 ? s * direction : detail::crossing_sos_exact(a, ra, b, rb, c, rc, d, rd, e, re, direction);
+}
+
+/// The same, with f = detail::CrossingFilter(a, b, e) computed beforehand.
+inline int crossing_excludes_sos(const detail::CrossingFilter& f, int direction, const Point2& a,
+                                 Rank ra, const Point2& b, Rank rb, const Point2& c, Rank rc,
+                                 const Point2& d, Rank rd, const Point2& e, Rank re) {
+  if (re == ra || re == rb) return 0;
+  const int s = f.sign(c, d);
   return s != 0 ? s * direction : detail::crossing_sos_exact(a, ra, b, rb, c, rc, d, rd, e, re, direction);
 }
 

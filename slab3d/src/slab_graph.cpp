@@ -122,7 +122,15 @@ class EdgeWalker {
  public:
   EdgeWalker(const PlaneMesh& lower, const PlaneMesh& upper)
       : lower_(lower), upper_(upper), rings_(upper), side_(upper.triangle_count(), 0),
-        stamp_(upper.triangle_count(), 0) {}
+        stamp_(upper.triangle_count(), 0) {
+    // The part of the circumcentre filter that depends on the triangle alone, once per
+    // triangle: tri_side asks it about several lower edges.
+    circle_.reserve(upper.triangle_count());
+    for (std::uint32_t t = 0; t < upper.triangle_count(); ++t) {
+      const std::uint32_t* c = &upper.corner[3 * t];
+      circle_.emplace_back(upper.points[c[0]], upper.points[c[1]], upper.points[c[2]]);
+    }
+  }
 
   /// Starts the walk of lower half-edge e (its twin, if any, gives the other end).
   /// `target`: the upper cell holding the far end (the apex of the t1 across e), when
@@ -138,6 +146,7 @@ class EdgeWalker {
     rb_ = lower_.rank(ib_);
     const std::int32_t te = lower_.twin[e];
     io2_ = te >= 0 ? lower_.corner[prev_he(static_cast<std::uint32_t>(te))] : kNone;
+    crossing_ready_ = false;
   }
 
   /// The Voronoi edge of ab, inside the cell of s (entered across the cell edge shared
@@ -236,9 +245,9 @@ class EdgeWalker {
     if (stamp_[t] == walk_) return side_[t];
     const std::uint32_t* c = &upper_.corner[3 * t];
     // PlaneMesh triangles are counter-clockwise.
-    const int sd = geom::fast::nearer_to_circumcenter_ccw_sos(upper_.points[c[0]], upper_.rank(c[0]),
-                                                              upper_.points[c[1]], upper_.rank(c[1]),
-                                                              upper_.points[c[2]], upper_.rank(c[2]), a_, ra_, b_, rb_);
+    const int sd = geom::fast::nearer_to_circumcenter_ccw_sos(
+        circle_[t], upper_.points[c[0]], upper_.rank(c[0]), upper_.points[c[1]], upper_.rank(c[1]),
+        upper_.points[c[2]], upper_.rank(c[2]), a_, ra_, b_, rb_);
     if (sd == 0) inconsistent("a circumcentre on both sides of a bisector");
     stamp_[t] = walk_;
     side_[t] = static_cast<std::int8_t>(sd);
@@ -263,14 +272,20 @@ class EdgeWalker {
     const int direction = geom::fast::cross_of_differences(a_, b_, ps, pw);
     direction_ = direction;
     if (direction == 0) return false;
-    return io2_ == kNone || target_ != kNone ||
-           geom::fast::crossing_excludes_sos(direction, a_, ra_, b_, rb_, ps, upper_.rank(s_), pw,
-                                             upper_.rank(w), lower_.points[io2_], lower_.rank(io2_)) > 0;
+    if (io2_ == kNone || target_ != kNone) return true;
+    const geom::Point2& o2 = lower_.points[io2_];
+    if (!crossing_ready_) {  // the part of the filter fixed by a, b, o2: once per walk
+      crossing_ = geom::detail::CrossingFilter(a_, b_, o2);
+      crossing_ready_ = true;
+    }
+    return geom::fast::crossing_excludes_sos(crossing_, direction, a_, ra_, b_, rb_, ps, upper_.rank(s_),
+                                             pw, upper_.rank(w), o2, lower_.rank(io2_)) > 0;
   }
 
   const PlaneMesh& lower_;
   const PlaneMesh& upper_;
   const CellRings rings_;
+  std::vector<geom::detail::NearerFilter> circle_;  // per upper triangle
   std::vector<std::int8_t> side_;
   std::vector<std::uint32_t> stamp_;
   std::uint32_t walk_ = 0;
@@ -283,6 +298,8 @@ class EdgeWalker {
   geom::Point2 a_, b_;
   geom::Rank ra_ = 0, rb_ = 0;
   int direction_ = 0;
+  geom::detail::CrossingFilter crossing_;  // for a, b, o2 when crossing_ready_
+  bool crossing_ready_ = false;
 };
 
 /// The t12 along the Voronoi edge of lower half-edge e, from the circumcentre of e's
