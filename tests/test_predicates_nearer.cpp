@@ -77,7 +77,8 @@ STRATA_TEST(nearer_to_circumcenter_sos_matches_evaluator_and_relations) {
         }
         if (o != 0) {
           const int fast = geom::fast::nearer_to_circumcenter_ccw_sos(
-              nf, c.p[0], c.r[0], c.p[j], c.r[j], c.p[k], c.r[k], c.p[3], c.r[3], c.p[4], c.r[4]);
+              nf, c.p[0], c.r[0], c.p[j], c.r[j], c.p[k], c.r[k], c.p[3], c.r[3], c.p[4], c.r[4],
+              c.p[3].x - c.p[4].x, c.p[3].y - c.p[4].y);
           split.check(fast, got, [&] { return "fast entry with NearerFilter: " + d(); });
         }
       }

@@ -117,8 +117,10 @@ struct NearerFilter {
     pc = std::fabs(x1y2) + std::fabs(x2y1);
   }
   /// = the sign nearer_determinant_filter(a, b, c, v, w) proves, or 0.
-  int sign(const Point2& v, const Point2& w) const {
-    const double x3 = v.x - w.x, y3 = v.y - w.y;
+  int sign(const Point2& v, const Point2& w) const { return sign(v, w, v.x - w.x, v.y - w.y); }
+  /// The same given x3 = v.x - w.x and y3 = v.y - w.y (rounded: the values sign(v, w)
+  /// computes), for a caller asking about one v, w and many triangles.
+  int sign(const Point2& v, const Point2& w, double x3, double y3) const {
     const double vx = v.x - ax, vy = v.y - ay, wx = w.x - ax, wy = w.y - ay;
     const double hv = vx * vx + vy * vy, hw = wx * wx + wy * wy;
     const double h3 = hv - hw;
@@ -200,12 +202,14 @@ inline int nearer_to_circumcenter_ccw_sos(const Point2& a, Rank ra, const Point2
   return s != 0 ? s : detail::nearer_sos_exact(a, ra, b, rb, c, rc, v, rv, w, rw, 1);
 }
 
-/// The same, with f = detail::NearerFilter(a, b, c) computed beforehand.
+/// The same, with f = detail::NearerFilter(a, b, c) computed beforehand, and
+/// x3 = v.x - w.x, y3 = v.y - w.y.
 inline int nearer_to_circumcenter_ccw_sos(const detail::NearerFilter& f, const Point2& a, Rank ra,
                                           const Point2& b, Rank rb, const Point2& c, Rank rc,
-                                          const Point2& v, Rank rv, const Point2& w, Rank rw) {
+                                          const Point2& v, Rank rv, const Point2& w, Rank rw,
+                                          double x3, double y3) {
   if (rv == rw) return 0;
-  const int s = f.sign(v, w);
+  const int s = f.sign(v, w, x3, y3);
   return s != 0 ? s : detail::nearer_sos_exact(a, ra, b, rb, c, rc, v, rv, w, rw, 1);
 }
 

@@ -144,6 +144,8 @@ class EdgeWalker {
     b_ = lower_.points[ib_];
     ra_ = lower_.rank(ia_);
     rb_ = lower_.rank(ib_);
+    abx_ = a_.x - b_.x;  // for every circumcentre filter of this walk
+    aby_ = a_.y - b_.y;
     const std::int32_t te = lower_.twin[e];
     io2_ = te >= 0 ? lower_.corner[prev_he(static_cast<std::uint32_t>(te))] : kNone;
     crossing_ready_ = false;
@@ -241,13 +243,13 @@ class EdgeWalker {
   }
 
   // +1 if a is nearer than b to the circumcentre of upper triangle t, else -1.
-  int tri_side(std::uint32_t t) {
-    if (stamp_[t] == walk_) return side_[t];
+  int tri_side(std::uint32_t t) { return stamp_[t] == walk_ ? side_[t] : new_tri_side(t); }
+  int new_tri_side(std::uint32_t t) {
     const std::uint32_t* c = &upper_.corner[3 * t];
     // PlaneMesh triangles are counter-clockwise.
     const int sd = geom::fast::nearer_to_circumcenter_ccw_sos(
         circle_[t], upper_.points[c[0]], upper_.rank(c[0]), upper_.points[c[1]], upper_.rank(c[1]),
-        upper_.points[c[2]], upper_.rank(c[2]), a_, ra_, b_, rb_);
+        upper_.points[c[2]], upper_.rank(c[2]), a_, ra_, b_, rb_, abx_, aby_);
     if (sd == 0) inconsistent("a circumcentre on both sides of a bisector");
     stamp_[t] = walk_;
     side_[t] = static_cast<std::int8_t>(sd);
@@ -297,6 +299,7 @@ class EdgeWalker {
   std::uint32_t ia_ = 0, ib_ = 0, io2_ = 0;
   geom::Point2 a_, b_;
   geom::Rank ra_ = 0, rb_ = 0;
+  double abx_ = 0, aby_ = 0;  // a - b
   int direction_ = 0;
   geom::detail::CrossingFilter crossing_;  // for a, b, o2 when crossing_ready_
   bool crossing_ready_ = false;
@@ -329,7 +332,6 @@ void walk_lower_edge(SlabTets& g, const PlaneMesh& lower, const PlaneMesh& upper
       g.v.push_back({ib, ia, nl + s, nl + w});
     }
     g.n.push_back({kUnlinked, kUnlinked, kUnlinked, kUnlinked});
-    g.kind.push_back(geom::TetKind::T12);
     const std::int32_t th = upper.twin[h];
     const std::uint32_t f = th >= 0 ? std::min(h, static_cast<std::uint32_t>(th)) : h;
     g.t12_lower_edge.push_back(e);
@@ -430,6 +432,7 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
 
   // The t12 of every upper edge (its half-edge of smaller index).
   const std::uint32_t first_t12 = g.t1_count + g.t2_count;
+  g.kind.resize(g.v.size(), geom::TetKind::T12);  // the walks appended only t12
   const std::size_t t12_count = g.v.size() - first_t12;
   std::vector<std::uint32_t> offset(upper.corner.size() + 1, 0);
   for (std::uint32_t f : g.t12_upper_edge) ++offset[f + 1];
