@@ -524,4 +524,34 @@ STRATA_TEST(assign_reuses_one_object_with_the_constructors_result) {
   CHECK(reused.validate().ok);
 }
 
+STRATA_TEST(two_box_external_skeleton_equals_two_one_box_calls) {
+  // The one-pass form for both neighbours gives, per box, the one-box form's segments in
+  // its order, bit for bit: a box covering the plane, one cutting through it, one beside it (which only
+  // rays may reach).
+  const PlaneTriangulation a({circle(-2, 0, 1.5, 60), circle(2, 0, 1.5, 60), circle(0, 4, 1, 30)},
+                             0.0);
+  require_valid(a, "three disks");
+  const Box boxes[] = {Box{{-10, -10}, {10, 10}}, Box{{-1, -3}, {0.5, 6}}, Box{{20, 20}, {30, 30}}};
+  const auto same = [](const std::vector<Segment2>& x, const std::vector<Segment2>& y) {
+    if (x.size() != y.size()) return false;
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      if (!(x[k].a == y[k].a) || !(x[k].b == y[k].b) || x[k].separates != y[k].separates) {
+        return false;
+      }
+    }
+    return true;
+  };
+  std::size_t total = 0;
+  for (const Box& b0 : boxes) {
+    for (const Box& b1 : boxes) {
+      std::vector<Segment2> s0{Segment2{}}, s1;  // replaced, not appended to
+      a.external_skeleton_segments(b0, b1, s0, s1);
+      CHECK(same(s0, a.external_skeleton_segments(b0)));
+      CHECK(same(s1, a.external_skeleton_segments(b1)));
+      total += s0.size() + s1.size();
+    }
+  }
+  CHECK(total > 0);
+}
+
 STRATA_TEST_MAIN()

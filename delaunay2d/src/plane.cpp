@@ -32,6 +32,12 @@ namespace {
 constexpr int kNext[3] = {1, 2, 0};
 constexpr int kPrev[3] = {2, 0, 1};
 
+// Index of the infinite vertex of tr, or -1 if tr is finite.
+inline int infinite_index(const Triangle& tr) {
+  if (std::max(tr.v[0], std::max(tr.v[1], tr.v[2])) != kInfiniteVertex) return -1;
+  return tr.v[0] == kInfiniteVertex ? 0 : tr.v[1] == kInfiniteVertex ? 1 : 2;
+}
+
 double dist2(const geom::Point2& a, const geom::Point2& b) {
   const double dx = a.x - b.x;
   const double dy = a.y - b.y;
@@ -568,29 +574,40 @@ std::vector<VertexId> PlaneTriangulation::pieces_to_check(
   const std::size_t n = next_.size();
   std::vector<std::uint8_t> present(n, 0);
   std::vector<VertexId> work;
-  for (TriangleId t = 0; t < tri_.triangle_count(); ++t) {
-    const Triangle& tr = tri_.triangle(t);
-    for (int i = 0; i < 3; ++i) {
-      const VertexId x = tr.v[kNext[i]];
-      const VertexId y = tr.v[kPrev[i]];
-      if (x == kInfiniteVertex || y == kInfiniteVertex) continue;
-      // t has the directed edge x->y: the piece x->y with t on its left, or the piece
-      // y->x with t on its right.
-      VertexId piece = kInfiniteVertex;
-      bool on_left = false;
-      if (next_[x] == y) {
-        piece = x;
-        on_left = true;
-      } else if (next_[y] == x) {
-        piece = y;
-      }
-      if (piece == kInfiniteVertex) continue;
-      present[piece] = 1;
-      if (inside_left != nullptr && tr.v[i] != kInfiniteVertex &&
-          ((*inside_left)[contour_[piece]] != 0) == on_left && obtuse_opposite(x, y, tr.v[i])) {
-        work.push_back(piece);
-      }
+  const VertexId* const next = next_.data();
+  // Edge i of finite triangle t; `finite` false: t is infinite and edge i its finite one.
+  const auto check = [&](const Triangle& tr, int i, bool finite) {
+    const VertexId x = tr.v[kNext[i]];
+    const VertexId y = tr.v[kPrev[i]];
+    // t has the directed edge x->y: the piece x->y with t on its left, or the piece
+    // y->x with t on its right.
+    VertexId piece = kInfiniteVertex;
+    bool on_left = false;
+    if (next[x] == y) {
+      piece = x;
+      on_left = true;
+    } else if (next[y] == x) {
+      piece = y;
     }
+    if (piece == kInfiniteVertex) return;
+    present[piece] = 1;
+    if (inside_left != nullptr && finite &&
+        ((*inside_left)[contour_[piece]] != 0) == on_left && obtuse_opposite(x, y, tr.v[i])) {
+      work.push_back(piece);
+    }
+  };
+  const Triangle* const tris = tri_.triangles().data();
+  const std::size_t f = tri_.triangle_count();
+  for (TriangleId t = 0; t < f; ++t) {
+    const Triangle& tr = tris[t];
+    const int inf = infinite_index(tr);
+    if (inf >= 0) {  // only the edge opposite the infinite vertex has two finite ends
+      check(tr, inf, false);
+      continue;
+    }
+    check(tr, 0, true);
+    check(tr, 1, true);
+    check(tr, 2, true);
   }
   for (std::size_t v = 0; v < n; ++v) {
     if (next_[v] != kInfiniteVertex && !present[v]) work.push_back(static_cast<VertexId>(v));
@@ -607,19 +624,32 @@ void PlaneTriangulation::classify() {
   // Contour marks, in one pass over the triangles (an edge xy is a piece if one follows
   // the other on a contour); remember where each piece x->next(x) is, for the list below.
   std::vector<std::uint32_t> piece_at(next_.size(), 0xFFFFFFFFu);  // t * 3 + edge, t has x->y
-  for (TriangleId t = 0; t < f; ++t) {
-    const Triangle& tr = tri_.triangle(t);
-    for (int i = 0; i < 3; ++i) {
-      const VertexId x = tr.v[kNext[i]];
-      const VertexId y = tr.v[kPrev[i]];
-      if (x == kInfiniteVertex || y == kInfiniteVertex) continue;
-      if (next_[x] == y) {
-        piece_at[x] = t * 3 + static_cast<std::uint32_t>(i);
-      } else if (next_[y] != x) {
-        continue;
-      }
-      contour_edge_bits_[t] |= static_cast<std::uint8_t>(1u << i);
+  const VertexId* const next = next_.data();
+  const Triangle* const tris = tri_.triangles().data();
+  std::uint8_t* const bits = contour_edge_bits_.data();
+  const auto mark = [&](TriangleId t, const Triangle& tr, int i) {
+    const VertexId x = tr.v[kNext[i]];
+    const VertexId y = tr.v[kPrev[i]];
+    if (next[x] == y) {
+      piece_at[x] = t * 3 + static_cast<std::uint32_t>(i);
+    } else if (next[y] != x) {
+      return 0u;
     }
+    return 1u << i;
+  };
+  for (TriangleId t = 0; t < f; ++t) {
+    const Triangle& tr = tris[t];
+    const int inf = infinite_index(tr);
+    // The edges with two finite ends: all three, or the one opposite the infinite vertex.
+    unsigned b = 0;
+    if (inf >= 0) {
+      b = mark(t, tr, inf);
+    } else {
+      b = mark(t, tr, 0);
+      b |= mark(t, tr, 1);
+      b |= mark(t, tr, 2);
+    }
+    bits[t] = static_cast<std::uint8_t>(b);
   }
   // Flood fill from the unbounded region (outside), toggling across contour edges.
   std::vector<std::uint8_t> seen(f, 0);
@@ -680,11 +710,6 @@ VertexId PlaneTriangulation::contour_vertex(std::uint32_t contour, std::size_t i
   return static_cast<VertexId>(first_[contour] + index);
 }
 
-EdgeKind PlaneTriangulation::edge_kind(TriangleId t, int i) const {
-  if ((contour_bits(t) >> i) & 1u) return EdgeKind::Contour;
-  return is_inside(t) ? EdgeKind::Inside : EdgeKind::Outside;
-}
-
 std::vector<VoronoiEdge> PlaneTriangulation::internal_skeleton() const {
   std::vector<VoronoiEdge> out;
   for (TriangleId t = 0; t < tri_.triangle_count(); ++t) {
@@ -727,10 +752,11 @@ geom::Point2 PlaneTriangulation::circumcenter(TriangleId t) const {
   return {a.x + (cy * b2 - by * c2) / d, a.y + (bx * c2 - cx * b2) / d};
 }
 
-std::vector<Segment2> PlaneTriangulation::external_skeleton_segments(const Box& box) const {
-  std::vector<Segment2> out;
-  // The Voronoi edges of external_skeleton(), in its order, without building that list;
-  // each outside triangle's circumcentre computed once (it ends up to three edges).
+// The Voronoi edges of external_skeleton(), in its order, without building that list: for
+// each, emit(c0, d, ray, separates) with the edge c0 + d t, t in [0, 1] (ray: t >= 0).
+// Each outside triangle's circumcentre is computed once (it ends up to three edges).
+template <class Emit>
+void PlaneTriangulation::for_each_external_voronoi_edge(Emit&& emit) const {
   const std::size_t f = tri_.triangle_count();
   std::vector<geom::Point2> centre(f);
   for (TriangleId t = 0; t < f; ++t) {
@@ -749,13 +775,10 @@ std::vector<Segment2> PlaneTriangulation::external_skeleton_segments(const Box& 
       const VertexId ea = tr.v[kNext[i]];
       const VertexId eb = tr.v[kPrev[i]];
       geom::Point2 d;
-      double t0 = 0.0;
-      double t1 = 1.0;
       if (ray) {
         const geom::Point2& a = tri_.point(ea);
         const geom::Point2& b = tri_.point(eb);
         d = {b.y - a.y, -(b.x - a.x)};  // right of a->b: out of the hull
-        t1 = INFINITY;
       } else {
         // (u is outside too, across an edge that is not a contour piece; were it not, its
         // centre is computed here.)
@@ -763,16 +786,45 @@ std::vector<Segment2> PlaneTriangulation::external_skeleton_segments(const Box& 
         if (!finite_point(c1)) continue;
         d = {c1.x - c0.x, c1.y - c0.y};
       }
-      if (!clip(box, c0, d, t0, t1)) continue;
-      const geom::Point2 p{c0.x + d.x * t0, c0.y + d.y * t0};
-      const geom::Point2 q{c0.x + d.x * t1, c0.y + d.y * t1};
       const std::uint32_t ca = contour(ea);
       const std::uint32_t cb = contour(eb);
-      const bool separates = ca != kNoContour && cb != kNoContour && ca != cb;
-      if (finite_point(p) && finite_point(q)) out.push_back({p, q, separates});
+      emit(c0, d, ray, ca != kNoContour && cb != kNoContour && ca != cb);
     }
   }
+}
+
+namespace {
+// The part of the Voronoi edge c0 + d t (t in [0, 1], or t >= 0 for a ray) in box, if any.
+inline void clip_voronoi_edge(const Box& box, const geom::Point2& c0, const geom::Point2& d,
+                              bool ray, bool separates, std::vector<Segment2>& out) {
+  double t0 = 0.0;
+  double t1 = ray ? INFINITY : 1.0;
+  if (!clip(box, c0, d, t0, t1)) return;
+  const geom::Point2 p{c0.x + d.x * t0, c0.y + d.y * t0};
+  const geom::Point2 q{c0.x + d.x * t1, c0.y + d.y * t1};
+  if (finite_point(p) && finite_point(q)) out.push_back({p, q, separates});
+}
+}  // namespace
+
+std::vector<Segment2> PlaneTriangulation::external_skeleton_segments(const Box& box) const {
+  std::vector<Segment2> out;
+  for_each_external_voronoi_edge(
+      [&](const geom::Point2& c0, const geom::Point2& d, bool ray, bool separates) {
+        clip_voronoi_edge(box, c0, d, ray, separates, out);
+      });
   return out;
+}
+
+void PlaneTriangulation::external_skeleton_segments(const Box& clip0, const Box& clip1,
+                                                    std::vector<Segment2>& out0,
+                                                    std::vector<Segment2>& out1) const {
+  out0.clear();
+  out1.clear();
+  for_each_external_voronoi_edge(
+      [&](const geom::Point2& c0, const geom::Point2& d, bool ray, bool separates) {
+        clip_voronoi_edge(clip0, c0, d, ray, separates, out0);
+        clip_voronoi_edge(clip1, c0, d, ray, separates, out1);
+      });
 }
 
 Box PlaneTriangulation::bounding_box() const {

@@ -1,6 +1,7 @@
 // Conversion of a delaunay2d triangulation to a PlaneMesh (internal to planes*.cpp).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -21,30 +22,47 @@ PlaneMesh convert(const delaunay2d::Triangulation& tri, double z, geom::Rank ran
   m.z = z;
   m.rank_base = rank_base;
   m.points = tri.points();
-  std::vector<std::uint32_t> dense(tri.triangle_count(), kNone);
+  const std::size_t count = tri.triangle_count();
+  const delaunay2d::Triangle* const tris = tri.triangles().data();
+  // Dense ids of the finite triangles, in triangle order (without a branch per triangle:
+  // which triangles are infinite is scattered).
+  std::vector<std::uint32_t> dense(count);
   std::uint32_t finite = 0;
-  for (delaunay2d::TriangleId t = 0; t < tri.triangle_count(); ++t)
-    if (!tri.is_infinite(t)) dense[t] = finite++;
+  for (std::size_t t = 0; t < count; ++t) {
+    const delaunay2d::Triangle& tr = tris[t];
+    const bool infinite = std::max(tr.v[0], std::max(tr.v[1], tr.v[2])) ==
+                          delaunay2d::kInfiniteVertex;
+    dense[t] = infinite ? kNone : finite;
+    finite += infinite ? 0u : 1u;
+  }
   m.corner.resize(3 * std::size_t{finite});
-  m.twin.assign(3 * std::size_t{finite}, kNoTwin);
+  m.twin.resize(3 * std::size_t{finite});
   m.inside.assign(finite, 0);
   m.contour.assign(3 * std::size_t{finite}, 0);
-  for (delaunay2d::TriangleId t = 0; t < tri.triangle_count(); ++t) {
+  std::uint32_t* const corner = m.corner.data();
+  std::int32_t* const twin = m.twin.data();
+  for (std::size_t t = 0; t < count; ++t) {
     const std::uint32_t f = dense[t];
     if (f == kNone) continue;
-    const delaunay2d::Triangle& tr = tri.triangle(t);
+    const delaunay2d::Triangle& tr = tris[t];
     for (int j = 0; j < 3; ++j) {
-      const std::uint32_t e = 3 * f + j;
-      m.corner[e] = tr.v[j];
-      // Half-edge j runs v[j] -> v[j+1]: the edge opposite v[j+2].
-      const int opposite = (j + 2) % 3;
-      const delaunay2d::TriangleId nb = tr.n[opposite];
-      if (!tri.is_infinite(nb)) {
-        const int q = tri.index_in(nb, tr.v[(j + 1) % 3]);  // nb's half-edge v[j+1] -> v[j]
-        m.twin[e] = static_cast<std::int32_t>(3 * dense[nb] + static_cast<std::uint32_t>(q));
+      const std::uint32_t e = 3 * f + static_cast<std::uint32_t>(j);
+      corner[e] = tr.v[j];
+      // Half-edge j runs v[j] -> v[j+1]: the edge opposite v[j+2]. Its twin is nb's
+      // half-edge v[j+1] -> v[j], the one that starts at v[j+1] (none if nb is infinite).
+      const delaunay2d::TriangleId nb = tr.n[j == 0 ? 2 : j - 1];
+      const std::uint32_t g = dense[nb];
+      std::int32_t te = kNoTwin;
+      if (g != kNone) {
+        const delaunay2d::Triangle& nt = tris[nb];
+        const delaunay2d::VertexId w = tr.v[j == 2 ? 0 : j + 1];
+        const std::uint32_t q = static_cast<std::uint32_t>(nt.v[1] == w) |
+                                (static_cast<std::uint32_t>(nt.v[2] == w) << 1);
+        te = static_cast<std::int32_t>(3 * g + q);
       }
+      twin[e] = te;
     }
-    classify(t, f, m);
+    classify(static_cast<delaunay2d::TriangleId>(t), f, m);
   }
   set_out_edges(m);
   return m;

@@ -1,6 +1,8 @@
 // The per-plane stage with the refinements of delaunay2d (steps (a)-(d)).
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "parallel.hpp"
 #include "plane_convert.hpp"
@@ -46,15 +48,30 @@ RefinedPlanes refine_planes(const geom::ContourStack& stack, const ReconstructOp
   });
   if (meter && meter->stopped()) return {};
   if (options.skeleton_points && n > 1) {  // (d) the neighbours' external skeletons
+    // Plane i gets the segments of plane i - 1 then those of plane i + 1, each clipped to
+    // the box of plane i; each plane computes its segments for both neighbours in one pass.
+    const auto flat = [&](std::size_t i) { return planes[i]->triangulation().dimension() < 2; };
+    std::vector<delaunay2d::Box> boxes(n);
+    for (std::size_t i = 0; i < n; ++i) boxes[i] = planes[i]->bounding_box();
+    std::vector<std::vector<delaunay2d::Segment2>> to_prev(n), to_next(n);
+    parallel_for(n, threads, [&](std::size_t j) {
+      if (flat(j)) return;
+      const bool prev = j > 0 && !flat(j - 1);
+      const bool next = j + 1 < n && !flat(j + 1);
+      if (prev && next) {
+        planes[j]->external_skeleton_segments(boxes[j - 1], boxes[j + 1], to_prev[j], to_next[j]);
+      } else if (prev) {
+        to_prev[j] = planes[j]->external_skeleton_segments(boxes[j - 1]);
+      } else if (next) {
+        to_next[j] = planes[j]->external_skeleton_segments(boxes[j + 1]);
+      }
+    });
     std::vector<std::vector<delaunay2d::Segment2>> segments(n);
     parallel_for(n, threads, [&](std::size_t i) {
-      if (planes[i]->triangulation().dimension() < 2) return;
-      const delaunay2d::Box box = planes[i]->bounding_box();
-      for (std::size_t j : {i - 1, i + 1}) {
-        if (j >= n || planes[j]->triangulation().dimension() < 2) continue;  // i - 1 wraps
-        auto s = planes[j]->external_skeleton_segments(box);
-        segments[i].insert(segments[i].end(), s.begin(), s.end());
-      }
+      if (flat(i)) return;
+      std::vector<delaunay2d::Segment2>& s = segments[i];
+      if (i > 0) s = std::move(to_next[i - 1]);
+      if (i + 1 < n) s.insert(s.end(), to_prev[i + 1].begin(), to_prev[i + 1].end());
     });
     parallel_for(n, threads, [&](std::size_t i) {
       if (meter && meter->stopped()) return;

@@ -193,7 +193,10 @@ class PlaneTriangulation {
   bool is_inside(TriangleId t) const { return !inside_.empty() && inside_[t] != 0; }
   /// Class of edge i (opposite vertex i) of triangle t. Edges to the infinite vertex
   /// are Outside.
-  EdgeKind edge_kind(TriangleId t, int i) const;
+  EdgeKind edge_kind(TriangleId t, int i) const {
+    if ((contour_bits(t) >> i) & 1u) return EdgeKind::Contour;
+    return is_inside(t) ? EdgeKind::Inside : EdgeKind::Outside;
+  }
   /// Every piece of every contour, region on the left, grouped by contour, in order.
   const std::vector<ContourEdge>& contour_edges() const { return contour_edges_; }
 
@@ -211,6 +214,11 @@ class PlaneTriangulation {
   /// planes: pass a box that covers their regions (e.g. the union of bounding boxes).
   /// Segment2::separates is set on those dual to an edge between two different contours.
   std::vector<Segment2> external_skeleton_segments(const Box& clip) const;
+  /// external_skeleton_segments(clip0) into out0 and external_skeleton_segments(clip1)
+  /// into out1 (both replaced), in one pass: the same segments in the same order.
+  void external_skeleton_segments(const Box& clip0, const Box& clip1,
+                                  std::vector<Segment2>& out0,
+                                  std::vector<Segment2>& out1) const;
   /// Bounding box of the vertices (all zero when empty).
   Box bounding_box() const;
 
@@ -256,6 +264,8 @@ class PlaneTriangulation {
   bool fix_obtuse_angles(std::vector<VertexId>& work, std::vector<VertexId>& touched,
                          const std::vector<std::uint8_t>& inside_left);
   void classify();
+  template <class Emit>
+  void for_each_external_voronoi_edge(Emit&& emit) const;
   VertexId split_missing_piece(VertexId a);
   VertexId insert_on_piece(VertexId a, const geom::Point2& p, VertexKind kind);
   VertexId add_vertex_record(VertexKind kind, std::uint32_t contour);
