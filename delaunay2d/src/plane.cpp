@@ -1031,8 +1031,17 @@ Location locate_along(const Triangulation& t, const geom::Point2& x, TriangleId 
       const geom::Point2& p0 = t.point(tr.v[0]);
       const geom::Point2& p1 = t.point(tr.v[1]);
       const geom::Point2& p2 = t.point(tr.v[2]);
-      if (geom::fast::orient2d(p0, p1, x) > 0 && geom::fast::orient2d(p1, p2, x) > 0 &&
-          geom::fast::orient2d(p2, p0, x) > 0)
+      // geom::fast::orient2d(pi, pj, x) > 0 for the three edges, the filters on the
+      // differences pi - x computed once (the same subtractions: the same results).
+      const double x0 = p0.x - x.x, y0 = p0.y - x.y;
+      const double x1 = p1.x - x.x, y1 = p1.y - x.y;
+      const double x2 = p2.x - x.x, y2 = p2.y - x.y;
+      const auto positive = [&x](int s, const geom::Point2& a, const geom::Point2& b) {
+        return (s != 0 ? s : geom::detail::orient2d_exact(a, b, x)) > 0;
+      };
+      if (positive(geom::detail::orient2d_filter_diff(x0, y0, x1, y1), p0, p1) &&
+          positive(geom::detail::orient2d_filter_diff(x1, y1, x2, y2), p1, p2) &&
+          positive(geom::detail::orient2d_filter_diff(x2, y2, x0, y0), p2, p0))
         return face_location(guess);
     }
   }
@@ -1093,7 +1102,12 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
   std::uint32_t walk = 0;  // tag of the walk in progress
   // Location of a sample (= tri_.locate(x, hint)); a walk's first sample is an end of its
   // segment, looked up among the ends located before.
-  FaceCache ends(3 * segments.size());
+  // (At most one end per walk: two walks per separating segment, one per other segment.)
+  std::size_t walks = 0;
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    walks += clipped[k].walked ? (segments[k].separates ? 3 : 1) : 0;
+  }
+  FaceCache ends(walks);
   const auto locate_sample = [&](const geom::Point2& x, TriangleId guess, bool first) {
     if (first) {
       const TriangleId t = ends.find(x);
