@@ -14,6 +14,7 @@
 #include "check.hpp"
 #include "strata/geom/contours.hpp"
 #include "strata/io/validate.hpp"
+#include "sweep_internal.hpp"
 
 namespace {
 
@@ -319,6 +320,40 @@ STRATA_TEST(sweep_agrees_with_brute_force) {
     CHECK(simple_count[kind] > total[kind] / 20);
     CHECK(simple_count[kind] < total[kind] - total[kind] / 20);
   }
+}
+
+// The two status structures (sorted vector, balanced tree) answer every query alike, so
+// the sweep reports the same pair, or the same nesting, whichever it uses.
+STRATA_TEST(vector_and_tree_status_decide_alike) {
+  using strata::io::detail::SweepStatus;
+  using strata::io::detail::sweep_section_with;
+  Rng r{777};
+  int differ = 0, not_simple = 0;
+  for (int round = 0; round < 7000; ++round) {
+    const std::vector<IPolygon> polys = generate(r, round % kKinds);
+    const Section section = to_section(polys);
+    const SectionSweep v = sweep_section_with(section, SweepStatus::Vector);
+    const SectionSweep t = sweep_section_with(section, SweepStatus::Tree);
+    const SectionSweep a = sweep_section(section);
+    bool same = v.simple == t.simple && a.simple == t.simple;
+    if (same && !t.simple) {
+      ++not_simple;
+      for (const SectionSweep* x : {&v, &a})
+        same = same && x->first.contour == t.first.contour && x->first.vertex == t.first.vertex &&
+               x->second.contour == t.second.contour && x->second.vertex == t.second.vertex;
+    }
+    if (same && t.simple) {
+      same = v.nesting.size() == t.nesting.size() && a.nesting.size() == t.nesting.size();
+      for (std::size_t c = 0; same && c < t.nesting.size(); ++c)
+        for (const SectionSweep* x : {&v, &a})
+          same = same && x->nesting[c].depth == t.nesting[c].depth &&
+                 x->nesting[c].parent == t.nesting[c].parent &&
+                 x->nesting[c].orientation == t.nesting[c].orientation;
+    }
+    if (!same && ++differ <= 5) std::fprintf(stderr, "round %d: the structures differ\n", round);
+  }
+  CHECK_EQ(differ, 0);
+  CHECK(not_simple > 1000);
 }
 
 STRATA_TEST(concentric_squares_nest_even_odd) {

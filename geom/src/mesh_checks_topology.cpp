@@ -183,10 +183,27 @@ MeshTopology analyze_topology(const SurfaceMesh& mesh) {
       }
     }
   }
-  for (std::size_t v = 0; v < nv; ++v)
-    std::sort(uses.begin() + bucket[v], uses.begin() + bucket[v + 1], [](const EdgeUse& x, const EdgeUse& y) {
+  {
+    const auto before = [](const EdgeUse& x, const EdgeUse& y) {
       return x.hi != y.hi ? x.hi < y.hi : x.tri < y.tri;
-    });
+    };
+    // The keys (hi, tri) of a bucket are distinct (a proper triangle has each edge once),
+    // so any sort gives the same order: insertion for the usual few, std::sort beyond.
+    for (std::size_t v = 0; v < nv; ++v) {
+      EdgeUse* const first = uses.data() + bucket[v];
+      EdgeUse* const last = uses.data() + bucket[v + 1];
+      if (last - first > 16) {
+        std::sort(first, last, before);
+        continue;
+      }
+      for (EdgeUse* i = first + (first != last); i < last; ++i) {
+        const EdgeUse x = *i;
+        EdgeUse* j = i;
+        for (; j != first && before(x, *(j - 1)); --j) *j = *(j - 1);
+        *j = x;
+      }
+    }
+  }
   for (std::size_t i = 0; i < uses.size();) {
     std::size_t j = i;
     std::size_t forward = 0;

@@ -6,15 +6,15 @@
 #include <string>
 
 #include "cnt_text.hpp"
+#include "shortest_double.hpp"
 #include "strata/io/cnt.hpp"
 #include "strata/io/validate.hpp"
 
 namespace strata::io {
 
 std::string format_double(double value) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
+  char buffer[detail::kShortestRoom];
+  return std::string(buffer, detail::shortest_chars(buffer, value));
 }
 
 void write_cnt(std::ostream& out, const geom::ContourStack& stack) {

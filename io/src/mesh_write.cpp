@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "shortest_double.hpp"
 #include "strata/io/mesh_io.hpp"
 
 namespace strata::io {
@@ -26,16 +27,16 @@ using geom::TetMesh;
 // number costs its formatting and no per-character append.
 class Text {
  public:
-  // The shortest text that reads back as exactly v (std::to_chars; "0.1", not
+  // The shortest text that reads back as exactly v (std::to_chars' text; "0.1", not
   // "0.10000000000000001"), independent of the locale.
   Text& num(double v) {
     char* p = room(kNumberRoom);
-    used_ += static_cast<std::size_t>(std::to_chars(p, p + kNumberRoom, v).ptr - p);
+    used_ += static_cast<std::size_t>(detail::shortest_chars(p, v) - p);
     return *this;
   }
   Text& num(std::uint64_t v) {
     char* p = room(kNumberRoom);
-    used_ += static_cast<std::size_t>(std::to_chars(p, p + kNumberRoom, v).ptr - p);
+    used_ += static_cast<std::size_t>(detail::decimal_chars(p, v) - p);
     return *this;
   }
   Text& point(const Point3& p) { return num(p.x).sp().num(p.y).sp().num(p.z); }
@@ -55,7 +56,7 @@ class Text {
 
  private:
   // Enough for any double in shortest form (at most 24 characters) or any uint64 (20).
-  static constexpr std::size_t kNumberRoom = 32;
+  static constexpr std::size_t kNumberRoom = detail::kShortestRoom;
   Text& put(char c) {
     *room(1) = c;
     ++used_;

@@ -23,10 +23,12 @@
 #include <limits>
 #include <set>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "strata/geom/predicates.hpp"
 #include "strata/io/validate.hpp"
+#include "sweep_internal.hpp"
 
 namespace strata::io {
 namespace {
@@ -39,7 +41,7 @@ bool lex_less(const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.
 
 class Sweep {
  public:
-  explicit Sweep(const geom::Section& section) : status_(Below{this}) {
+  explicit Sweep(const geom::Section& section) {
     std::size_t total = 0;
     for (const auto& c : section.contours) total += c.points.size();
     if (total >= kNone) throw std::length_error("sweep_section: too many vertices");
@@ -64,10 +66,10 @@ class Sweep {
     }
   }
 
-  SectionSweep run(std::size_t contours) {
+  SectionSweep run(std::size_t contours, detail::SweepStatus kind) {
     SectionSweep out;
     out.nesting.assign(contours, ContourNesting{});
-    if (sweep_events(contours, out.nesting)) {
+    if (sweep_events(contours, out.nesting, kind)) {
       out.simple = true;
       return out;
     }
@@ -82,13 +84,39 @@ class Sweep {
 
  private:
   // Runs the events; false (with the pair in bad_s_, bad_t_) at the first illegal meeting.
-  bool sweep_events(std::size_t contours, std::vector<ContourNesting>& nesting) {
+  // The status is a sorted vector when few segments are ever active at once (the usual
+  // case: a few per contour), else a balanced tree; both hold the same order and answer
+  // every query alike, so the events decide the same way.
+  bool sweep_events(std::size_t contours, std::vector<ContourNesting>& nesting,
+                    detail::SweepStatus kind) {
     std::vector<Id> order(p_.size());
     for (Id v = 0; v < order.size(); ++v) order[v] = v;
     std::sort(order.begin(), order.end(), [this](Id a, Id b) {
       if (p_[a] != p_[b]) return lex_less(p_[a], p_[b]);
       return a < b;
     });
+    // The most segments active at once (each segment from the event at lo to the one at
+    // hi), which bounds the status.
+    std::size_t active = 0, most = 0;
+    for (Id v : order) {
+      const Id in_seg = prev(v);
+      active += (lo_[in_seg] == v) + (lo_[v] == v);
+      most = std::max(most, active);
+      active -= (hi_[in_seg] == v) + (hi_[v] == v);
+    }
+    if (kind == detail::SweepStatus::Vector ||
+        (kind == detail::SweepStatus::Automatic && most <= kVectorStatusMost)) {
+      VectorStatus status(this);
+      status.reserve(most);
+      return run_events(order, contours, nesting, status);
+    }
+    TreeStatus status(this);
+    return run_events(order, contours, nesting, status);
+  }
+
+  template <class Status>
+  bool run_events(const std::vector<Id>& order, std::size_t contours,
+                  std::vector<ContourNesting>& nesting, Status& status) {
     // Orientation of each contour: the turn at its lexicographically smallest vertex,
     // which is convex. (Zero only for a spike there, which the event at it reports
     // before the orientation is used.)
@@ -107,23 +135,22 @@ class Sweep {
       while (j < order.size() && p_[order[j]] == p_[order[i]]) ++j;
       const Id v = order[i];
       const Point2 q = p_[v];
-      auto range = status_.equal_range(q);
+      const auto range = status.equal_range(q);
       for (auto it = range.first; it != range.second; ++it)
-        if (p_[hi_[*it]] != q) return fail(*it, v);        // q inside another segment
+        if (p_[hi_[status.at(it)]] != q) return fail(status.at(it), v);  // q inside another segment
       if (j - i > 1) return fail(order[i], order[i + 1]);  // two vertices at q
       const Id out_seg = v;
       const Id in_seg = prev(v);
       if (conflict(in_seg, out_seg)) return fail(in_seg, out_seg);
 
-      const Id below = range.first == status_.begin() ? kNone : *std::prev(range.first);
-      const auto above = range.second;
-      status_.erase(range.first, range.second);
+      const Id below = status.before(range.first);
+      auto above = status.erase(range.first, range.second);
       Id starts[2];
       int n_starts = 0;
       if (lo_[in_seg] == v) starts[n_starts++] = in_seg;
       if (lo_[out_seg] == v) starts[n_starts++] = out_seg;
       if (n_starts == 2 && below_at_sweep(starts[1], starts[0])) std::swap(starts[0], starts[1]);
-      for (int k = 0; k < n_starts; ++k) status_.emplace_hint(above, starts[k]);
+      for (int k = 0; k < n_starts; ++k) above = status.insert_before(above, starts[k]);
 
       const Id c = cid_[v];
       if (!seen[c]) {  // v is the first vertex of its contour: nest it
@@ -144,13 +171,13 @@ class Sweep {
         }
       }
 
+      const Id over = status.at_or_none(above);
       if (n_starts == 0) {
-        if (below != kNone && above != status_.end() && conflict(below, *above))
-          return fail(below, *above);
+        if (below != kNone && over != kNone && conflict(below, over)) return fail(below, over);
       } else {
         if (below != kNone && conflict(below, starts[0])) return fail(below, starts[0]);
-        if (above != status_.end() && conflict(starts[n_starts - 1], *above))
-          return fail(starts[n_starts - 1], *above);
+        if (over != kNone && conflict(starts[n_starts - 1], over))
+          return fail(starts[n_starts - 1], over);
       }
       i = j;
     }
@@ -166,6 +193,67 @@ class Sweep {
     bool operator()(Id s, const Point2& q) const { return w->side(s, q) > 0; }
     bool operator()(const Point2& q, Id s) const { return w->side(s, q) < 0; }
   };
+
+  // The status as a balanced tree (std::set): O(log n) per operation at any size.
+  class TreeStatus {
+   public:
+    using Pos = std::set<Id, Below>::const_iterator;
+    explicit TreeStatus(const Sweep* w) : set_(Below{w}) {}
+    std::pair<Pos, Pos> equal_range(const Point2& q) const { return set_.equal_range(q); }
+    Id at(Pos p) const { return *p; }
+    Id at_or_none(Pos p) const { return p == set_.end() ? kNone : *p; }
+    Id before(Pos p) const { return p == set_.begin() ? kNone : *std::prev(p); }
+    Pos erase(Pos first, Pos last) { return set_.erase(first, last); }
+    // Inserts s (where it belongs; `hint` is where it is expected) and returns the position
+    // of the element `hint` was at.
+    Pos insert_before(Pos hint, Id s) {
+      set_.emplace_hint(hint, s);
+      return hint;
+    }
+
+   private:
+    std::set<Id, Below> set_;
+  };
+
+  // The status as a sorted vector: cheaper than the tree for a few active segments.
+  // Positions are indices; the same order and the same answers as TreeStatus.
+  class VectorStatus {
+   public:
+    using Pos = std::size_t;
+    explicit VectorStatus(const Sweep* w) : below_{w} {}
+    void reserve(std::size_t n) { v_.reserve(n); }
+    std::pair<Pos, Pos> equal_range(const Point2& q) const {
+      const auto r = std::equal_range(v_.begin(), v_.end(), q, below_);
+      return {static_cast<Pos>(r.first - v_.begin()), static_cast<Pos>(r.second - v_.begin())};
+    }
+    Id at(Pos p) const { return v_[p]; }
+    Id at_or_none(Pos p) const { return p == v_.size() ? kNone : v_[p]; }
+    Id before(Pos p) const { return p == 0 ? kNone : v_[p - 1]; }
+    Pos erase(Pos first, Pos last) {
+      v_.erase(v_.begin() + static_cast<std::ptrdiff_t>(first),
+               v_.begin() + static_cast<std::ptrdiff_t>(last));
+      return first;
+    }
+    Pos insert_before(Pos hint, Id s) {
+      Pos at = hint;
+      if ((hint > 0 && !below_(v_[hint - 1], s)) || (hint < v_.size() && !below_(s, v_[hint]))) {
+        // Not between its expected neighbours: where the order puts it, as the tree does
+        // (nothing if an equivalent segment is there already).
+        const auto it = std::lower_bound(v_.begin(), v_.end(), s, below_);
+        if (it != v_.end() && !below_(s, *it)) return hint;
+        at = static_cast<Pos>(it - v_.begin());
+      }
+      v_.insert(v_.begin() + static_cast<std::ptrdiff_t>(at), s);
+      return at <= hint ? hint + 1 : hint;
+    }
+
+   private:
+    Below below_;
+    std::vector<Id> v_;
+  };
+
+  // The vector status is used when at most this many segments are ever active at once.
+  static constexpr std::size_t kVectorStatusMost = 64;
 
   Id next(Id v) const { return v + 1 == start_[cid_[v] + 1] ? start_[cid_[v]] : v + 1; }
   Id prev(Id v) const { return v == start_[cid_[v]] ? start_[cid_[v] + 1] - 1 : v - 1; }
@@ -231,15 +319,18 @@ class Sweep {
   std::vector<Id> cid_;      // contour of each vertex
   std::vector<Id> start_;    // first vertex of each contour, and the total at the end
   std::vector<Id> lo_, hi_;  // endpoints of segment s (from vertex s to next(s)), lex order
-  std::set<Id, Below> status_;
   Id bad_s_ = kNone, bad_t_ = kNone;
 };
 
 }  // namespace
 
 SectionSweep sweep_section(const geom::Section& section) {
+  return detail::sweep_section_with(section, detail::SweepStatus::Automatic);
+}
+
+SectionSweep detail::sweep_section_with(const geom::Section& section, SweepStatus status) {
   Sweep sweep(section);
-  return sweep.run(section.contours.size());
+  return sweep.run(section.contours.size(), status);
 }
 
 }  // namespace strata::io

@@ -1,0 +1,105 @@
+// The shortest decimal text of a double, byte for byte what std::to_chars(first, last, v)
+// writes (shortest round trip, fixed or scientific, whichever is shorter, fixed on a tie),
+// with a fast path for the values contour files and meshes are mostly made of: short
+// decimals such as 21.714 or -3.5.
+#pragma once
+
+#include <charconv>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+
+namespace strata::io::detail {
+
+/// Room shortest_chars() and decimal_chars() may use (a double in shortest form takes at
+/// most 24 characters, a uint64 20; the rest is slack for fixed-size copies).
+constexpr std::size_t kShortestRoom = 40;
+
+/// The decimal digits of v (no sign, no leading zero; "0" for 0), written so that they end
+/// at `end`; returns their start. Precondition: room for 20 characters before `end`.
+inline char* digits_before(char* end, std::uint64_t v) {
+  static constexpr char kPairs[] =
+      "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+      "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+      "8081828384858687888990919293949596979899";
+  char* p = end;
+  while (v >= 100) {
+    const auto pair = static_cast<std::size_t>(v % 100) * 2;
+    v /= 100;
+    p -= 2;
+    p[0] = kPairs[pair];
+    p[1] = kPairs[pair + 1];
+  }
+  if (v >= 10) {
+    p -= 2;
+    p[0] = kPairs[v * 2];
+    p[1] = kPairs[v * 2 + 1];
+  } else {
+    *--p = static_cast<char>('0' + v);
+  }
+  return p;
+}
+
+/// Writes the decimal text of v (std::to_chars' text) at `first` and returns its end.
+/// Precondition: first has room for kShortestRoom characters.
+inline char* decimal_chars(char* first, std::uint64_t v) {
+  char buf[48] = {};
+  char* const end = buf + 20;
+  const char* const b = digits_before(end, v);
+  const auto n = static_cast<std::size_t>(end - b);
+  std::memcpy(first, b, 20);  // a fixed-size copy (the tail beyond the digits is slack)
+  return first + n;
+}
+
+/// Writes the text std::to_chars(first, first + kShortestRoom, v) writes and returns its end.
+/// Precondition: first has room for kShortestRoom characters.
+///
+/// Fast path: |v| = m / 10^k for an integer 0 < m < 10^15 and k <= 6 such that the quotient,
+/// correctly rounded, is exactly |v|. That decimal reads back as v and has at most 15
+/// significant digits, and a double has only one such decimal (any two decimals of at most
+/// 15 digits that round to the same double are equal), so it is the shortest one, and with
+/// the smallest k it has no trailing zero after the point. It is written in fixed notation
+/// when that is strictly shorter than scientific; every other case goes to std::to_chars.
+inline char* shortest_chars(char* first, double v) {
+  static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6};
+  static constexpr std::int64_t kLimit = 1000000000000000LL;  // 10^15
+  const double a = v < 0 ? -v : v;
+  if (a >= 1e-6 && a < 1e15) {
+    for (int k = 0; k <= 6; ++k) {
+      const double s = a * kPow10[k];
+      if (!(s < 1e15)) break;
+      const auto m = static_cast<std::int64_t>(s + 0.5);
+      if (m == 0 || m >= kLimit || static_cast<double>(m) / kPow10[k] != a) continue;
+      char buf[48] = {};
+      char* const end = buf + 24;
+      std::memset(end - 8, '0', 8);  // leading zeros for 0.000ddd (n <= k <= 6)
+      const char* b = digits_before(end, static_cast<std::uint64_t>(m));
+      const int n = static_cast<int>(end - b);
+      // Fixed: the integer part (or "0"), then "." and k digits. Scientific: the digits
+      // without trailing zeros, "." if more than one, "e", the sign and two exponent digits
+      // (the exponent is below 100 here).
+      const int fixed_len = k == 0 ? n : (n > k ? n + 1 : k + 2);
+      int mantissa = n;
+      while (b[mantissa - 1] == '0') --mantissa;
+      const int sci_len = mantissa + (mantissa > 1 ? 1 : 0) + 4;
+      if (fixed_len >= sci_len) break;  // to_chars decides (and writes scientific or a tie)
+      char* p = first;
+      *p = '-';
+      p += v < 0;
+      if (k == 0) {
+        std::memcpy(p, b, 16);  // fixed-size copies: the tail beyond the digits is slack
+        return p + n;
+      }
+      if (n <= k) b = end - (k + 1);  // 0.000ddd: the digits after k + 1 - n zeros
+      const int whole = static_cast<int>(end - b) - k;
+      std::memcpy(p, b, 16);
+      p += whole;
+      *p++ = '.';
+      std::memcpy(p, end - k, 8);
+      return p + k;
+    }
+  }
+  return std::to_chars(first, first + kShortestRoom, v).ptr;
+}
+
+}  // namespace strata::io::detail
