@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <utility>
 #include <vector>
 
@@ -602,6 +603,32 @@ STRATA_TEST(closed_surfaces_do_not_self_intersect_until_dented) {
   const auto found = g::self_intersections(m);
   CHECK(!found.empty());
   CHECK(found == brute_force(m));
+}
+
+// check_surface() validates its argument once and computes its measures in one pass: the
+// same values as the separate functions, bit for bit, on closed surfaces, soups (with
+// degenerate and shared-vertex triangles) and meshes far from the origin.
+STRATA_TEST(check_surface_measures_equal_the_separate_functions) {
+  Rng rng{99};
+  std::vector<SurfaceMesh> meshes{t::torus(3.0, 1.0, 24, 12), SurfaceMesh{}};
+  for (int round = 0; round < 6; ++round) meshes.push_back(soup(rng, 300, round < 3 ? 0.3 : 0.05, round % 2 == 1));
+  SurfaceMesh far = t::torus(3.0, 1.0, 10, 6);
+  for (auto& p : far.vertices) p = {p.x + 1e9, p.y - 3e8, p.z + 0.1};
+  meshes.push_back(far);
+  int degenerate_total = 0;
+  for (const SurfaceMesh& m : meshes) {
+    const g::SurfaceCheck c = g::check_surface(m, 1000);
+    int degenerate = 0;
+    for (std::uint32_t t = 0; t < m.triangles.size(); ++t) degenerate += g::triangle_is_degenerate(m, t);
+    degenerate_total += degenerate;
+    CHECK_EQ(c.degenerate_triangles, static_cast<std::size_t>(degenerate));
+    CHECK_EQ(c.volume_sign, g::signed_volume_sign(m));
+    const double v = g::signed_volume(m), a = g::surface_area(m);
+    CHECK(std::memcmp(&c.volume, &v, sizeof v) == 0);
+    CHECK(std::memcmp(&c.area, &a, sizeof a) == 0);
+    CHECK(c.intersecting_pairs == g::self_intersections(m, 1000));
+  }
+  CHECK(degenerate_total > 0);
 }
 
 STRATA_TEST_MAIN()

@@ -263,6 +263,11 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersections(const Su
                                                                         std::size_t max_pairs) {
   detail::require_valid_indices(mesh);
   detail::require_exact_range(mesh);
+  return detail::self_intersections_checked(mesh, max_pairs);
+}
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> detail::self_intersections_checked(
+    const SurfaceMesh& mesh, std::size_t max_pairs) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> found;
   if (max_pairs == 0) return found;
 
@@ -392,14 +397,18 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersections(const Su
 
 SurfaceCheck check_surface(const SurfaceMesh& mesh, std::size_t max_pairs) {
   SurfaceCheck r;
-  r.topology = analyze_topology(mesh);
+  r.topology = analyze_topology(mesh);  // validates the indices
   detail::require_exact_range(mesh);
-  for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t)
-    if (triangle_is_degenerate(mesh, t)) ++r.degenerate_triangles;
-  r.volume_sign = signed_volume_sign(mesh);
-  r.volume = signed_volume(mesh);
-  r.area = surface_area(mesh);
-  r.intersecting_pairs = self_intersections(mesh, max_pairs);
+  // What triangle_is_degenerate(), signed_volume_sign(), signed_volume(), surface_area()
+  // and self_intersections() return, without validating the arguments again.
+  for (const auto& f : mesh.triangles)
+    if (good_axis(mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]) < 0)
+      ++r.degenerate_triangles;
+  const detail::VolumeArea measures = detail::volume_and_area_checked(mesh);
+  r.volume_sign = measures.sign;
+  r.volume = measures.volume;
+  r.area = measures.area;
+  r.intersecting_pairs = detail::self_intersections_checked(mesh, max_pairs);
   return r;
 }
 

@@ -137,11 +137,16 @@ MeshTopology analyze_topology(const SurfaceMesh& mesh) {
     uf.unite(f[1], f[2]);
     for (const auto v : f) used[v] = true;
   }
+  // Later passes skip the index-degenerate triangles; usually there are none to test for.
+  const bool any_index_degenerate = topo.index_degenerate_triangles > 0;
+  const auto improper = [any_index_degenerate](const std::array<std::uint32_t, 3>& f) {
+    return any_index_degenerate && index_degenerate(f);
+  };
   constexpr std::uint32_t kNone = MeshTopology::kNoComponent;
   std::vector<std::uint32_t> comp_of_root(nv, kNone);
   std::vector<std::uint32_t> comp_of_tri(tris.size(), kNone);
   for (std::size_t t = 0; t < tris.size(); ++t) {
-    if (index_degenerate(tris[t])) continue;
+    if (improper(tris[t])) continue;
     const std::uint32_t r = uf.find(tris[t][0]);
     if (comp_of_root[r] == kNone) {
       comp_of_root[r] = static_cast<std::uint32_t>(topo.components.size());
@@ -168,7 +173,7 @@ MeshTopology analyze_topology(const SurfaceMesh& mesh) {
   // (the few edges from one vertex to higher ones) sorted on its own.
   std::vector<std::uint32_t> bucket(nv + 1, 0);
   for (const auto& f : tris)
-    if (!index_degenerate(f))
+    if (!improper(f))
       for (int k = 0; k < 3; ++k) ++bucket[std::min(f[k], f[(k + 1) % 3]) + 1];
   for (std::size_t v = 0; v < nv; ++v) bucket[v + 1] += bucket[v];
   std::vector<EdgeUse> uses(bucket[nv]);
@@ -176,7 +181,7 @@ MeshTopology analyze_topology(const SurfaceMesh& mesh) {
     std::vector<std::uint32_t> fill(bucket.begin(), bucket.end() - 1);
     for (std::size_t t = 0; t < tris.size(); ++t) {
       const auto& f = tris[t];
-      if (index_degenerate(f)) continue;
+      if (improper(f)) continue;
       for (int k = 0; k < 3; ++k) {
         const std::uint32_t a = f[k], b = f[(k + 1) % 3];
         uses[fill[std::min(a, b)]++] = {std::min(a, b), std::max(a, b), static_cast<std::uint32_t>(t), a < b};
@@ -232,14 +237,14 @@ MeshTopology analyze_topology(const SurfaceMesh& mesh) {
   // Vertex links, from the incidence lists (CSR).
   std::vector<std::uint32_t> start(nv + 1, 0);
   for (const auto& f : tris)
-    if (!index_degenerate(f))
+    if (!improper(f))
       for (const auto v : f) ++start[v + 1];
   for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
   std::vector<std::uint32_t> incident(start[nv]);
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
     for (std::size_t t = 0; t < tris.size(); ++t)
-      if (!index_degenerate(tris[t]))
+      if (!improper(tris[t]))
         for (const auto v : tris[t]) incident[fill[v]++] = static_cast<std::uint32_t>(t);
   }
   std::vector<std::array<std::uint32_t, 2>> link;

@@ -152,10 +152,10 @@ int volume_sign_filter(const SurfaceMesh& mesh) {
 
 }  // namespace
 
-int signed_volume_sign(const SurfaceMesh& mesh) {
-  detail::require_valid_indices(mesh);
-  detail::require_exact_range(mesh);
-  if (const int s = volume_sign_filter(mesh); s != 0) return s;
+namespace {
+
+// The exact sign of sum over triangles of a . (b x c).
+int exact_volume_sign(const SurfaceMesh& mesh) {
   ExactAccumulator acc;
   for (const auto& f : mesh.triangles) {
     const Point3& a = mesh.vertices[f[0]];
@@ -170,6 +170,54 @@ int signed_volume_sign(const SurfaceMesh& mesh) {
     add_triple(acc, a.z, b.y, c.x, true);
   }
   return acc.sign();
+}
+
+}  // namespace
+
+int signed_volume_sign(const SurfaceMesh& mesh) {
+  detail::require_valid_indices(mesh);
+  detail::require_exact_range(mesh);
+  if (const int s = volume_sign_filter(mesh); s != 0) return s;
+  return exact_volume_sign(mesh);
+}
+
+// The loops of volume_sign_filter(), signed_volume() and surface_area() in one: each sum
+// takes the same terms in the same order, so the same values.
+detail::VolumeArea detail::volume_and_area_checked(const SurfaceMesh& mesh) {
+  VolumeArea r;
+  const double terms = 6.0 * static_cast<double>(mesh.triangles.size());
+  double sign_sum = 0.0, magnitude = 0.0, volume = 0.0, area = 0.0;
+  const Point3 o = mesh.triangles.empty() ? Point3{} : mesh.vertices[mesh.triangles[0][0]];
+  for (const auto& f : mesh.triangles) {
+    const Point3& a = mesh.vertices[f[0]];
+    const Point3& b = mesh.vertices[f[1]];
+    const Point3& c = mesh.vertices[f[2]];
+    const double p[6] = {a.x * b.y * c.z, a.x * b.z * c.y, a.y * b.z * c.x,
+                         a.y * b.x * c.z, a.z * b.x * c.y, a.z * b.y * c.x};
+    sign_sum += ((p[0] - p[1]) + (p[2] - p[3])) + (p[4] - p[5]);
+    magnitude += ((std::fabs(p[0]) + std::fabs(p[1])) + (std::fabs(p[2]) + std::fabs(p[3]))) +
+                 (std::fabs(p[4]) + std::fabs(p[5]));
+    {
+      const double ax = a.x - o.x, ay = a.y - o.y, az = a.z - o.z;
+      const double bx = b.x - o.x, by = b.y - o.y, bz = b.z - o.z;
+      const double cx = c.x - o.x, cy = c.y - o.y, cz = c.z - o.z;
+      volume += ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
+    }
+    {
+      const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+      const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
+      const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+      area += 0.5 * std::sqrt(nx * nx + ny * ny + nz * nz);
+    }
+  }
+  if (!(terms > 0x1p30)) {
+    const double bound = (terms + 4.0) * 0x1p-53 * magnitude * (1.0 + 1e-6);
+    r.sign = sign_sum > bound ? 1 : sign_sum < -bound ? -1 : 0;
+  }
+  if (r.sign == 0) r.sign = exact_volume_sign(mesh);
+  r.volume = mesh.triangles.empty() ? 0.0 : volume / 6.0;
+  r.area = area;
+  return r;
 }
 
 double signed_volume(const SurfaceMesh& mesh) {
