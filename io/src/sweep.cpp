@@ -19,6 +19,7 @@
 // Legal meetings: two segments of one contour that follow each other share their common
 // vertex, and nothing else (no collinear overlap, no "spike").
 #include <algorithm>
+#include <cassert>
 #include <cstdint>
 #include <limits>
 #include <set>
@@ -135,7 +136,10 @@ class Sweep {
       while (j < order.size() && p_[order[j]] == p_[order[i]]) ++j;
       const Id v = order[i];
       const Point2 q = p_[v];
-      const auto range = status.equal_range(q);
+      // A segment of v that ends at q is in the status, among those through q.
+      const Id in_prev = prev(v);
+      const Id member = hi_[in_prev] == v ? in_prev : hi_[v] == v ? v : kNone;
+      const auto range = status.equal_range(q, member);
       for (auto it = range.first; it != range.second; ++it)
         if (p_[hi_[status.at(it)]] != q) return fail(status.at(it), v);  // q inside another segment
       if (j - i > 1) return fail(order[i], order[i + 1]);  // two vertices at q
@@ -199,7 +203,7 @@ class Sweep {
    public:
     using Pos = std::set<Id, Below>::const_iterator;
     explicit TreeStatus(const Sweep* w) : set_(Below{w}) {}
-    std::pair<Pos, Pos> equal_range(const Point2& q) const { return set_.equal_range(q); }
+    std::pair<Pos, Pos> equal_range(const Point2& q, Id) const { return set_.equal_range(q); }
     Id at(Pos p) const { return *p; }
     Id at_or_none(Pos p) const { return p == set_.end() ? kNone : *p; }
     Id before(Pos p) const { return p == set_.begin() ? kNone : *std::prev(p); }
@@ -222,9 +226,19 @@ class Sweep {
     using Pos = std::size_t;
     explicit VectorStatus(const Sweep* w) : below_{w} {}
     void reserve(std::size_t n) { v_.reserve(n); }
-    std::pair<Pos, Pos> equal_range(const Point2& q) const {
-      const auto r = std::equal_range(v_.begin(), v_.end(), q, below_);
-      return {static_cast<Pos>(r.first - v_.begin()), static_cast<Pos>(r.second - v_.begin())};
+    // The segments through q (side 0), a contiguous run in a consistent order. When
+    // `member` (a segment ending at q, kNone if unknown) is found, the run is grown from
+    // it, which asks orient2d only of the two segments just outside; else binary search.
+    std::pair<Pos, Pos> equal_range(const Point2& q, Id member) const {
+      const auto found = member == kNone ? v_.end() : std::find(v_.begin(), v_.end(), member);
+      if (found == v_.end()) {
+        const auto r = std::equal_range(v_.begin(), v_.end(), q, below_);
+        return {static_cast<Pos>(r.first - v_.begin()), static_cast<Pos>(r.second - v_.begin())};
+      }
+      Pos first = static_cast<Pos>(found - v_.begin()), last = first + 1;
+      while (first > 0 && below_.w->side(v_[first - 1], q) == 0) --first;
+      while (last < v_.size() && below_.w->side(v_[last], q) == 0) ++last;
+      return {first, last};
     }
     Id at(Pos p) const { return v_[p]; }
     Id at_or_none(Pos p) const { return p == v_.size() ? kNone : v_[p]; }
@@ -234,17 +248,14 @@ class Sweep {
                v_.begin() + static_cast<std::ptrdiff_t>(last));
       return first;
     }
+    // The sweep inserts a segment starting at q where the segments through q were, so
+    // between the run below q and the run above it, which is where the order puts it
+    // (the tree checks the hint; here it is asserted).
     Pos insert_before(Pos hint, Id s) {
-      Pos at = hint;
-      if ((hint > 0 && !below_(v_[hint - 1], s)) || (hint < v_.size() && !below_(s, v_[hint]))) {
-        // Not between its expected neighbours: where the order puts it, as the tree does
-        // (nothing if an equivalent segment is there already).
-        const auto it = std::lower_bound(v_.begin(), v_.end(), s, below_);
-        if (it != v_.end() && !below_(s, *it)) return hint;
-        at = static_cast<Pos>(it - v_.begin());
-      }
-      v_.insert(v_.begin() + static_cast<std::ptrdiff_t>(at), s);
-      return at <= hint ? hint + 1 : hint;
+      assert(hint == 0 || below_(v_[hint - 1], s));
+      assert(hint == v_.size() || below_(s, v_[hint]));
+      v_.insert(v_.begin() + static_cast<std::ptrdiff_t>(hint), s);
+      return hint + 1;
     }
 
    private:
