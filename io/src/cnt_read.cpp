@@ -29,6 +29,18 @@ struct Token {
   bool end() const { return text.empty(); }
 };
 
+// Which bytes are white space, and which end a token (white space and braces).
+struct CharClass {
+  bool space[256];
+  bool ends_token[256];
+  constexpr CharClass() : space(), ends_token() {
+    for (const char c : {' ', '\t', '\n', '\r', '\v', '\f'})
+      space[static_cast<unsigned char>(c)] = ends_token[static_cast<unsigned char>(c)] = true;
+    ends_token[static_cast<unsigned char>('{')] = ends_token[static_cast<unsigned char>('}')] = true;
+  }
+};
+static constexpr CharClass kClass{};
+
 class Lexer {
  public:
   explicit Lexer(std::string_view bytes) : s_(bytes) {}
@@ -45,7 +57,7 @@ class Lexer {
     if (s_[pos_] == '{' || s_[pos_] == '}') {
       ++pos_;
     } else {
-      while (pos_ < s_.size() && !is_space(s_[pos_]) && s_[pos_] != '{' && s_[pos_] != '}') ++pos_;
+      while (pos_ < s_.size() && !kClass.ends_token[static_cast<unsigned char>(s_[pos_])]) ++pos_;
     }
     t.text = s_.substr(begin, pos_ - begin);
     last_line_ = line_;
@@ -66,9 +78,8 @@ class Lexer {
   std::size_t remaining() const { return s_.size() - pos_; }
 
  private:
-  static bool is_space(char c) {
-    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
-  }
+
+  static bool is_space(char c) { return kClass.space[static_cast<unsigned char>(c)]; }
   void skip_space() {
     while (pos_ < s_.size() && is_space(s_[pos_])) {
       if (s_[pos_] == '\n') ++line_;
