@@ -2,6 +2,7 @@
 // Medit .mesh (tetrahedra). See mesh_io.hpp for the promises (exact text round trip,
 // deterministic bytes).
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -39,7 +40,34 @@ class Text {
     used_ += static_cast<std::size_t>(detail::decimal_chars(p, v) - p);
     return *this;
   }
-  Text& point(const Point3& p) { return num(p.x).sp().num(p.y).sp().num(p.z); }
+  // "x y z" (the coordinates as num(double) writes them).
+  Text& point(const Point3& p) {
+    char* q = room(3 * kNumberRoom + 2);
+    char* const begin = q;
+    q = detail::shortest_chars(q, p.x);
+    *q++ = ' ';
+    q = detail::shortest_chars(q, p.y);
+    *q++ = ' ';
+    q = detail::shortest_chars(q, p.z);
+    used_ += static_cast<std::size_t>(q - begin);
+    return *this;
+  }
+  // One face line: the two characters of `lead` ("f " or "3 "), the three vertex indices
+  // plus `base`, separated by spaces, and a newline.
+  Text& face(const char* lead, const std::array<std::uint32_t, 3>& f, std::uint64_t base) {
+    char* q = room(3 * kNumberRoom + 6);
+    char* const begin = q;
+    *q++ = lead[0];
+    *q++ = lead[1];
+    q = detail::decimal_chars(q, f[0] + base);
+    *q++ = ' ';
+    q = detail::decimal_chars(q, f[1] + base);
+    *q++ = ' ';
+    q = detail::decimal_chars(q, f[2] + base);
+    *q++ = '\n';
+    used_ += static_cast<std::size_t>(q - begin);
+    return *this;
+  }
   Text& sp() { return put(' '); }
   Text& nl() { return put('\n'); }
   Text& str(const char* t) {
@@ -120,9 +148,7 @@ std::string obj(const SurfaceMesh& m) {
   t.str("# strata surface: ").num(std::uint64_t{m.vertices.size()}).str(" vertices, ");
   t.num(std::uint64_t{m.triangles.size()}).str(" triangles").nl();
   for (const auto& p : m.vertices) t.str("v ").point(p).nl();
-  for (const auto& f : m.triangles)
-    t.str("f ").num(std::uint64_t{f[0]} + 1).sp().num(std::uint64_t{f[1]} + 1).sp()
-        .num(std::uint64_t{f[2]} + 1).nl();
+  for (const auto& f : m.triangles) t.face("f ", f, 1);
   return std::move(t.data());
 }
 
@@ -131,9 +157,7 @@ std::string off(const SurfaceMesh& m) {
   t.str("OFF").nl().num(std::uint64_t{m.vertices.size()}).sp();
   t.num(std::uint64_t{m.triangles.size()}).str(" 0").nl();
   for (const auto& p : m.vertices) t.point(p).nl();
-  for (const auto& f : m.triangles)
-    t.str("3 ").num(std::uint64_t{f[0]}).sp().num(std::uint64_t{f[1]}).sp()
-        .num(std::uint64_t{f[2]}).nl();
+  for (const auto& f : m.triangles) t.face("3 ", f, 0);
   return std::move(t.data());
 }
 
@@ -149,9 +173,7 @@ std::string ply(const SurfaceMesh& m, PlyEncoding enc) {
   t.str("end_header").nl();
   if (enc == PlyEncoding::Ascii) {
     for (const auto& p : m.vertices) t.point(p).nl();
-    for (const auto& f : m.triangles)
-      t.str("3 ").num(std::uint64_t{f[0]}).sp().num(std::uint64_t{f[1]}).sp()
-          .num(std::uint64_t{f[2]}).nl();
+    for (const auto& f : m.triangles) t.face("3 ", f, 0);
     return std::move(t.data());
   }
   std::string out = std::move(t.data());
@@ -216,9 +238,7 @@ std::string vtk_polydata(const SurfaceMesh& m) {
   vtk_points(t, m.vertices);
   const std::uint64_t nt = m.triangles.size();
   t.str("POLYGONS ").num(nt).sp().num(4 * nt).nl();
-  for (const auto& f : m.triangles)
-    t.str("3 ").num(std::uint64_t{f[0]}).sp().num(std::uint64_t{f[1]}).sp()
-        .num(std::uint64_t{f[2]}).nl();
+  for (const auto& f : m.triangles) t.face("3 ", f, 0);
   return std::move(t.data());
 }
 

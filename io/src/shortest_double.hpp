@@ -41,14 +41,18 @@ inline char* digits_before(char* end, std::uint64_t v) {
 }
 
 /// Writes the decimal text of v (std::to_chars' text) at `first` and returns its end.
-/// Precondition: first has room for kShortestRoom characters.
+/// Precondition: first has room for 20 characters.
 inline char* decimal_chars(char* first, std::uint64_t v) {
-  char buf[48] = {};
-  char* const end = buf + 20;
-  const char* const b = digits_before(end, v);
-  const auto n = static_cast<std::size_t>(end - b);
-  std::memcpy(first, b, 20);  // a fixed-size copy (the tail beyond the digits is slack)
-  return first + n;
+  int n = 1;
+  if (v >= 100000) {
+    n = 6;
+    for (std::uint64_t bound = 1000000; n < 20 && v >= bound; bound *= 10) ++n;
+  } else {
+    n = v >= 10000 ? 5 : v >= 1000 ? 4 : v >= 100 ? 3 : v >= 10 ? 2 : 1;
+  }
+  char* const end = first + n;
+  digits_before(end, v);
+  return end;
 }
 
 /// Writes the text std::to_chars(first, first + kShortestRoom, v) writes and returns its end.
