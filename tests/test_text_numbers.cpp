@@ -1,5 +1,5 @@
 // The fast number paths of io against the references they promise to match exactly: the
-// writers' formatting (shortest_double.hpp) against std::to_chars, the .cnt reader's
+// writers' formatting (number_text.hpp) against std::to_chars, the .cnt reader's
 // numbers against std::from_chars.
 #include <charconv>
 #include <cmath>
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "check.hpp"
-#include "shortest_double.hpp"
+#include "number_text.hpp"
 #include "strata/io/cnt.hpp"
 
 namespace {
@@ -122,6 +122,28 @@ std::string random_token(std::mt19937_64& rng) {
   if (t.empty() || t.back() == '-' || t.back() == '+' || t == "." || t == "-." || t == "+.") t += '7';
   if (rng() % 10 == 0) t += "e" + std::to_string(static_cast<int>(rng() % 40) - 20);
   return t;
+}
+
+STRATA_TEST(read_short_decimal_reads_as_from_chars_or_declines) {
+  std::mt19937_64 rng(11);
+  int wrong = 0, taken = 0;
+  for (int i = 0; i < 200000; ++i) {
+    std::string t = random_token(rng);
+    if (t[0] == '+') t.erase(0, 1);
+    double want = 0, got = 0;
+    const auto r = std::from_chars(t.data(), t.data() + t.size(), want);
+    if (!strata::io::detail::read_short_decimal(t.data(), t.data() + t.size(), got)) continue;
+    ++taken;
+    const bool same = r.ec == std::errc() && r.ptr == t.data() + t.size() &&
+                      std::memcmp(&got, &want, sizeof got) == 0;
+    if (!same && ++wrong <= 10) CHECK_EQ(t, std::string("(read differently)"));
+  }
+  CHECK_EQ(wrong, 0);
+  CHECK(taken > 20000);
+  double v = 5;
+  for (const char* t : {"", "-", ".5", "5.", "1e3", "+1", "--1", "0x10", "1.2.3", "9007199254740993", "nan"})
+    CHECK(!strata::io::detail::read_short_decimal(t, t + std::strlen(t), v));
+  CHECK_EQ(v, 5.0);
 }
 
 STRATA_TEST(cnt_numbers_read_as_from_chars_reads_them) {

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "cnt_text.hpp"
+#include "number_text.hpp"
 #include "strata/io/cnt.hpp"
 
 namespace strata::io {
@@ -168,7 +169,7 @@ class Parser {
     std::string_view text = t.text;
     if (text.size() > 1 && text[0] == '+' && text[1] != '-') text.remove_prefix(1);
     double value = 0.0;
-    if (short_decimal(text, value)) return value;
+    if (detail::read_short_decimal(text.data(), text.data() + text.size(), value)) return value;
     const auto [ptr, ec] =
         std::from_chars(text.data(), text.data() + text.size(), value, std::chars_format::general);
     if (ptr != text.data() + text.size() ||
@@ -178,38 +179,6 @@ class Parser {
       fail(t, describe(t) + " is out of the range of double");
     if (!std::isfinite(value)) fail(t, describe(t) + " is not a finite number");
     return value;
-  }
-
-  // The common case of number(): [-]digits[.digits] with a value of at most 19 digits
-  // below 2^53 and at most 22 digits after the point. Then value = m / 10^k with m and 10^k
-  // exact doubles, and the one correctly rounded division is the correctly rounded value of
-  // the text, the value std::from_chars reads. False (value unset) for any other text.
-  static bool short_decimal(std::string_view text, double& value) {
-    static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                        1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
-                                        1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-    const char* p = text.data();
-    const char* const end = p + text.size();
-    const bool negative = p != end && *p == '-';
-    if (negative) ++p;
-    std::uint64_t m = 0;
-    int digits = 0;
-    const char* const int_begin = p;
-    for (; p != end && *p >= '0' && *p <= '9'; ++p, ++digits)
-      m = m * 10 + static_cast<std::uint64_t>(*p - '0');
-    if (p == int_begin) return false;
-    int k = 0;
-    if (p != end && *p == '.') {
-      const char* const frac_begin = ++p;
-      for (; p != end && *p >= '0' && *p <= '9'; ++p, ++digits)
-        m = m * 10 + static_cast<std::uint64_t>(*p - '0');
-      k = static_cast<int>(p - frac_begin);
-      if (k == 0) return false;
-    }
-    if (p != end || digits > 19 || k > 22 || m > (std::uint64_t{1} << 53)) return false;
-    const double magnitude = static_cast<double>(m) / kPow10[k];
-    value = negative ? -magnitude : magnitude;
-    return true;
   }
 
   void parse_section(std::uint64_t index, std::uint64_t announced) {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "cnt_text.hpp"
-#include "shortest_double.hpp"
+#include "number_text.hpp"
 #include "strata/io/cnt.hpp"
 #include "strata/io/validate.hpp"
 

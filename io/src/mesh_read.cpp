@@ -14,6 +14,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "number_text.hpp"
 #include "strata/io/mesh_io.hpp"
 
 namespace strata::io {
@@ -69,6 +70,7 @@ class Tokens {
     const char* last = tok.data() + tok.size();
     if (*first == '+') ++first;
     double v = 0;
+    if (detail::read_short_decimal(first, last, v)) return v;  // std::from_chars' value
     const auto r = std::from_chars(first, last, v);
     if (r.ec == std::errc::result_out_of_range)
       fail(std::string(what) + " '" + std::string(tok) + "' is out of the range of a double");

@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "shortest_double.hpp"
+#include "number_text.hpp"
 #include "strata/io/mesh_io.hpp"
 
 namespace strata::io {

@@ -1,7 +1,9 @@
-// The shortest decimal text of a double, byte for byte what std::to_chars(first, last, v)
-// writes (shortest round trip, fixed or scientific, whichever is shorter, fixed on a tie),
-// with a fast path for the values contour files and meshes are mostly made of: short
-// decimals such as 21.714 or -3.5.
+// Numbers as text, with fast paths for the values contour files and meshes are mostly
+// made of (short decimals such as 21.714 or -3.5) and the exact results of the standard
+// functions otherwise: the shortest decimal text of a double, byte for byte what
+// std::to_chars(first, last, v) writes (shortest round trip, fixed or scientific,
+// whichever is shorter, fixed on a tie), integers likewise, and reading a short decimal
+// exactly as std::from_chars does.
 #pragma once
 
 #include <charconv>
@@ -104,6 +106,39 @@ inline char* shortest_chars(char* first, double v) {
     }
   }
   return std::to_chars(first, first + kShortestRoom, v).ptr;
+}
+
+/// Reads [first, last) when it is a short decimal: [-]digits[.digits] (a digit on both
+/// sides of the point) of at most 19 digits in all, with a value below 2^53 as an integer
+/// of those digits and at most 22 digits after the point. Then value = m / 10^k with m and
+/// 10^k exact doubles, and the one correctly rounded division gives the correctly rounded
+/// value of the text: the value std::from_chars (general format) reads. Returns false,
+/// leaving `value` alone, for any other text.
+inline bool read_short_decimal(const char* first, const char* last, double& value) {
+  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                      1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                      1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  const char* p = first;
+  const bool negative = p != last && *p == '-';
+  if (negative) ++p;
+  std::uint64_t m = 0;
+  int digits = 0;
+  const char* const int_begin = p;
+  for (; p != last && *p >= '0' && *p <= '9'; ++p, ++digits)
+    m = m * 10 + static_cast<std::uint64_t>(*p - '0');
+  if (p == int_begin) return false;
+  int k = 0;
+  if (p != last && *p == '.') {
+    const char* const frac_begin = ++p;
+    for (; p != last && *p >= '0' && *p <= '9'; ++p, ++digits)
+      m = m * 10 + static_cast<std::uint64_t>(*p - '0');
+    k = static_cast<int>(p - frac_begin);
+    if (k == 0) return false;
+  }
+  if (p != last || digits > 19 || k > 22 || m > (std::uint64_t{1} << 53)) return false;
+  const double magnitude = static_cast<double>(m) / kPow10[k];
+  value = negative ? -magnitude : magnitude;
+  return true;
 }
 
 }  // namespace strata::io::detail
