@@ -99,27 +99,31 @@ class Text {
   std::size_t used_ = 0;
 };
 
-// Little-endian byte encoding, independent of the host.
-void put_u8(std::string& out, std::uint8_t v) { out += static_cast<char>(v); }
-void put_u16(std::string& out, std::uint16_t v) {
-  for (int i = 0; i < 2; ++i) out += static_cast<char>((v >> (8 * i)) & 0xFF);
-}
-void put_u32(std::string& out, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) out += static_cast<char>((v >> (8 * i)) & 0xFF);
-}
-void put_u64(std::string& out, std::uint64_t v) {
-  for (int i = 0; i < 8; ++i) out += static_cast<char>((v >> (8 * i)) & 0xFF);
-}
-void put_f64(std::string& out, double d) {
-  std::uint64_t bits;
-  std::memcpy(&bits, &d, sizeof bits);
-  put_u64(out, bits);
-}
-void put_f32(std::string& out, float f) {
-  std::uint32_t bits;
-  std::memcpy(&bits, &f, sizeof bits);
-  put_u32(out, bits);
-}
+// Little-endian byte encoding, independent of the host, into storage sized beforehand.
+class Bytes {
+ public:
+  explicit Bytes(char* p) : p_(p) {}
+  void u8(std::uint8_t v) { *p_++ = static_cast<char>(v); }
+  void u16(std::uint16_t v) { put(v, 2); }
+  void u32(std::uint32_t v) { put(v, 4); }
+  void f64(double d) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &d, sizeof bits);
+    put(bits, 8);
+  }
+  void f32(float f) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &f, sizeof bits);
+    put(bits, 4);
+  }
+
+ private:
+  void put(std::uint64_t v, int n) {
+    for (int i = 0; i < n; ++i) p_[i] = static_cast<char>((v >> (8 * i)) & 0xFF);
+    p_ += n;
+  }
+  char* p_;
+};
 
 void check_surface(const SurfaceMesh& m) {
   const std::size_t n = m.vertices.size();
@@ -177,27 +181,28 @@ std::string ply(const SurfaceMesh& m, PlyEncoding enc) {
     return std::move(t.data());
   }
   std::string out = std::move(t.data());
-  out.reserve(out.size() + 24 * m.vertices.size() + 13 * m.triangles.size());
+  const std::size_t head = out.size();
+  out.resize(head + 24 * m.vertices.size() + 13 * m.triangles.size());
+  Bytes w(&out[0] + head);
   for (const auto& p : m.vertices) {
-    put_f64(out, p.x);
-    put_f64(out, p.y);
-    put_f64(out, p.z);
+    w.f64(p.x);
+    w.f64(p.y);
+    w.f64(p.z);
   }
   for (const auto& f : m.triangles) {
-    put_u8(out, 3);
-    for (const auto v : f) put_u32(out, v);
+    w.u8(3);
+    for (const auto v : f) w.u32(v);
   }
   return out;
 }
 
 std::string stl(const SurfaceMesh& m) {
-  std::string out;
-  out.reserve(84 + 50 * m.triangles.size());
   // The 80-byte header must not begin with "solid" (readers take that for ASCII STL).
-  std::string header = "strata binary STL";
-  header.resize(80, ' ');
-  out += header;
-  put_u32(out, static_cast<std::uint32_t>(m.triangles.size()));
+  std::string out = "strata binary STL";
+  out.resize(80, ' ');
+  out.resize(84 + 50 * m.triangles.size());
+  Bytes w(&out[0] + 80);
+  w.u32(static_cast<std::uint32_t>(m.triangles.size()));
   for (const auto& f : m.triangles) {
     const Point3& a = m.vertices[f[0]];
     const Point3& b = m.vertices[f[1]];
@@ -213,15 +218,15 @@ std::string stl(const SurfaceMesh& m) {
     } else {
       nx = ny = nz = 0;
     }
-    put_f32(out, static_cast<float>(nx));
-    put_f32(out, static_cast<float>(ny));
-    put_f32(out, static_cast<float>(nz));
+    w.f32(static_cast<float>(nx));
+    w.f32(static_cast<float>(ny));
+    w.f32(static_cast<float>(nz));
     for (const Point3* p : {&a, &b, &c}) {
-      put_f32(out, static_cast<float>(p->x));
-      put_f32(out, static_cast<float>(p->y));
-      put_f32(out, static_cast<float>(p->z));
+      w.f32(static_cast<float>(p->x));
+      w.f32(static_cast<float>(p->y));
+      w.f32(static_cast<float>(p->z));
     }
-    put_u16(out, 0);
+    w.u16(0);
   }
   return out;
 }
