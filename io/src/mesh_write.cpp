@@ -68,6 +68,38 @@ class Text {
     used_ += static_cast<std::size_t>(q - begin);
     return *this;
   }
+  // "v\n" for an integer v.
+  Text& uint_line(std::uint64_t v) {
+    char* q = room(kNumberRoom + 1);
+    char* const begin = q;
+    q = detail::decimal_chars(q, v);
+    *q++ = '\n';
+    used_ += static_cast<std::size_t>(q - begin);
+    return *this;
+  }
+  // One tetrahedron line, its vertex indices plus `base`: the VTK cell "4 a b c d"
+  // (vtk), or the Medit line "a b c d tail".
+  Text& tet_line(const std::array<std::uint32_t, 4>& c, std::uint64_t base, bool vtk,
+                 std::uint64_t tail) {
+    char* q = room(5 * kNumberRoom + 8);
+    char* const begin = q;
+    if (vtk) {
+      *q++ = '4';
+      for (const auto v : c) {
+        *q++ = ' ';
+        q = detail::decimal_chars(q, v + base);
+      }
+    } else {
+      for (const auto v : c) {
+        q = detail::decimal_chars(q, v + base);
+        *q++ = ' ';
+      }
+      q = detail::decimal_chars(q, tail);
+    }
+    *q++ = '\n';
+    used_ += static_cast<std::size_t>(q - begin);
+    return *this;
+  }
   Text& sp() { return put(' '); }
   Text& nl() { return put('\n'); }
   Text& str(const char* t) {
@@ -254,18 +286,14 @@ std::string vtk_grid(const TetMesh& m) {
   vtk_points(t, m.vertices);
   const std::uint64_t nt = m.tets.size();
   t.str("CELLS ").num(nt).sp().num(5 * nt).nl();
-  for (const auto& c : m.tets) {
-    t.str("4");
-    for (const auto v : c) t.sp().num(std::uint64_t{v});
-    t.nl();
-  }
+  for (const auto& c : m.tets) t.tet_line(c, 0, true, 0);
   t.str("CELL_TYPES ").num(nt).nl();
-  for (std::uint64_t i = 0; i < nt; ++i) t.str("10").nl();  // VTK_TETRA
+  for (std::uint64_t i = 0; i < nt; ++i) t.uint_line(10);  // VTK_TETRA
   t.str("CELL_DATA ").num(nt).nl();
   t.str("SCALARS tet_kind int 1").nl().str("LOOKUP_TABLE default").nl();
-  for (const auto k : m.kinds) t.num(std::uint64_t{static_cast<std::uint8_t>(k)}).nl();
+  for (const auto k : m.kinds) t.uint_line(std::uint64_t{static_cast<std::uint8_t>(k)});
   t.str("SCALARS section int 1").nl().str("LOOKUP_TABLE default").nl();
-  for (const auto s : m.slabs) t.num(std::uint64_t{s}).nl();
+  for (const auto s : m.slabs) t.uint_line(std::uint64_t{s});
   return std::move(t.data());
 }
 
@@ -275,10 +303,8 @@ std::string medit(const TetMesh& m) {
   t.str("Vertices").nl().num(std::uint64_t{m.vertices.size()}).nl();
   for (const auto& p : m.vertices) t.point(p).str(" 0").nl();
   t.nl().str("Tetrahedra").nl().num(std::uint64_t{m.tets.size()}).nl();
-  for (std::size_t i = 0; i < m.tets.size(); ++i) {
-    for (const auto v : m.tets[i]) t.num(std::uint64_t{v} + 1).sp();
-    t.num(std::uint64_t{static_cast<std::uint8_t>(m.kinds[i])}).nl();
-  }
+  for (std::size_t i = 0; i < m.tets.size(); ++i)
+    t.tet_line(m.tets[i], 1, false, std::uint64_t{static_cast<std::uint8_t>(m.kinds[i])});
   t.nl().str("End").nl();
   return std::move(t.data());
 }
