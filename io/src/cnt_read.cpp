@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "cnt_text.hpp"
+#include "number_text.hpp"
 #include "strata/io/cnt.hpp"
 
 namespace strata::io {
@@ -29,6 +30,18 @@ struct Token {
   bool end() const { return text.empty(); }
 };
 
+// Which bytes are white space, and which end a token (white space and braces).
+struct CharClass {
+  bool space[256];
+  bool ends_token[256];
+  constexpr CharClass() : space(), ends_token() {
+    for (const char c : {' ', '\t', '\n', '\r', '\v', '\f'})
+      space[static_cast<unsigned char>(c)] = ends_token[static_cast<unsigned char>(c)] = true;
+    ends_token[static_cast<unsigned char>('{')] = ends_token[static_cast<unsigned char>('}')] = true;
+  }
+};
+static constexpr CharClass kClass{};
+
 class Lexer {
  public:
   explicit Lexer(std::string_view bytes) : s_(bytes) {}
@@ -45,7 +58,7 @@ class Lexer {
     if (s_[pos_] == '{' || s_[pos_] == '}') {
       ++pos_;
     } else {
-      while (pos_ < s_.size() && !is_space(s_[pos_]) && s_[pos_] != '{' && s_[pos_] != '}') ++pos_;
+      while (pos_ < s_.size() && !kClass.ends_token[static_cast<unsigned char>(s_[pos_])]) ++pos_;
     }
     t.text = s_.substr(begin, pos_ - begin);
     last_line_ = line_;
@@ -66,9 +79,8 @@ class Lexer {
   std::size_t remaining() const { return s_.size() - pos_; }
 
  private:
-  static bool is_space(char c) {
-    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
-  }
+
+  static bool is_space(char c) { return kClass.space[static_cast<unsigned char>(c)]; }
   void skip_space() {
     while (pos_ < s_.size() && is_space(s_[pos_])) {
       if (s_[pos_] == '\n') ++line_;
@@ -157,6 +169,7 @@ class Parser {
     std::string_view text = t.text;
     if (text.size() > 1 && text[0] == '+' && text[1] != '-') text.remove_prefix(1);
     double value = 0.0;
+    if (detail::read_short_decimal(text.data(), text.data() + text.size(), value)) return value;
     const auto [ptr, ec] =
         std::from_chars(text.data(), text.data() + text.size(), value, std::chars_format::general);
     if (ptr != text.data() + text.size() ||
@@ -264,7 +277,10 @@ CntDocument read_cnt(const std::string& path) {
     throw InputError(where, "is a directory, not a .cnt file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(where, "cannot open the file");
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string bytes;
+  char block[1 << 16];
+  while (in.read(block, sizeof block) || in.gcount() > 0)
+    bytes.append(block, static_cast<std::size_t>(in.gcount()));
   if (in.bad()) throw InputError(where, "cannot read the file");
   return parse_cnt(bytes, path);
 }

@@ -2,6 +2,7 @@
 // Medit .mesh (tetrahedra). See mesh_io.hpp for the promises (exact text round trip,
 // deterministic bytes).
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "number_text.hpp"
 #include "strata/io/mesh_io.hpp"
 
 namespace strata::io {
@@ -26,19 +28,78 @@ using geom::TetMesh;
 // number costs its formatting and no per-character append.
 class Text {
  public:
-  // The shortest text that reads back as exactly v (std::to_chars; "0.1", not
+  // The shortest text that reads back as exactly v (std::to_chars' text; "0.1", not
   // "0.10000000000000001"), independent of the locale.
   Text& num(double v) {
     char* p = room(kNumberRoom);
-    used_ += static_cast<std::size_t>(std::to_chars(p, p + kNumberRoom, v).ptr - p);
+    used_ += static_cast<std::size_t>(detail::shortest_chars(p, v) - p);
     return *this;
   }
   Text& num(std::uint64_t v) {
     char* p = room(kNumberRoom);
-    used_ += static_cast<std::size_t>(std::to_chars(p, p + kNumberRoom, v).ptr - p);
+    used_ += static_cast<std::size_t>(detail::decimal_chars(p, v) - p);
     return *this;
   }
-  Text& point(const Point3& p) { return num(p.x).sp().num(p.y).sp().num(p.z); }
+  // "x y z" (the coordinates as num(double) writes them).
+  Text& point(const Point3& p) {
+    char* q = room(3 * kNumberRoom + 2);
+    char* const begin = q;
+    q = detail::shortest_chars(q, p.x);
+    *q++ = ' ';
+    q = detail::shortest_chars(q, p.y);
+    *q++ = ' ';
+    q = detail::shortest_chars(q, p.z);
+    used_ += static_cast<std::size_t>(q - begin);
+    return *this;
+  }
+  // One face line: the two characters of `lead` ("f " or "3 "), the three vertex indices
+  // plus `base`, separated by spaces, and a newline.
+  Text& face(const char* lead, const std::array<std::uint32_t, 3>& f, std::uint64_t base) {
+    char* q = room(3 * kNumberRoom + 6);
+    char* const begin = q;
+    *q++ = lead[0];
+    *q++ = lead[1];
+    q = detail::decimal_chars(q, f[0] + base);
+    *q++ = ' ';
+    q = detail::decimal_chars(q, f[1] + base);
+    *q++ = ' ';
+    q = detail::decimal_chars(q, f[2] + base);
+    *q++ = '\n';
+    used_ += static_cast<std::size_t>(q - begin);
+    return *this;
+  }
+  // "v\n" for an integer v.
+  Text& uint_line(std::uint64_t v) {
+    char* q = room(kNumberRoom + 1);
+    char* const begin = q;
+    q = detail::decimal_chars(q, v);
+    *q++ = '\n';
+    used_ += static_cast<std::size_t>(q - begin);
+    return *this;
+  }
+  // One tetrahedron line, its vertex indices plus `base`: the VTK cell "4 a b c d"
+  // (vtk), or the Medit line "a b c d tail".
+  Text& tet_line(const std::array<std::uint32_t, 4>& c, std::uint64_t base, bool vtk,
+                 std::uint64_t tail) {
+    char* q = room(5 * kNumberRoom + 8);
+    char* const begin = q;
+    if (vtk) {
+      *q++ = '4';
+      for (const auto v : c) {
+        *q++ = ' ';
+        q = detail::decimal_chars(q, v + base);
+      }
+    } else {
+      for (const auto v : c) {
+        q = detail::decimal_chars(q, v + base);
+        *q++ = ' ';
+      }
+      q = detail::decimal_chars(q, tail);
+    }
+    *q++ = '\n';
+    used_ += static_cast<std::size_t>(q - begin);
+    return *this;
+  }
   Text& sp() { return put(' '); }
   Text& nl() { return put('\n'); }
   Text& str(const char* t) {
@@ -55,7 +116,7 @@ class Text {
 
  private:
   // Enough for any double in shortest form (at most 24 characters) or any uint64 (20).
-  static constexpr std::size_t kNumberRoom = 32;
+  static constexpr std::size_t kNumberRoom = detail::kShortestRoom;
   Text& put(char c) {
     *room(1) = c;
     ++used_;
@@ -70,27 +131,31 @@ class Text {
   std::size_t used_ = 0;
 };
 
-// Little-endian byte encoding, independent of the host.
-void put_u8(std::string& out, std::uint8_t v) { out += static_cast<char>(v); }
-void put_u16(std::string& out, std::uint16_t v) {
-  for (int i = 0; i < 2; ++i) out += static_cast<char>((v >> (8 * i)) & 0xFF);
-}
-void put_u32(std::string& out, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) out += static_cast<char>((v >> (8 * i)) & 0xFF);
-}
-void put_u64(std::string& out, std::uint64_t v) {
-  for (int i = 0; i < 8; ++i) out += static_cast<char>((v >> (8 * i)) & 0xFF);
-}
-void put_f64(std::string& out, double d) {
-  std::uint64_t bits;
-  std::memcpy(&bits, &d, sizeof bits);
-  put_u64(out, bits);
-}
-void put_f32(std::string& out, float f) {
-  std::uint32_t bits;
-  std::memcpy(&bits, &f, sizeof bits);
-  put_u32(out, bits);
-}
+// Little-endian byte encoding, independent of the host, into storage sized beforehand.
+class Bytes {
+ public:
+  explicit Bytes(char* p) : p_(p) {}
+  void u8(std::uint8_t v) { *p_++ = static_cast<char>(v); }
+  void u16(std::uint16_t v) { put(v, 2); }
+  void u32(std::uint32_t v) { put(v, 4); }
+  void f64(double d) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &d, sizeof bits);
+    put(bits, 8);
+  }
+  void f32(float f) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &f, sizeof bits);
+    put(bits, 4);
+  }
+
+ private:
+  void put(std::uint64_t v, int n) {
+    for (int i = 0; i < n; ++i) p_[i] = static_cast<char>((v >> (8 * i)) & 0xFF);
+    p_ += n;
+  }
+  char* p_;
+};
 
 void check_surface(const SurfaceMesh& m) {
   const std::size_t n = m.vertices.size();
@@ -119,9 +184,7 @@ std::string obj(const SurfaceMesh& m) {
   t.str("# strata surface: ").num(std::uint64_t{m.vertices.size()}).str(" vertices, ");
   t.num(std::uint64_t{m.triangles.size()}).str(" triangles").nl();
   for (const auto& p : m.vertices) t.str("v ").point(p).nl();
-  for (const auto& f : m.triangles)
-    t.str("f ").num(std::uint64_t{f[0]} + 1).sp().num(std::uint64_t{f[1]} + 1).sp()
-        .num(std::uint64_t{f[2]} + 1).nl();
+  for (const auto& f : m.triangles) t.face("f ", f, 1);
   return std::move(t.data());
 }
 
@@ -130,9 +193,7 @@ std::string off(const SurfaceMesh& m) {
   t.str("OFF").nl().num(std::uint64_t{m.vertices.size()}).sp();
   t.num(std::uint64_t{m.triangles.size()}).str(" 0").nl();
   for (const auto& p : m.vertices) t.point(p).nl();
-  for (const auto& f : m.triangles)
-    t.str("3 ").num(std::uint64_t{f[0]}).sp().num(std::uint64_t{f[1]}).sp()
-        .num(std::uint64_t{f[2]}).nl();
+  for (const auto& f : m.triangles) t.face("3 ", f, 0);
   return std::move(t.data());
 }
 
@@ -148,33 +209,32 @@ std::string ply(const SurfaceMesh& m, PlyEncoding enc) {
   t.str("end_header").nl();
   if (enc == PlyEncoding::Ascii) {
     for (const auto& p : m.vertices) t.point(p).nl();
-    for (const auto& f : m.triangles)
-      t.str("3 ").num(std::uint64_t{f[0]}).sp().num(std::uint64_t{f[1]}).sp()
-          .num(std::uint64_t{f[2]}).nl();
+    for (const auto& f : m.triangles) t.face("3 ", f, 0);
     return std::move(t.data());
   }
   std::string out = std::move(t.data());
-  out.reserve(out.size() + 24 * m.vertices.size() + 13 * m.triangles.size());
+  const std::size_t head = out.size();
+  out.resize(head + 24 * m.vertices.size() + 13 * m.triangles.size());
+  Bytes w(&out[0] + head);
   for (const auto& p : m.vertices) {
-    put_f64(out, p.x);
-    put_f64(out, p.y);
-    put_f64(out, p.z);
+    w.f64(p.x);
+    w.f64(p.y);
+    w.f64(p.z);
   }
   for (const auto& f : m.triangles) {
-    put_u8(out, 3);
-    for (const auto v : f) put_u32(out, v);
+    w.u8(3);
+    for (const auto v : f) w.u32(v);
   }
   return out;
 }
 
 std::string stl(const SurfaceMesh& m) {
-  std::string out;
-  out.reserve(84 + 50 * m.triangles.size());
   // The 80-byte header must not begin with "solid" (readers take that for ASCII STL).
-  std::string header = "strata binary STL";
-  header.resize(80, ' ');
-  out += header;
-  put_u32(out, static_cast<std::uint32_t>(m.triangles.size()));
+  std::string out = "strata binary STL";
+  out.resize(80, ' ');
+  out.resize(84 + 50 * m.triangles.size());
+  Bytes w(&out[0] + 80);
+  w.u32(static_cast<std::uint32_t>(m.triangles.size()));
   for (const auto& f : m.triangles) {
     const Point3& a = m.vertices[f[0]];
     const Point3& b = m.vertices[f[1]];
@@ -190,15 +250,15 @@ std::string stl(const SurfaceMesh& m) {
     } else {
       nx = ny = nz = 0;
     }
-    put_f32(out, static_cast<float>(nx));
-    put_f32(out, static_cast<float>(ny));
-    put_f32(out, static_cast<float>(nz));
+    w.f32(static_cast<float>(nx));
+    w.f32(static_cast<float>(ny));
+    w.f32(static_cast<float>(nz));
     for (const Point3* p : {&a, &b, &c}) {
-      put_f32(out, static_cast<float>(p->x));
-      put_f32(out, static_cast<float>(p->y));
-      put_f32(out, static_cast<float>(p->z));
+      w.f32(static_cast<float>(p->x));
+      w.f32(static_cast<float>(p->y));
+      w.f32(static_cast<float>(p->z));
     }
-    put_u16(out, 0);
+    w.u16(0);
   }
   return out;
 }
@@ -215,9 +275,7 @@ std::string vtk_polydata(const SurfaceMesh& m) {
   vtk_points(t, m.vertices);
   const std::uint64_t nt = m.triangles.size();
   t.str("POLYGONS ").num(nt).sp().num(4 * nt).nl();
-  for (const auto& f : m.triangles)
-    t.str("3 ").num(std::uint64_t{f[0]}).sp().num(std::uint64_t{f[1]}).sp()
-        .num(std::uint64_t{f[2]}).nl();
+  for (const auto& f : m.triangles) t.face("3 ", f, 0);
   return std::move(t.data());
 }
 
@@ -228,18 +286,14 @@ std::string vtk_grid(const TetMesh& m) {
   vtk_points(t, m.vertices);
   const std::uint64_t nt = m.tets.size();
   t.str("CELLS ").num(nt).sp().num(5 * nt).nl();
-  for (const auto& c : m.tets) {
-    t.str("4");
-    for (const auto v : c) t.sp().num(std::uint64_t{v});
-    t.nl();
-  }
+  for (const auto& c : m.tets) t.tet_line(c, 0, true, 0);
   t.str("CELL_TYPES ").num(nt).nl();
-  for (std::uint64_t i = 0; i < nt; ++i) t.str("10").nl();  // VTK_TETRA
+  for (std::uint64_t i = 0; i < nt; ++i) t.uint_line(10);  // VTK_TETRA
   t.str("CELL_DATA ").num(nt).nl();
   t.str("SCALARS tet_kind int 1").nl().str("LOOKUP_TABLE default").nl();
-  for (const auto k : m.kinds) t.num(std::uint64_t{static_cast<std::uint8_t>(k)}).nl();
+  for (const auto k : m.kinds) t.uint_line(std::uint64_t{static_cast<std::uint8_t>(k)});
   t.str("SCALARS section int 1").nl().str("LOOKUP_TABLE default").nl();
-  for (const auto s : m.slabs) t.num(std::uint64_t{s}).nl();
+  for (const auto s : m.slabs) t.uint_line(std::uint64_t{s});
   return std::move(t.data());
 }
 
@@ -249,10 +303,8 @@ std::string medit(const TetMesh& m) {
   t.str("Vertices").nl().num(std::uint64_t{m.vertices.size()}).nl();
   for (const auto& p : m.vertices) t.point(p).str(" 0").nl();
   t.nl().str("Tetrahedra").nl().num(std::uint64_t{m.tets.size()}).nl();
-  for (std::size_t i = 0; i < m.tets.size(); ++i) {
-    for (const auto v : m.tets[i]) t.num(std::uint64_t{v} + 1).sp();
-    t.num(std::uint64_t{static_cast<std::uint8_t>(m.kinds[i])}).nl();
-  }
+  for (std::size_t i = 0; i < m.tets.size(); ++i)
+    t.tet_line(m.tets[i], 1, false, std::uint64_t{static_cast<std::uint8_t>(m.kinds[i])});
   t.nl().str("End").nl();
   return std::move(t.data());
 }
