@@ -155,7 +155,7 @@ class Repairer {
   void prepare(std::uint32_t s) {
     if (ready_[s]) return;
     ready_[s] = 1;
-    const SlabTets& g = slabs_[s].g;
+    const SlabTets& g = tets(s);
     if (g.size() == 0) return;
     slot_of_[s].assign(g.size(), -1);
     mark_[s].assign(g.size(), 0);
@@ -177,7 +177,7 @@ class Repairer {
     std::array<std::uint32_t, 2>& r = star_[2 * std::size_t{v} + static_cast<std::size_t>(side)];
     if (r[0] == kNone) {
       prepare(s);
-      const SlabTets& g = slabs_[s].g;
+      const SlabTets& g = tets(s);
       const std::uint32_t lv = g.lower_vertices;
       const std::uint32_t first = y < lv ? planes_[s].out_edge[y] / 3 : g.t1_count + planes_[s + 1].out_edge[y - lv] / 3;
       std::vector<std::uint32_t>& mark = mark_[s];
@@ -205,7 +205,7 @@ class Repairer {
   // incidence, built by one pass over its tets (on the first audit in the slab; it
   // lists each vertex's tets in increasing order, as star() sorts them).
   void audit_star(std::uint32_t s, std::uint32_t y, const std::array<std::uint32_t, 2>& r) {
-    const SlabTets& g = slabs_[s].g;
+    const SlabTets& g = tets(s);
     if (audit_start_.size() != slabs_.size()) {
       audit_start_.resize(slabs_.size());
       audit_tets_.resize(slabs_.size());
@@ -297,7 +297,7 @@ class Repairer {
         if (finished_) {
           for (const std::array<std::uint32_t, 3>& f : (*finished_)[i].faces) add_face(f);
         } else {
-          for_each_surface_face(slabs_[i].g, slabs_[i].keep, lower_offset, upper_offset, add_face);
+          for_each_surface_face(tets(i), slabs_[i].keep, lower_offset, upper_offset, add_face);
         }
       }
       // Plane i's triangles kept from one side only (a t1 faces down, a t2 up; a t1 / t2
@@ -345,7 +345,15 @@ class Repairer {
     const std::uint32_t lv = slabs_[s].g.lower_vertices;
     return y < lv ? offset_[s] + y : offset_[s + 1] + (y - lv);
   }
-  bool has(std::size_t s) const { return s < slabs_.size() && slabs_[s].g.size() > 0; }
+  bool has(std::size_t s) const { return s < slabs_.size() && !slabs_[s].keep.empty(); }
+  // Slab s's tets. build_solid keeps only their counts (drop_tets): they are built again
+  // here (build_graph is deterministic: the same tets), for the slabs the repair examines.
+  // (slabs_ is a reference: the lazy load is allowed in const members.)
+  const SlabTets& tets(std::size_t s) const {
+    SlabWork& w = slabs_[s];
+    if (!tets_loaded(w)) w.g = build_graph(planes_[s], planes_[s + 1]);
+    return w.g;
+  }
   std::uint32_t plane_of(std::uint32_t v) const {
     return static_cast<std::uint32_t>(std::upper_bound(offset_.begin(), offset_.end(), v) - offset_.begin()) - 1;
   }
@@ -406,7 +414,7 @@ class Repairer {
       }
     }
     for (Node& n : nodes_) {
-      const SlabTets& g = slabs_[n.slab].g;
+      const SlabTets& g = tets(n.slab);
       n.kept = slabs_[n.slab].keep[n.tet] != 0;
       n.admissible = admissible(n.slab, n.tet);
       const std::uint32_t me = n.slab + 1 == i ? sv[0] : sv[1];
@@ -594,7 +602,7 @@ class Repairer {
       if (side == 0 && i == 0) continue;
       const std::uint32_t s = side == 0 ? i - 1 : i;
       if (!has(s)) continue;
-      const SlabTets& g = slabs_[s].g;
+      const SlabTets& g = tets(s);
       const std::vector<std::uint8_t>& keep = slabs_[s].keep;
       const std::uint32_t me = side == 0 ? g.lower_vertices + x : x;
       const auto tets = star(v, side, s, me);
@@ -741,7 +749,7 @@ class Repairer {
     for (const Toggle& t : m) {
       std::uint8_t& k = slabs_[t.slab].keep[t.tet];
       if (k == t.keep) continue;
-      for (std::uint32_t y : slabs_[t.slab].g.v[t.tet]) {
+      for (std::uint32_t y : tets(t.slab).v[t.tet]) {
         const std::uint32_t u = global(t.slab, y);
         bool seen = false;
         for (const auto& e : x.vertices) seen = seen || e.first == u;
@@ -1071,7 +1079,7 @@ class Repairer {
         for (std::size_t k = 0; k < singles; ++k) {
           const Toggle add = moves[k][0];
           // The apex: the tet's vertex off the triangle's plane.
-          const SlabTets& g = slabs_[add.slab].g;
+          const SlabTets& g = tets(add.slab);
           const bool is_t1 = add.tet < g.t1_count;
           std::uint32_t apex = kNone;
           for (std::uint32_t y : g.v[add.tet])
@@ -1268,7 +1276,7 @@ class Repairer {
 
   // The projection of the centre of the sphere through tet t of slab s (false if flat).
   bool sphere_centre(std::uint32_t s, std::uint32_t t, geom::Point2& x) const {
-    const SlabTets& g = slabs_[s].g;
+    const SlabTets& g = tets(s);
     auto point = [&](std::uint32_t y) {
       return y < g.lower_vertices ? planes_[s].points[y] : planes_[s + 1].points[y - g.lower_vertices];
     };
@@ -1329,7 +1337,7 @@ class Repairer {
                  pinch_ == kNone ? -1 : (int)pinch_, nodes_.size());
     for (std::size_t j = 0; j < nodes_.size(); ++j) {
       const Node& n = nodes_[j];
-      const SlabTets& g = slabs_[n.slab].g;
+      const SlabTets& g = tets(n.slab);
       const char* kind = n.tet < g.t1_count ? "t1" : n.tet < g.first_t12() ? "t2" : "t12";
       std::fprintf(stderr, "  [%2zu] slab %u tet %u %-3s %s%s%s tri(", j, n.slab, n.tet, kind, n.kept ? "K" : "-", n.admissible ? "a" : "x",
                    keep_after_c_[n.slab][n.tet] ? "c" : " ");

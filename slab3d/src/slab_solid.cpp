@@ -45,6 +45,16 @@ SlabOutput process_slab(const PlaneMesh& lower, const PlaneMesh& upper, std::uin
                      verify);
 }
 
+void rebase_slab(SlabOutput& out, std::uint32_t lower_from, std::uint32_t upper_from, std::uint32_t lower_to,
+                 std::uint32_t upper_to) {
+  const std::uint32_t lower_shift = lower_to - lower_from, upper_shift = upper_to - upper_from;  // mod 2^32
+  auto rebase = [&](std::uint32_t& x) { x += x < upper_from ? lower_shift : upper_shift; };
+  for (auto& f : out.faces)
+    for (std::uint32_t& x : f) rebase(x);
+  for (auto& t : out.tets)
+    for (std::uint32_t& x : t) rebase(x);
+}
+
 SlabOutput finish_slab(const PlaneMesh& lower, const PlaneMesh& upper, std::uint32_t lower_offset,
                        std::uint32_t upper_offset, const SlabWork& w, bool keep_tets, bool verify) {
   SlabOutput out;

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "plane_mesh.hpp"
@@ -34,8 +35,11 @@ struct SlabOutput {
 
 /// A slab after graph G and elimination (b), (c): the tets and which are kept.
 struct SlabWork {
+  /// The tets. May hold only their counts (lower_vertices, t1_count, t2_count; see
+  /// drop_tets): keep.size() is then the number of tets, and the manifold repair builds
+  /// them again (build_graph) for the slabs it examines.
   SlabTets g;
-  std::vector<std::uint8_t> keep;
+  std::vector<std::uint8_t> keep;  ///< per tet: kept
   /// Per tet: it passes elimination (b) (keep after remove_outside), for the manifold
   /// repair. May be left empty: the repair then computes it.
   std::vector<std::uint8_t> admissible;
@@ -48,18 +52,43 @@ struct SlabWork {
 /// Graph G (and its tiling check if verify), (b) and (c).
 SlabWork eliminate_slab(const PlaneMesh& lower, const PlaneMesh& upper, bool verify);
 
+/// w.g holds its tets (not only their counts).
+inline bool tets_loaded(const SlabWork& w) { return w.g.size() == w.keep.size(); }
+
+/// Frees w's tets and its admissible set, keeping their counts and w.keep: a slab costs
+/// then 1 byte per tet until a stage needs its tets again (build_graph gives them back).
+inline void drop_tets(SlabWork& w) {
+  SlabTets counts;
+  counts.lower_vertices = w.g.lower_vertices;
+  counts.t1_count = w.g.t1_count;
+  counts.t2_count = w.g.t2_count;
+  w.g = std::move(counts);
+  w.admissible = std::vector<std::uint8_t>();
+}
+
 /// From the kept tets of w: faces, coverage, tets (keep_tets), the outside check (verify).
 /// Copies w's counters and messages into the output.
 SlabOutput finish_slab(const PlaneMesh& lower, const PlaneMesh& upper, std::uint32_t lower_offset,
                        std::uint32_t upper_offset, const SlabWork& w, bool keep_tets, bool verify);
 /// The slabs of a reconstruction between rounds of Steiner points (reconstruct.cpp): a
-/// slab whose two planes did not change is not rebuilt; its kept set after (c) is saved
-/// so that each round's repair starts from it.
+/// slab whose two planes did not change is not rebuilt. Per slab: its kept set (without
+/// tets, see drop_tets) and its finish_slab() output, both after (c), before any repair;
+/// a slab the repair changed is marked stale, and its kept set after (c) is computed
+/// again (eliminate_slab) when a later round reuses it, so each round's repair starts
+/// from (c).
 struct SlabCache {
   std::vector<SlabWork> work;
-  std::vector<std::vector<std::uint8_t>> keep_after_c;
+  std::vector<SlabOutput> finished;  ///< per slab: finish_slab() of its kept set after (c)
+  std::vector<std::uint8_t> stale;   ///< per slab: work.keep is the repair's, not (c)'s
+  std::vector<std::uint32_t> offset;  ///< per plane: the global id of its vertex 0 in `finished`
   std::vector<std::uint8_t> plane_changed;  ///< per plane; empty: everything is new
 };
+
+/// Renumbers the global vertex ids of out (faces, tets) from planes whose vertex 0 was
+/// lower_from / upper_from to lower_to / upper_to (the same planes; the planes before
+/// them changed). Precondition: lower_from < upper_from (the lower plane has vertices).
+void rebase_slab(SlabOutput& out, std::uint32_t lower_from, std::uint32_t upper_from, std::uint32_t lower_to,
+                 std::uint32_t upper_to);
 
 /// eliminate_slab + finish_slab (no manifold repair across slabs).
 /// Global vertex id of slab vertex x = offset of its plane + its id in the plane.

@@ -35,36 +35,43 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   const unsigned threads = resolve_threads(options.threads);
   SlabCache local;
   SlabCache& c = cache ? *cache : local;
-  const bool reuse = c.work.size() == slab_count && c.plane_changed.size() == n;
+  const bool reuse = c.work.size() == slab_count && c.finished.size() == slab_count &&
+                     c.stale.size() == slab_count && c.plane_changed.size() == n && c.offset.size() == n + 1;
   if (!reuse) {
     c.work.assign(slab_count, SlabWork{});
-    c.keep_after_c.assign(slab_count, {});
+    c.finished.assign(slab_count, SlabOutput{});
+    c.stale.assign(slab_count, 0);
   }
   std::vector<SlabWork>& work = c.work;
-  // (d) comes before the repair too: the repair takes the slabs' faces for its fast
-  // vertex test, and only the slabs it changes are finished again.
-  std::vector<SlabOutput> slabs(slab_count);
+  // Per slab, (d) right after (a)-(c), while its tets are in cache; then only their
+  // counts and kept set stay (drop_tets): the memory of a slab's tets is reused by the
+  // next slab, and the repair builds again the few slabs it examines. (d) comes before
+  // the repair: the repair takes the slabs' faces for its fast vertex test, and only the
+  // slabs it changes are finished again. A slab of a previous call whose planes did not
+  // change keeps its output; its kept set is (c)'s again (the repair of that call may
+  // have changed it: then computed again).
   parallel_for(slab_count, threads, [&](std::size_t i) {
     if (meter && meter->stopped()) return;
-    if (reuse && !c.plane_changed[i] && !c.plane_changed[i + 1]) {
-      work[i].keep = c.keep_after_c[i];
-    } else {
+    const bool same = reuse && !c.plane_changed[i] && !c.plane_changed[i + 1];
+    if (!same || c.stale[i]) {
       work[i] = eliminate_slab(planes[i], planes[i + 1], options.verify);
-      c.keep_after_c[i] = work[i].keep;
+      if (!same)
+        c.finished[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], work[i],
+                                    options.keep_tets, options.verify);
+      drop_tets(work[i]);
+      c.stale[i] = 0;
     }
-  });
-  parallel_for(slab_count, threads, [&](std::size_t i) {
-    if (meter && meter->stopped()) return;
-    slabs[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], work[i], options.keep_tets,
-                           options.verify);
+    if (same && (c.offset[i] != offset[i] || c.offset[i + 1] != offset[i + 1]))  // planes below changed
+      rebase_slab(c.finished[i], c.offset[i], c.offset[i + 1], offset[i], offset[i + 1]);
     if (meter) meter->step("slabs");
   });
   if (meter && meter->stopped()) return;
+  c.offset = offset;
   // Across slabs, sequentially (deterministic): removals that make the boundary a
   // 2-manifold at every vertex (manifold.hpp).
   const auto repair_clock = std::chrono::steady_clock::now();
   ManifoldRepair repair =
-      options.manifold_repair ? repair_manifold(planes, work, options.verify, &slabs) : ManifoldRepair{};
+      options.manifold_repair ? repair_manifold(planes, work, options.verify, &c.finished) : ManifoldRepair{};
   if (proposals) {
     *proposals = RepairProposals{};
     proposals->copy_above.assign(n, 0);
@@ -77,24 +84,37 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   }
   const double repair_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - repair_clock).count();
+  // The slabs' outputs: c.finished, or the slab finished again with the repair's kept set.
+  std::vector<const SlabOutput*> slabs(slab_count);
+  for (std::size_t i = 0; i < slab_count; ++i) slabs[i] = &c.finished[i];
   std::vector<std::size_t> changed;
   for (std::size_t i = 0; i < repair.changed.size(); ++i)
     if (repair.changed[i]) changed.push_back(i);
+  std::vector<SlabOutput> repaired(changed.size());
   parallel_for(changed.size(), threads, [&](std::size_t k) {
     const std::size_t i = changed[k];
-    slabs[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], work[i], options.keep_tets,
-                           options.verify);
+    if (!tets_loaded(work[i])) {  // (the repair has built them, unless it changed them back)
+      std::vector<std::uint8_t> keep = std::move(work[i].keep);
+      work[i].g = build_graph(planes[i], planes[i + 1]);
+      work[i].keep = std::move(keep);
+    }
+    repaired[k] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], work[i], options.keep_tets,
+                              options.verify);
+    c.stale[i] = 1;
   });
+  for (std::size_t k = 0; k < changed.size(); ++k) slabs[changed[k]] = &repaired[k];
+  for (SlabWork& w : work) // the tets the repair built
+    if (!w.g.v.empty()) drop_tets(w);
 
   // The surface: slab faces, then the caps, plane by plane.
   const auto clock = std::chrono::steady_clock::now();
   Statistics& st = r.stats;
   std::vector<std::array<std::uint32_t, 3>> faces;
   std::size_t passes = 0;
-  for (const SlabOutput& s : slabs) passes = std::max(passes, s.after_non_solid.size());
+  for (const SlabOutput* s : slabs) passes = std::max(passes, s->after_non_solid.size());
   st.tets_after_non_solid.assign(passes, TetCounts{});
   for (std::size_t i = 0; i < slab_count; ++i) {
-    const SlabOutput& s = slabs[i];
+    const SlabOutput& s = *slabs[i];
     if (s.graph.total() > 0) ++st.slabs;
     add(st.tets_graph, s.graph);
     add(st.tets_after_outside, s.after_outside);
@@ -128,8 +148,8 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
     const std::uint32_t o = offset[i];
     for (std::uint32_t t = 0; t < p.triangle_count(); ++t) {
       if (!p.inside[t]) continue;
-      const bool above = i + 1 < n && !slabs[i].lower_covered.empty() && slabs[i].lower_covered[t];
-      const bool below = i > 0 && !slabs[i - 1].upper_covered.empty() && slabs[i - 1].upper_covered[t];
+      const bool above = i + 1 < n && !slabs[i]->lower_covered.empty() && slabs[i]->lower_covered[t];
+      const bool below = i > 0 && !slabs[i - 1]->upper_covered.empty() && slabs[i - 1]->upper_covered[t];
       const std::uint32_t* c = &p.corner[3 * t];
       if (above && !below) {
         faces.push_back({o + c[0], o + c[2], o + c[1]});  // solid above: faces down
@@ -142,7 +162,8 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
         for (int side = 0; side < 2; ++side) {
           const std::size_t sl = side == 0 ? i : i - 1;
           if ((side == 0 && i + 1 >= n) || (side == 1 && i == 0)) continue;
-          const SlabTets& g = cache ? cache->work[sl].g : SlabTets{};
+          if (!cache || !tets_loaded(cache->work[sl])) continue;  // (tets dropped: see drop_tets)
+          const SlabTets& g = cache->work[sl].g;
           if (g.size() == 0) continue;
           const std::uint32_t tet = side == 0 ? t : g.t1_count + t;
           std::fprintf(stderr, "  slab %zu tet %u v %u %u %u %u nb", sl, tet, g.v[tet][0], g.v[tet][1], g.v[tet][2], g.v[tet][3]);
@@ -150,7 +171,7 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
             const std::int32_t nb = g.n[tet][k];
             std::fprintf(stderr, " %d%s", nb, nb >= 0 && cache->work[sl].keep[nb] ? "K" : "");
           }
-          std::fprintf(stderr, " after(c) %d\n", (int)cache->keep_after_c[sl][tet]);
+          std::fprintf(stderr, "\n");
         }
 #endif
         ++st.uncovered_region_triangles;
@@ -193,15 +214,15 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
 
   if (options.keep_tets) {
     std::vector<std::uint32_t> tindex(total, 0xFFFFFFFFu);
-    for (const SlabOutput& s : slabs)
-      for (const auto& t : s.tets)
+    for (const SlabOutput* s : slabs)
+      for (const auto& t : s->tets)
         for (std::uint32_t x : t) tindex[x] = 0;
     number(tindex, r.tets.vertices);
     for (std::size_t i = 0; i < slab_count; ++i) {
-      for (std::size_t k = 0; k < slabs[i].tets.size(); ++k) {
-        const auto& t = slabs[i].tets[k];
+      for (std::size_t k = 0; k < slabs[i]->tets.size(); ++k) {
+        const auto& t = slabs[i]->tets[k];
         r.tets.tets.push_back({tindex[t[0]], tindex[t[1]], tindex[t[2]], tindex[t[3]]});
-        r.tets.kinds.push_back(slabs[i].kinds[k]);
+        r.tets.kinds.push_back(slabs[i]->kinds[k]);
         r.tets.slabs.push_back(static_cast<std::uint32_t>(i));
       }
     }
