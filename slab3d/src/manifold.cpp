@@ -66,8 +66,8 @@ class Repairer {
   // for the slabs around vertices the fast test (fast_verdicts) cannot clear; a repair that
   // finds nothing to do builds none of them.
   Repairer(const std::vector<PlaneMesh>& planes, std::vector<SlabWork>& slabs, bool audit,
-           const std::vector<SlabOutput>* finished)
-      : planes_(planes), slabs_(slabs), finished_(finished), audit_(audit) {
+           const std::vector<SlabOutput>* finished, const std::vector<std::uint8_t>* fast_ok)
+      : planes_(planes), slabs_(slabs), finished_(finished), given_fast_ok_(fast_ok), audit_(audit) {
     offset_.assign(planes.size() + 1, 0);
     for (std::size_t i = 0; i < planes.size(); ++i)
       offset_[i + 1] = offset_[i] + static_cast<std::uint32_t>(planes[i].vertex_count());
@@ -83,7 +83,20 @@ class Repairer {
     for (const SlabWork& w : slabs_) keep_after_c_.push_back(w.keep);
 #endif
     const std::uint32_t total = offset_.back();
-    fast_verdicts();
+    if (given_fast_ok_ && given_fast_ok_->size() == total && finished_) {
+      fast_ok_ = *given_fast_ok_;
+      for (std::uint8_t ok : fast_ok_) result_.fast_vertices += ok;
+      if (audit_) {  // the caller's verdicts are the repair's own
+        const std::vector<std::uint8_t> given = std::move(fast_ok_);
+        const std::size_t vertices = result_.fast_vertices;
+        result_.fast_vertices = 0;
+        fast_verdicts();
+        for (std::uint32_t v = 0; v < total; ++v) result_.fast_mismatches += given[v] != fast_ok_[v];
+        result_.fast_mismatches += vertices != result_.fast_vertices;
+      }
+    } else {
+      fast_verdicts();
+    }
     queued_.assign(total, 1);
     failed_.assign(total, 0);
     seed_ = 0;  // the queue starts as every vertex in order (seed_ .. total - 1), then queue_
@@ -1360,6 +1373,7 @@ class Repairer {
   const std::vector<PlaneMesh>& planes_;
   std::vector<SlabWork>& slabs_;
   const std::vector<SlabOutput>* finished_;  // optional: the slabs' faces (fast_verdicts)
+  const std::vector<std::uint8_t>* given_fast_ok_;  // optional: fast_ok_ made by the caller
   std::vector<std::uint32_t> offset_;
   std::vector<geom::Point2> lo_, hi_;  // bounding box of each plane's points
   std::vector<std::vector<std::uint32_t>> mark_;  // per slab, per tet: star()'s walk stamp
@@ -1391,8 +1405,8 @@ class Repairer {
 }  // namespace
 
 ManifoldRepair repair_manifold(const std::vector<PlaneMesh>& planes, std::vector<SlabWork>& slabs, bool audit,
-                               const std::vector<SlabOutput>* finished) {
-  return Repairer(planes, slabs, audit, finished).run();
+                               const std::vector<SlabOutput>* finished, const std::vector<std::uint8_t>* fast_ok) {
+  return Repairer(planes, slabs, audit, finished, fast_ok).run();
 }
 
 }  // namespace strata::slab3d

@@ -105,7 +105,12 @@ struct ManifoldRepair {
 /// the same with or without it.
 /// finished (optional): finish_slab() of every slab with the kept tets it has now; its
 /// faces save the repair finding the surface itself. Same result with or without.
+/// fast_ok (optional, with finished): per global vertex, the fast test's verdict made by
+/// the caller from `finished` (build_solid does it slab by slab); the repair then skips
+/// its own pass (with audit it makes it too and counts differences in fast_mismatches).
+/// Slabs whose tets were dropped (drop_tets) are built again where the repair examines them.
 ManifoldRepair repair_manifold(const std::vector<PlaneMesh>& planes, std::vector<SlabWork>& slabs,
-                               bool audit = false, const std::vector<SlabOutput>* finished = nullptr);
+                               bool audit = false, const std::vector<SlabOutput>* finished = nullptr,
+                               const std::vector<std::uint8_t>* fast_ok = nullptr);
 
 }  // namespace strata::slab3d

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <mutex>
 #ifdef STRATA_DEBUG_MANIFOLD
 #include <cstdio>
 #endif
 
+#include "link_cycle.hpp"  // geom (internal): the fast vertex test
 #include "manifold.hpp"
 #include "parallel.hpp"
 #include "slab_solid.hpp"
@@ -18,6 +20,61 @@ void add(TetCounts& a, const TetCounts& b) {
   a.t2 += b.t2;
   a.t12 += b.t12;
 }
+
+// The manifold repair's fast vertex test (manifold.cpp, fast_verdicts) for the vertices
+// of plane p (global ids from o), from the outputs before the repair of the slab below p
+// (null: none) and above p, written to ok[o ..]: the same directed link edges, from the
+// faces of the two slabs with a vertex in p and from p's triangles covered from one side
+// only, in the same order, and the same verdict (the repair takes it instead of its own
+// pass; with verify it checks it). Returns whether the repair has nothing to examine at
+// p: every vertex passes and no region triangle of p is uncovered (then the slabs around
+// p need not keep their tets for it).
+class FastPlane {
+ public:
+  static constexpr std::uint32_t kEdges = 16;  // as fast_verdicts: more is undecided
+  bool operator()(const PlaneMesh& p, std::uint32_t o, const SlabOutput* below, const SlabOutput* above,
+                  std::uint8_t* ok) {
+    const std::uint32_t nv = static_cast<std::uint32_t>(p.vertex_count());
+    count_.assign(nv, 0);
+    if (edges_.size() < std::size_t{nv} * kEdges) edges_.resize(std::size_t{nv} * kEdges);
+    bool clear = true;
+    auto add_face = [&](const std::array<std::uint32_t, 3>& id) {
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t x = id[k] - o;  // mod 2^32
+        if (x >= nv) continue;
+        std::uint8_t& c = count_[x];
+        if (c < kEdges) edges_[x * std::size_t{kEdges} + c] = {id[(k + 1) % 3], id[(k + 2) % 3]};
+        if (c <= kEdges) ++c;  // kEdges + 1: too many, undecided
+      }
+    };
+    for (const SlabOutput* s : {below, above})
+      if (s)
+        for (const auto& f : s->faces) add_face(f);
+    const std::uint8_t* up = above && !above->lower_covered.empty() ? above->lower_covered.data() : nullptr;
+    const std::uint8_t* down = below && !below->upper_covered.empty() ? below->upper_covered.data() : nullptr;
+    for (std::uint32_t t = 0; t < p.triangle_count(); ++t) {
+      const bool a = up && up[t], b = down && down[t];
+      if (a == b) {
+        if (!a && p.inside[t]) clear = false;  // uncovered: the repair's cover pass looks at it
+        continue;
+      }
+      const std::uint32_t* c = &p.corner[3 * t];
+      if (a) add_face({o + c[0], o + c[2], o + c[1]});
+      else add_face({o + c[0], o + c[1], o + c[2]});
+    }
+    for (std::uint32_t x = 0; x < nv; ++x) {
+      const std::uint32_t c = count_[x];
+      ok[x] = c <= kEdges &&
+              (c == 0 || geom::detail::edges_form_one_directed_cycle(&edges_[x * std::size_t{kEdges}], c));
+      clear = clear && ok[x];
+    }
+    return clear;
+  }
+
+ private:
+  std::vector<std::uint8_t> count_;
+  std::vector<std::array<std::uint32_t, 2>> edges_;
+};
 
 }  // namespace
 
@@ -43,13 +100,45 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
     c.stale.assign(slab_count, 0);
   }
   std::vector<SlabWork>& work = c.work;
-  // Per slab, (d) right after (a)-(c), while its tets are in cache; then only their
-  // counts and kept set stay (drop_tets): the memory of a slab's tets is reused by the
-  // next slab, and the repair builds again the few slabs it examines. (d) comes before
-  // the repair: the repair takes the slabs' faces for its fast vertex test, and only the
+  // Per slab, (d) right after (a)-(c), while its tets are in cache. (d) comes before the
+  // repair: the repair takes the slabs' faces for its fast vertex test, and only the
   // slabs it changes are finished again. A slab of a previous call whose planes did not
   // change keeps its output; its kept set is (c)'s again (the repair of that call may
-  // have changed it: then computed again).
+  // have changed it: then computed again). Once both planes of a slab are judged
+  // (FastPlane, as soon as the slabs on both sides of the plane are done), its tets are
+  // dropped (drop_tets: only their counts and kept set stay) unless the repair will
+  // examine a plane of it: the memory of a slab's tets is reused by later slabs, and the
+  // repair builds again any other slab it examines.
+  std::mutex judge_mutex;
+  std::vector<std::uint8_t> done(slab_count, 0), judged(n, 0), sides(slab_count, 0), needed(slab_count, 0);
+  std::vector<std::uint8_t> fast_ok(offset[n], 0);  // per vertex: the repair's fast test passes
+  auto judge = [&](std::size_t i, FastPlane& fast_plane) {
+    std::size_t ready[2];
+    std::size_t count = 0;
+    {
+      std::lock_guard<std::mutex> lock(judge_mutex);
+      done[i] = 1;
+      for (std::size_t q = i; q <= i + 1; ++q) {
+        if (judged[q] || (q >= 1 && !done[q - 1]) || (q < slab_count && !done[q])) continue;
+        judged[q] = 1;
+        ready[count++] = q;
+      }
+    }
+    bool clear[2] = {true, true};
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t q = ready[k];
+      clear[k] = fast_plane(planes[q], offset[q], q >= 1 ? &c.finished[q - 1] : nullptr,
+                            q < slab_count ? &c.finished[q] : nullptr, fast_ok.data() + offset[q]);
+    }
+    std::lock_guard<std::mutex> lock(judge_mutex);
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t q = ready[k];
+      for (std::size_t s = q >= 1 ? q - 1 : q; s <= q && s < slab_count; ++s) {
+        if (!clear[k]) needed[s] = 1;
+        if (++sides[s] == 2 && !needed[s]) drop_tets(work[s]);
+      }
+    }
+  };
   parallel_for(slab_count, threads, [&](std::size_t i) {
     if (meter && meter->stopped()) return;
     const bool same = reuse && !c.plane_changed[i] && !c.plane_changed[i + 1];
@@ -58,11 +147,12 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
       if (!same)
         c.finished[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], work[i],
                                     options.keep_tets, options.verify);
-      drop_tets(work[i]);
       c.stale[i] = 0;
     }
     if (same && (c.offset[i] != offset[i] || c.offset[i + 1] != offset[i + 1]))  // planes below changed
       rebase_slab(c.finished[i], c.offset[i], c.offset[i + 1], offset[i], offset[i + 1]);
+    thread_local FastPlane fast_plane;  // its buffers, reused from plane to plane
+    judge(i, fast_plane);
     if (meter) meter->step("slabs");
   });
   if (meter && meter->stopped()) return;
@@ -71,7 +161,7 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   // 2-manifold at every vertex (manifold.hpp).
   const auto repair_clock = std::chrono::steady_clock::now();
   ManifoldRepair repair =
-      options.manifold_repair ? repair_manifold(planes, work, options.verify, &c.finished) : ManifoldRepair{};
+      options.manifold_repair ? repair_manifold(planes, work, options.verify, &c.finished, &fast_ok) : ManifoldRepair{};
   if (proposals) {
     *proposals = RepairProposals{};
     proposals->copy_above.assign(n, 0);
