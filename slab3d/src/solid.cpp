@@ -199,7 +199,10 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   // The surface: slab faces, then the caps, plane by plane.
   const auto clock = std::chrono::steady_clock::now();
   Statistics& st = r.stats;
-  std::vector<std::array<std::uint32_t, 3>> faces;
+  // The caps (the slab faces stay in the slabs' outputs: the surface is numbered and
+  // written from them directly, with no copy of all faces).
+  std::vector<std::array<std::uint32_t, 3>> caps;
+  std::size_t slab_faces = 0;
   std::size_t passes = 0;
   for (const SlabOutput* s : slabs) passes = std::max(passes, s->after_non_solid.size());
   st.tets_after_non_solid.assign(passes, TetCounts{});
@@ -218,7 +221,7 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
     st.seconds.surface += s.surface_seconds;
     for (const auto& m : s.verification)
       st.verification.push_back("slab " + std::to_string(i) + ": " + m);
-    faces.insert(faces.end(), s.faces.begin(), s.faces.end());
+    slab_faces += s.faces.size();
   }
   st.seconds.elimination += repair_seconds;
   st.manifold_removed_tets = repair.removed_tets;
@@ -242,9 +245,9 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
       const bool below = i > 0 && !slabs[i - 1]->upper_covered.empty() && slabs[i - 1]->upper_covered[t];
       const std::uint32_t* c = &p.corner[3 * t];
       if (above && !below) {
-        faces.push_back({o + c[0], o + c[2], o + c[1]});  // solid above: faces down
+        caps.push_back({o + c[0], o + c[2], o + c[1]});  // solid above: faces down
       } else if (below && !above) {
-        faces.push_back({o + c[0], o + c[1], o + c[2]});  // solid below: faces up
+        caps.push_back({o + c[0], o + c[1], o + c[2]});  // solid below: faces up
       } else if (!above && !below) {
         if (inserted_planes && (*inserted_planes)[i]) continue;  // not an input section
 #ifdef STRATA_DEBUG_MANIFOLD
@@ -282,7 +285,10 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   // Used vertices, in global order; surface and tets index them.
   const std::uint32_t total = offset[n];
   std::vector<std::uint32_t> index(total, 0xFFFFFFFFu);
-  for (const auto& f : faces)
+  for (const SlabOutput* s : slabs)
+    for (const auto& f : s->faces)
+      for (std::uint32_t x : f) index[x] = 0;
+  for (const auto& f : caps)
     for (std::uint32_t x : f) index[x] = 0;
   // Numbers the marked vertices (ids[x] == 0) in global order, plane by plane, and lists
   // their points.
@@ -298,8 +304,10 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
     }
   };
   number(index, r.surface.vertices);
-  r.surface.triangles.reserve(faces.size());
-  for (const auto& f : faces) r.surface.triangles.push_back({index[f[0]], index[f[1]], index[f[2]]});
+  r.surface.triangles.reserve(slab_faces + caps.size());
+  for (const SlabOutput* s : slabs)
+    for (const auto& f : s->faces) r.surface.triangles.push_back({index[f[0]], index[f[1]], index[f[2]]});
+  for (const auto& f : caps) r.surface.triangles.push_back({index[f[0]], index[f[1]], index[f[2]]});
   st.surface_triangles = r.surface.triangles.size();
 
   if (options.keep_tets) {
