@@ -66,8 +66,8 @@ class Repairer {
   // for the slabs around vertices the fast test (fast_verdicts) cannot clear; a repair that
   // finds nothing to do builds none of them.
   Repairer(const std::vector<PlaneMesh>& planes, std::vector<SlabWork>& slabs, bool audit,
-           const std::vector<SlabOutput>* finished)
-      : planes_(planes), slabs_(slabs), finished_(finished), audit_(audit) {
+           const std::vector<SlabOutput>* finished, const std::vector<std::uint8_t>* fast_ok)
+      : planes_(planes), slabs_(slabs), finished_(finished), given_fast_ok_(fast_ok), audit_(audit) {
     offset_.assign(planes.size() + 1, 0);
     for (std::size_t i = 0; i < planes.size(); ++i)
       offset_[i + 1] = offset_[i] + static_cast<std::uint32_t>(planes[i].vertex_count());
@@ -83,7 +83,20 @@ class Repairer {
     for (const SlabWork& w : slabs_) keep_after_c_.push_back(w.keep);
 #endif
     const std::uint32_t total = offset_.back();
-    fast_verdicts();
+    if (given_fast_ok_ && given_fast_ok_->size() == total && finished_) {
+      fast_ok_ = *given_fast_ok_;
+      for (std::uint8_t ok : fast_ok_) result_.fast_vertices += ok;
+      if (audit_) {  // the caller's verdicts are the repair's own
+        const std::vector<std::uint8_t> given = std::move(fast_ok_);
+        const std::size_t vertices = result_.fast_vertices;
+        result_.fast_vertices = 0;
+        fast_verdicts();
+        for (std::uint32_t v = 0; v < total; ++v) result_.fast_mismatches += given[v] != fast_ok_[v];
+        result_.fast_mismatches += vertices != result_.fast_vertices;
+      }
+    } else {
+      fast_verdicts();
+    }
     queued_.assign(total, 1);
     failed_.assign(total, 0);
     seed_ = 0;  // the queue starts as every vertex in order (seed_ .. total - 1), then queue_
@@ -155,7 +168,7 @@ class Repairer {
   void prepare(std::uint32_t s) {
     if (ready_[s]) return;
     ready_[s] = 1;
-    const SlabTets& g = slabs_[s].g;
+    const SlabTets& g = tets(s);
     if (g.size() == 0) return;
     slot_of_[s].assign(g.size(), -1);
     mark_[s].assign(g.size(), 0);
@@ -177,7 +190,7 @@ class Repairer {
     std::array<std::uint32_t, 2>& r = star_[2 * std::size_t{v} + static_cast<std::size_t>(side)];
     if (r[0] == kNone) {
       prepare(s);
-      const SlabTets& g = slabs_[s].g;
+      const SlabTets& g = tets(s);
       const std::uint32_t lv = g.lower_vertices;
       const std::uint32_t first = y < lv ? planes_[s].out_edge[y] / 3 : g.t1_count + planes_[s + 1].out_edge[y - lv] / 3;
       std::vector<std::uint32_t>& mark = mark_[s];
@@ -205,7 +218,7 @@ class Repairer {
   // incidence, built by one pass over its tets (on the first audit in the slab; it
   // lists each vertex's tets in increasing order, as star() sorts them).
   void audit_star(std::uint32_t s, std::uint32_t y, const std::array<std::uint32_t, 2>& r) {
-    const SlabTets& g = slabs_[s].g;
+    const SlabTets& g = tets(s);
     if (audit_start_.size() != slabs_.size()) {
       audit_start_.resize(slabs_.size());
       audit_tets_.resize(slabs_.size());
@@ -297,7 +310,7 @@ class Repairer {
         if (finished_) {
           for (const std::array<std::uint32_t, 3>& f : (*finished_)[i].faces) add_face(f);
         } else {
-          for_each_surface_face(slabs_[i].g, slabs_[i].keep, lower_offset, upper_offset, add_face);
+          for_each_surface_face(tets(i), slabs_[i].keep, lower_offset, upper_offset, add_face);
         }
       }
       // Plane i's triangles kept from one side only (a t1 faces down, a t2 up; a t1 / t2
@@ -345,7 +358,15 @@ class Repairer {
     const std::uint32_t lv = slabs_[s].g.lower_vertices;
     return y < lv ? offset_[s] + y : offset_[s + 1] + (y - lv);
   }
-  bool has(std::size_t s) const { return s < slabs_.size() && slabs_[s].g.size() > 0; }
+  bool has(std::size_t s) const { return s < slabs_.size() && !slabs_[s].keep.empty(); }
+  // Slab s's tets. build_solid keeps only their counts (drop_tets): they are built again
+  // here (build_graph is deterministic: the same tets), for the slabs the repair examines.
+  // (slabs_ is a reference: the lazy load is allowed in const members.)
+  const SlabTets& tets(std::size_t s) const {
+    SlabWork& w = slabs_[s];
+    if (!tets_loaded(w)) w.g = build_graph(planes_[s], planes_[s + 1]);
+    return w.g;
+  }
   std::uint32_t plane_of(std::uint32_t v) const {
     return static_cast<std::uint32_t>(std::upper_bound(offset_.begin(), offset_.end(), v) - offset_.begin()) - 1;
   }
@@ -406,7 +427,7 @@ class Repairer {
       }
     }
     for (Node& n : nodes_) {
-      const SlabTets& g = slabs_[n.slab].g;
+      const SlabTets& g = tets(n.slab);
       n.kept = slabs_[n.slab].keep[n.tet] != 0;
       n.admissible = admissible(n.slab, n.tet);
       const std::uint32_t me = n.slab + 1 == i ? sv[0] : sv[1];
@@ -594,7 +615,7 @@ class Repairer {
       if (side == 0 && i == 0) continue;
       const std::uint32_t s = side == 0 ? i - 1 : i;
       if (!has(s)) continue;
-      const SlabTets& g = slabs_[s].g;
+      const SlabTets& g = tets(s);
       const std::vector<std::uint8_t>& keep = slabs_[s].keep;
       const std::uint32_t me = side == 0 ? g.lower_vertices + x : x;
       const auto tets = star(v, side, s, me);
@@ -741,7 +762,7 @@ class Repairer {
     for (const Toggle& t : m) {
       std::uint8_t& k = slabs_[t.slab].keep[t.tet];
       if (k == t.keep) continue;
-      for (std::uint32_t y : slabs_[t.slab].g.v[t.tet]) {
+      for (std::uint32_t y : tets(t.slab).v[t.tet]) {
         const std::uint32_t u = global(t.slab, y);
         bool seen = false;
         for (const auto& e : x.vertices) seen = seen || e.first == u;
@@ -1071,7 +1092,7 @@ class Repairer {
         for (std::size_t k = 0; k < singles; ++k) {
           const Toggle add = moves[k][0];
           // The apex: the tet's vertex off the triangle's plane.
-          const SlabTets& g = slabs_[add.slab].g;
+          const SlabTets& g = tets(add.slab);
           const bool is_t1 = add.tet < g.t1_count;
           std::uint32_t apex = kNone;
           for (std::uint32_t y : g.v[add.tet])
@@ -1268,7 +1289,7 @@ class Repairer {
 
   // The projection of the centre of the sphere through tet t of slab s (false if flat).
   bool sphere_centre(std::uint32_t s, std::uint32_t t, geom::Point2& x) const {
-    const SlabTets& g = slabs_[s].g;
+    const SlabTets& g = tets(s);
     auto point = [&](std::uint32_t y) {
       return y < g.lower_vertices ? planes_[s].points[y] : planes_[s + 1].points[y - g.lower_vertices];
     };
@@ -1329,7 +1350,7 @@ class Repairer {
                  pinch_ == kNone ? -1 : (int)pinch_, nodes_.size());
     for (std::size_t j = 0; j < nodes_.size(); ++j) {
       const Node& n = nodes_[j];
-      const SlabTets& g = slabs_[n.slab].g;
+      const SlabTets& g = tets(n.slab);
       const char* kind = n.tet < g.t1_count ? "t1" : n.tet < g.first_t12() ? "t2" : "t12";
       std::fprintf(stderr, "  [%2zu] slab %u tet %u %-3s %s%s%s tri(", j, n.slab, n.tet, kind, n.kept ? "K" : "-", n.admissible ? "a" : "x",
                    keep_after_c_[n.slab][n.tet] ? "c" : " ");
@@ -1352,6 +1373,7 @@ class Repairer {
   const std::vector<PlaneMesh>& planes_;
   std::vector<SlabWork>& slabs_;
   const std::vector<SlabOutput>* finished_;  // optional: the slabs' faces (fast_verdicts)
+  const std::vector<std::uint8_t>* given_fast_ok_;  // optional: fast_ok_ made by the caller
   std::vector<std::uint32_t> offset_;
   std::vector<geom::Point2> lo_, hi_;  // bounding box of each plane's points
   std::vector<std::vector<std::uint32_t>> mark_;  // per slab, per tet: star()'s walk stamp
@@ -1383,8 +1405,8 @@ class Repairer {
 }  // namespace
 
 ManifoldRepair repair_manifold(const std::vector<PlaneMesh>& planes, std::vector<SlabWork>& slabs, bool audit,
-                               const std::vector<SlabOutput>* finished) {
-  return Repairer(planes, slabs, audit, finished).run();
+                               const std::vector<SlabOutput>* finished, const std::vector<std::uint8_t>* fast_ok) {
+  return Repairer(planes, slabs, audit, finished, fast_ok).run();
 }
 
 }  // namespace strata::slab3d

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <mutex>
 #ifdef STRATA_DEBUG_MANIFOLD
 #include <cstdio>
 #endif
 
+#include "link_cycle.hpp"  // geom (internal): the fast vertex test
 #include "manifold.hpp"
 #include "parallel.hpp"
 #include "slab_solid.hpp"
@@ -18,6 +20,61 @@ void add(TetCounts& a, const TetCounts& b) {
   a.t2 += b.t2;
   a.t12 += b.t12;
 }
+
+// The manifold repair's fast vertex test (manifold.cpp, fast_verdicts) for the vertices
+// of plane p (global ids from o), from the outputs before the repair of the slab below p
+// (null: none) and above p, written to ok[o ..]: the same directed link edges, from the
+// faces of the two slabs with a vertex in p and from p's triangles covered from one side
+// only, in the same order, and the same verdict (the repair takes it instead of its own
+// pass; with verify it checks it). Returns whether the repair has nothing to examine at
+// p: every vertex passes and no region triangle of p is uncovered (then the slabs around
+// p need not keep their tets for it).
+class FastPlane {
+ public:
+  static constexpr std::uint32_t kEdges = 16;  // as fast_verdicts: more is undecided
+  bool operator()(const PlaneMesh& p, std::uint32_t o, const SlabOutput* below, const SlabOutput* above,
+                  std::uint8_t* ok) {
+    const std::uint32_t nv = static_cast<std::uint32_t>(p.vertex_count());
+    count_.assign(nv, 0);
+    if (edges_.size() < std::size_t{nv} * kEdges) edges_.resize(std::size_t{nv} * kEdges);
+    bool clear = true;
+    auto add_face = [&](const std::array<std::uint32_t, 3>& id) {
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t x = id[k] - o;  // mod 2^32
+        if (x >= nv) continue;
+        std::uint8_t& c = count_[x];
+        if (c < kEdges) edges_[x * std::size_t{kEdges} + c] = {id[(k + 1) % 3], id[(k + 2) % 3]};
+        if (c <= kEdges) ++c;  // kEdges + 1: too many, undecided
+      }
+    };
+    for (const SlabOutput* s : {below, above})
+      if (s)
+        for (const auto& f : s->faces) add_face(f);
+    const std::uint8_t* up = above && !above->lower_covered.empty() ? above->lower_covered.data() : nullptr;
+    const std::uint8_t* down = below && !below->upper_covered.empty() ? below->upper_covered.data() : nullptr;
+    for (std::uint32_t t = 0; t < p.triangle_count(); ++t) {
+      const bool a = up && up[t], b = down && down[t];
+      if (a == b) {
+        if (!a && p.inside[t]) clear = false;  // uncovered: the repair's cover pass looks at it
+        continue;
+      }
+      const std::uint32_t* c = &p.corner[3 * t];
+      if (a) add_face({o + c[0], o + c[2], o + c[1]});
+      else add_face({o + c[0], o + c[1], o + c[2]});
+    }
+    for (std::uint32_t x = 0; x < nv; ++x) {
+      const std::uint32_t c = count_[x];
+      ok[x] = c <= kEdges &&
+              (c == 0 || geom::detail::edges_form_one_directed_cycle(&edges_[x * std::size_t{kEdges}], c));
+      clear = clear && ok[x];
+    }
+    return clear;
+  }
+
+ private:
+  std::vector<std::uint8_t> count_;
+  std::vector<std::array<std::uint32_t, 2>> edges_;
+};
 
 }  // namespace
 
@@ -35,36 +92,76 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   const unsigned threads = resolve_threads(options.threads);
   SlabCache local;
   SlabCache& c = cache ? *cache : local;
-  const bool reuse = c.work.size() == slab_count && c.plane_changed.size() == n;
+  const bool reuse = c.work.size() == slab_count && c.finished.size() == slab_count &&
+                     c.stale.size() == slab_count && c.plane_changed.size() == n && c.offset.size() == n + 1;
   if (!reuse) {
     c.work.assign(slab_count, SlabWork{});
-    c.keep_after_c.assign(slab_count, {});
+    c.finished.assign(slab_count, SlabOutput{});
+    c.stale.assign(slab_count, 0);
   }
   std::vector<SlabWork>& work = c.work;
-  // (d) comes before the repair too: the repair takes the slabs' faces for its fast
-  // vertex test, and only the slabs it changes are finished again.
-  std::vector<SlabOutput> slabs(slab_count);
-  parallel_for(slab_count, threads, [&](std::size_t i) {
-    if (meter && meter->stopped()) return;
-    if (reuse && !c.plane_changed[i] && !c.plane_changed[i + 1]) {
-      work[i].keep = c.keep_after_c[i];
-    } else {
-      work[i] = eliminate_slab(planes[i], planes[i + 1], options.verify);
-      c.keep_after_c[i] = work[i].keep;
+  // Per slab, (d) right after (a)-(c), while its tets are in cache. (d) comes before the
+  // repair: the repair takes the slabs' faces for its fast vertex test, and only the
+  // slabs it changes are finished again. A slab of a previous call whose planes did not
+  // change keeps its output; its kept set is (c)'s again (the repair of that call may
+  // have changed it: then computed again). Once both planes of a slab are judged
+  // (FastPlane, as soon as the slabs on both sides of the plane are done), its tets are
+  // dropped (drop_tets: only their counts and kept set stay) unless the repair will
+  // examine a plane of it: the memory of a slab's tets is reused by later slabs, and the
+  // repair builds again any other slab it examines.
+  std::mutex judge_mutex;
+  std::vector<std::uint8_t> done(slab_count, 0), judged(n, 0), sides(slab_count, 0), needed(slab_count, 0);
+  std::vector<std::uint8_t> fast_ok(offset[n], 0);  // per vertex: the repair's fast test passes
+  auto judge = [&](std::size_t i, FastPlane& fast_plane) {
+    std::size_t ready[2];
+    std::size_t count = 0;
+    {
+      std::lock_guard<std::mutex> lock(judge_mutex);
+      done[i] = 1;
+      for (std::size_t q = i; q <= i + 1; ++q) {
+        if (judged[q] || (q >= 1 && !done[q - 1]) || (q < slab_count && !done[q])) continue;
+        judged[q] = 1;
+        ready[count++] = q;
+      }
     }
-  });
+    bool clear[2] = {true, true};
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t q = ready[k];
+      clear[k] = fast_plane(planes[q], offset[q], q >= 1 ? &c.finished[q - 1] : nullptr,
+                            q < slab_count ? &c.finished[q] : nullptr, fast_ok.data() + offset[q]);
+    }
+    std::lock_guard<std::mutex> lock(judge_mutex);
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t q = ready[k];
+      for (std::size_t s = q >= 1 ? q - 1 : q; s <= q && s < slab_count; ++s) {
+        if (!clear[k]) needed[s] = 1;
+        if (++sides[s] == 2 && !needed[s]) drop_tets(work[s]);
+      }
+    }
+  };
   parallel_for(slab_count, threads, [&](std::size_t i) {
     if (meter && meter->stopped()) return;
-    slabs[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], work[i], options.keep_tets,
-                           options.verify);
+    const bool same = reuse && !c.plane_changed[i] && !c.plane_changed[i + 1];
+    if (!same || c.stale[i]) {
+      work[i] = eliminate_slab(planes[i], planes[i + 1], options.verify);
+      if (!same)
+        c.finished[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], work[i],
+                                    options.keep_tets, options.verify);
+      c.stale[i] = 0;
+    }
+    if (same && (c.offset[i] != offset[i] || c.offset[i + 1] != offset[i + 1]))  // planes below changed
+      rebase_slab(c.finished[i], c.offset[i], c.offset[i + 1], offset[i], offset[i + 1]);
+    thread_local FastPlane fast_plane;  // its buffers, reused from plane to plane
+    judge(i, fast_plane);
     if (meter) meter->step("slabs");
   });
   if (meter && meter->stopped()) return;
+  c.offset = offset;
   // Across slabs, sequentially (deterministic): removals that make the boundary a
   // 2-manifold at every vertex (manifold.hpp).
   const auto repair_clock = std::chrono::steady_clock::now();
   ManifoldRepair repair =
-      options.manifold_repair ? repair_manifold(planes, work, options.verify, &slabs) : ManifoldRepair{};
+      options.manifold_repair ? repair_manifold(planes, work, options.verify, &c.finished, &fast_ok) : ManifoldRepair{};
   if (proposals) {
     *proposals = RepairProposals{};
     proposals->copy_above.assign(n, 0);
@@ -77,24 +174,40 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   }
   const double repair_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - repair_clock).count();
+  // The slabs' outputs: c.finished, or the slab finished again with the repair's kept set.
+  std::vector<const SlabOutput*> slabs(slab_count);
+  for (std::size_t i = 0; i < slab_count; ++i) slabs[i] = &c.finished[i];
   std::vector<std::size_t> changed;
   for (std::size_t i = 0; i < repair.changed.size(); ++i)
     if (repair.changed[i]) changed.push_back(i);
+  std::vector<SlabOutput> repaired(changed.size());
   parallel_for(changed.size(), threads, [&](std::size_t k) {
     const std::size_t i = changed[k];
-    slabs[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], work[i], options.keep_tets,
-                           options.verify);
+    if (!tets_loaded(work[i])) {  // (the repair has built them, unless it changed them back)
+      std::vector<std::uint8_t> keep = std::move(work[i].keep);
+      work[i].g = build_graph(planes[i], planes[i + 1]);
+      work[i].keep = std::move(keep);
+    }
+    repaired[k] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], work[i], options.keep_tets,
+                              options.verify);
+    c.stale[i] = 1;
   });
+  for (std::size_t k = 0; k < changed.size(); ++k) slabs[changed[k]] = &repaired[k];
+  for (SlabWork& w : work) // the tets the repair built
+    if (!w.g.v.empty()) drop_tets(w);
 
   // The surface: slab faces, then the caps, plane by plane.
   const auto clock = std::chrono::steady_clock::now();
   Statistics& st = r.stats;
-  std::vector<std::array<std::uint32_t, 3>> faces;
+  // The caps (the slab faces stay in the slabs' outputs: the surface is numbered and
+  // written from them directly, with no copy of all faces).
+  std::vector<std::array<std::uint32_t, 3>> caps;
+  std::size_t slab_faces = 0;
   std::size_t passes = 0;
-  for (const SlabOutput& s : slabs) passes = std::max(passes, s.after_non_solid.size());
+  for (const SlabOutput* s : slabs) passes = std::max(passes, s->after_non_solid.size());
   st.tets_after_non_solid.assign(passes, TetCounts{});
   for (std::size_t i = 0; i < slab_count; ++i) {
-    const SlabOutput& s = slabs[i];
+    const SlabOutput& s = *slabs[i];
     if (s.graph.total() > 0) ++st.slabs;
     add(st.tets_graph, s.graph);
     add(st.tets_after_outside, s.after_outside);
@@ -108,7 +221,7 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
     st.seconds.surface += s.surface_seconds;
     for (const auto& m : s.verification)
       st.verification.push_back("slab " + std::to_string(i) + ": " + m);
-    faces.insert(faces.end(), s.faces.begin(), s.faces.end());
+    slab_faces += s.faces.size();
   }
   st.seconds.elimination += repair_seconds;
   st.manifold_removed_tets = repair.removed_tets;
@@ -128,13 +241,13 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
     const std::uint32_t o = offset[i];
     for (std::uint32_t t = 0; t < p.triangle_count(); ++t) {
       if (!p.inside[t]) continue;
-      const bool above = i + 1 < n && !slabs[i].lower_covered.empty() && slabs[i].lower_covered[t];
-      const bool below = i > 0 && !slabs[i - 1].upper_covered.empty() && slabs[i - 1].upper_covered[t];
+      const bool above = i + 1 < n && !slabs[i]->lower_covered.empty() && slabs[i]->lower_covered[t];
+      const bool below = i > 0 && !slabs[i - 1]->upper_covered.empty() && slabs[i - 1]->upper_covered[t];
       const std::uint32_t* c = &p.corner[3 * t];
       if (above && !below) {
-        faces.push_back({o + c[0], o + c[2], o + c[1]});  // solid above: faces down
+        caps.push_back({o + c[0], o + c[2], o + c[1]});  // solid above: faces down
       } else if (below && !above) {
-        faces.push_back({o + c[0], o + c[1], o + c[2]});  // solid below: faces up
+        caps.push_back({o + c[0], o + c[1], o + c[2]});  // solid below: faces up
       } else if (!above && !below) {
         if (inserted_planes && (*inserted_planes)[i]) continue;  // not an input section
 #ifdef STRATA_DEBUG_MANIFOLD
@@ -142,7 +255,8 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
         for (int side = 0; side < 2; ++side) {
           const std::size_t sl = side == 0 ? i : i - 1;
           if ((side == 0 && i + 1 >= n) || (side == 1 && i == 0)) continue;
-          const SlabTets& g = cache ? cache->work[sl].g : SlabTets{};
+          if (!cache || !tets_loaded(cache->work[sl])) continue;  // (tets dropped: see drop_tets)
+          const SlabTets& g = cache->work[sl].g;
           if (g.size() == 0) continue;
           const std::uint32_t tet = side == 0 ? t : g.t1_count + t;
           std::fprintf(stderr, "  slab %zu tet %u v %u %u %u %u nb", sl, tet, g.v[tet][0], g.v[tet][1], g.v[tet][2], g.v[tet][3]);
@@ -150,7 +264,7 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
             const std::int32_t nb = g.n[tet][k];
             std::fprintf(stderr, " %d%s", nb, nb >= 0 && cache->work[sl].keep[nb] ? "K" : "");
           }
-          std::fprintf(stderr, " after(c) %d\n", (int)cache->keep_after_c[sl][tet]);
+          std::fprintf(stderr, "\n");
         }
 #endif
         ++st.uncovered_region_triangles;
@@ -171,7 +285,10 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   // Used vertices, in global order; surface and tets index them.
   const std::uint32_t total = offset[n];
   std::vector<std::uint32_t> index(total, 0xFFFFFFFFu);
-  for (const auto& f : faces)
+  for (const SlabOutput* s : slabs)
+    for (const auto& f : s->faces)
+      for (std::uint32_t x : f) index[x] = 0;
+  for (const auto& f : caps)
     for (std::uint32_t x : f) index[x] = 0;
   // Numbers the marked vertices (ids[x] == 0) in global order, plane by plane, and lists
   // their points.
@@ -187,21 +304,23 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
     }
   };
   number(index, r.surface.vertices);
-  r.surface.triangles.reserve(faces.size());
-  for (const auto& f : faces) r.surface.triangles.push_back({index[f[0]], index[f[1]], index[f[2]]});
+  r.surface.triangles.reserve(slab_faces + caps.size());
+  for (const SlabOutput* s : slabs)
+    for (const auto& f : s->faces) r.surface.triangles.push_back({index[f[0]], index[f[1]], index[f[2]]});
+  for (const auto& f : caps) r.surface.triangles.push_back({index[f[0]], index[f[1]], index[f[2]]});
   st.surface_triangles = r.surface.triangles.size();
 
   if (options.keep_tets) {
     std::vector<std::uint32_t> tindex(total, 0xFFFFFFFFu);
-    for (const SlabOutput& s : slabs)
-      for (const auto& t : s.tets)
+    for (const SlabOutput* s : slabs)
+      for (const auto& t : s->tets)
         for (std::uint32_t x : t) tindex[x] = 0;
     number(tindex, r.tets.vertices);
     for (std::size_t i = 0; i < slab_count; ++i) {
-      for (std::size_t k = 0; k < slabs[i].tets.size(); ++k) {
-        const auto& t = slabs[i].tets[k];
+      for (std::size_t k = 0; k < slabs[i]->tets.size(); ++k) {
+        const auto& t = slabs[i]->tets[k];
         r.tets.tets.push_back({tindex[t[0]], tindex[t[1]], tindex[t[2]], tindex[t[3]]});
-        r.tets.kinds.push_back(slabs[i].kinds[k]);
+        r.tets.kinds.push_back(slabs[i]->kinds[k]);
         r.tets.slabs.push_back(static_cast<std::uint32_t>(i));
       }
     }
