@@ -19,18 +19,20 @@ inline unsigned resolve_threads(unsigned requested) {
   return hw == 0 ? 1 : hw;
 }
 
-/// Calls f(i) for i in [0, count) on up to `threads` threads. If calls throw, every item
-/// still runs and the exception of the lowest failing index is rethrown (deterministic).
+/// Calls f(i, worker) for i in [0, count) on up to `threads` threads; worker in
+/// [0, threads) names the thread making the call (0: the caller), for per-call scratch
+/// space indexed by it. If calls throw, every item still runs and the exception of the
+/// lowest failing index is rethrown (deterministic).
 template <class F>
-void parallel_for(std::size_t count, unsigned threads, F&& f) {
+void parallel_for_workers(std::size_t count, unsigned threads, F&& f) {
   std::vector<std::exception_ptr> errors(count);
   std::atomic<std::size_t> next{0};
-  auto worker = [&] {
+  auto worker = [&](std::size_t w) {
     for (;;) {
       const std::size_t i = next.fetch_add(1);
       if (i >= count) return;
       try {
-        f(i);
+        f(i, w);
       } catch (...) {
         errors[i] = std::current_exception();
       }
@@ -41,11 +43,17 @@ void parallel_for(std::size_t count, unsigned threads, F&& f) {
                                   : 0;
   std::vector<std::thread> pool;
   pool.reserve(helpers);
-  for (std::size_t k = 0; k < helpers; ++k) pool.emplace_back(worker);
-  worker();
+  for (std::size_t k = 0; k < helpers; ++k) pool.emplace_back(worker, k + 1);
+  worker(0);
   for (auto& t : pool) t.join();
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
+}
+
+/// Calls f(i) for i in [0, count) on up to `threads` threads, as parallel_for_workers.
+template <class F>
+void parallel_for(std::size_t count, unsigned threads, F&& f) {
+  parallel_for_workers(count, threads, [&f](std::size_t i, std::size_t) { f(i); });
 }
 
 /// Progress over a fixed number of work units (planes, slabs), reported through the

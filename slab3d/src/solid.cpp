@@ -139,7 +139,8 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
       }
     }
   };
-  parallel_for(slab_count, threads, [&](std::size_t i) {
+  std::vector<FastPlane> fast_planes(std::max(1u, threads));  // per worker: its buffers, reused
+  parallel_for_workers(slab_count, threads, [&](std::size_t i, std::size_t worker) {
     if (meter && meter->stopped()) return;
     const bool same = reuse && !c.plane_changed[i] && !c.plane_changed[i + 1];
     if (!same || c.stale[i]) {
@@ -151,8 +152,7 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
     }
     if (same && (c.offset[i] != offset[i] || c.offset[i + 1] != offset[i + 1]))  // planes below changed
       rebase_slab(c.finished[i], c.offset[i], c.offset[i + 1], offset[i], offset[i + 1]);
-    thread_local FastPlane fast_plane;  // its buffers, reused from plane to plane
-    judge(i, fast_plane);
+    judge(i, fast_planes[worker]);
     if (meter) meter->step("slabs");
   });
   if (meter && meter->stopped()) return;
