@@ -125,6 +125,42 @@ void add_triple(ExactAccumulator& acc, double x, double y, double z, bool negate
 
 namespace {
 
+// The per-triangle terms of the sums below, shared by the separate functions and by
+// volume_and_area_checked() so that both take the same values.
+
+// Adds a . (b x c) to sum and the magnitudes of its six products to magnitude.
+inline void add_triple_products(const Point3& a, const Point3& b, const Point3& c, double& sum,
+                                double& magnitude) {
+  const double p[6] = {a.x * b.y * c.z, a.x * b.z * c.y, a.y * b.z * c.x,
+                       a.y * b.x * c.z, a.z * b.x * c.y, a.z * b.y * c.x};
+  sum += ((p[0] - p[1]) + (p[2] - p[3])) + (p[4] - p[5]);
+  magnitude += ((std::fabs(p[0]) + std::fabs(p[1])) + (std::fabs(p[2]) + std::fabs(p[3]))) +
+               (std::fabs(p[4]) + std::fabs(p[5]));
+}
+
+// The sign volume_sign_filter() proves from the sums of add_triple_products over
+// `terms` = 6N products (precondition: terms <= 2^30), else 0.
+inline int filtered_sign(double sum, double magnitude, double terms) {
+  const double bound = (terms + 4.0) * 0x1p-53 * magnitude * (1.0 + 1e-6);
+  return sum > bound ? 1 : sum < -bound ? -1 : 0;
+}
+
+// Six times the signed volume of the tetrahedron (o, a, b, c).
+inline double volume_term(const Point3& o, const Point3& a, const Point3& b, const Point3& c) {
+  const double ax = a.x - o.x, ay = a.y - o.y, az = a.z - o.z;
+  const double bx = b.x - o.x, by = b.y - o.y, bz = b.z - o.z;
+  const double cx = c.x - o.x, cy = c.y - o.y, cz = c.z - o.z;
+  return ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
+}
+
+// The area of triangle abc.
+inline double area_term(const Point3& a, const Point3& b, const Point3& c) {
+  const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+  const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
+  const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+  return 0.5 * std::sqrt(nx * nx + ny * ny + nz * nz);
+}
+
 // The sign of sum over triangles of a . (b x c) when floating point proves it, else 0.
 // The 6N triple products and their sum, in double, err by at most gamma(6N + 2) * T, T the
 // sum of the products' magnitudes (the standard bounds for products and a recursive
@@ -137,17 +173,9 @@ int volume_sign_filter(const SurfaceMesh& mesh) {
   if (terms > 0x1p30) return 0;
   double sum = 0.0, magnitude = 0.0;
   for (const auto& f : mesh.triangles) {
-    const Point3& a = mesh.vertices[f[0]];
-    const Point3& b = mesh.vertices[f[1]];
-    const Point3& c = mesh.vertices[f[2]];
-    const double p[6] = {a.x * b.y * c.z, a.x * b.z * c.y, a.y * b.z * c.x,
-                         a.y * b.x * c.z, a.z * b.x * c.y, a.z * b.y * c.x};
-    sum += ((p[0] - p[1]) + (p[2] - p[3])) + (p[4] - p[5]);
-    magnitude += ((std::fabs(p[0]) + std::fabs(p[1])) + (std::fabs(p[2]) + std::fabs(p[3]))) +
-                 (std::fabs(p[4]) + std::fabs(p[5]));
+    add_triple_products(mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]], sum, magnitude);
   }
-  const double bound = (terms + 4.0) * 0x1p-53 * magnitude * (1.0 + 1e-6);
-  return sum > bound ? 1 : sum < -bound ? -1 : 0;
+  return filtered_sign(sum, magnitude, terms);
 }
 
 }  // namespace
@@ -192,28 +220,11 @@ detail::VolumeArea detail::volume_and_area_checked(const SurfaceMesh& mesh) {
     const Point3& a = mesh.vertices[f[0]];
     const Point3& b = mesh.vertices[f[1]];
     const Point3& c = mesh.vertices[f[2]];
-    const double p[6] = {a.x * b.y * c.z, a.x * b.z * c.y, a.y * b.z * c.x,
-                         a.y * b.x * c.z, a.z * b.x * c.y, a.z * b.y * c.x};
-    sign_sum += ((p[0] - p[1]) + (p[2] - p[3])) + (p[4] - p[5]);
-    magnitude += ((std::fabs(p[0]) + std::fabs(p[1])) + (std::fabs(p[2]) + std::fabs(p[3]))) +
-                 (std::fabs(p[4]) + std::fabs(p[5]));
-    {
-      const double ax = a.x - o.x, ay = a.y - o.y, az = a.z - o.z;
-      const double bx = b.x - o.x, by = b.y - o.y, bz = b.z - o.z;
-      const double cx = c.x - o.x, cy = c.y - o.y, cz = c.z - o.z;
-      volume += ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
-    }
-    {
-      const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
-      const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
-      const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-      area += 0.5 * std::sqrt(nx * nx + ny * ny + nz * nz);
-    }
+    add_triple_products(a, b, c, sign_sum, magnitude);
+    volume += volume_term(o, a, b, c);
+    area += area_term(a, b, c);
   }
-  if (!(terms > 0x1p30)) {
-    const double bound = (terms + 4.0) * 0x1p-53 * magnitude * (1.0 + 1e-6);
-    r.sign = sign_sum > bound ? 1 : sign_sum < -bound ? -1 : 0;
-  }
+  if (!(terms > 0x1p30)) r.sign = filtered_sign(sign_sum, magnitude, terms);
   if (r.sign == 0) r.sign = exact_volume_sign(mesh);
   r.volume = mesh.triangles.empty() ? 0.0 : volume / 6.0;
   r.area = area;
@@ -226,13 +237,7 @@ double signed_volume(const SurfaceMesh& mesh) {
   const Point3 o = mesh.vertices[mesh.triangles[0][0]];
   double sum = 0.0;
   for (const auto& f : mesh.triangles) {
-    const Point3& a = mesh.vertices[f[0]];
-    const Point3& b = mesh.vertices[f[1]];
-    const Point3& c = mesh.vertices[f[2]];
-    const double ax = a.x - o.x, ay = a.y - o.y, az = a.z - o.z;
-    const double bx = b.x - o.x, by = b.y - o.y, bz = b.z - o.z;
-    const double cx = c.x - o.x, cy = c.y - o.y, cz = c.z - o.z;
-    sum += ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
+    sum += volume_term(o, mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]);
   }
   return sum / 6.0;
 }
@@ -241,13 +246,7 @@ double surface_area(const SurfaceMesh& mesh) {
   detail::require_valid_indices(mesh);
   double sum = 0.0;
   for (const auto& f : mesh.triangles) {
-    const Point3& a = mesh.vertices[f[0]];
-    const Point3& b = mesh.vertices[f[1]];
-    const Point3& c = mesh.vertices[f[2]];
-    const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
-    const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
-    const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-    sum += 0.5 * std::sqrt(nx * nx + ny * ny + nz * nz);
+    sum += area_term(mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]);
   }
   return sum;
 }
