@@ -83,6 +83,37 @@ inline int crossing_determinant_filter(const Point2& a, const Point2& b, const P
   return decide(det, kLiftedDifferenceBound * permanent);
 }
 
+/// The part of a split filter fixed by a corner a and two points p, q (the rows
+/// (p - a, |p-a|^2) and (q - a, |q-a|^2)), with x1, y1 = p - a, x2, y2 = q - a,
+/// h1 = |p-a|^2, h2 = |q-a|^2: the 2x2 minors hx = h1 x2 - h2 x1, hy = h1 y2 - h2 y1,
+/// cross = x1 y2 - x2 y1 and their permanents. NearerFilter and CrossingFilter take their
+/// A, B, C (P, Q, R) from it.
+struct FixedRows {
+  FixedRows() = default;
+  FixedRows(const Point2& a, const Point2& p, const Point2& q) : ax(a.x), ay(a.y) {
+    const double x1 = p.x - a.x, y1 = p.y - a.y;
+    const double x2 = q.x - a.x, y2 = q.y - a.y;
+    const double h1 = x1 * x1 + y1 * y1;
+    const double h2 = x2 * x2 + y2 * y2;
+    hx = h1 * x2 - h2 * x1;
+    hy = h1 * y2 - h2 * y1;
+    const double x1y2 = x1 * y2, x2y1 = x2 * y1;
+    cross = x1y2 - x2y1;
+    phx = h1 * std::fabs(x2) + h2 * std::fabs(x1);
+    phy = h1 * std::fabs(y2) + h2 * std::fabs(y1);
+    pcross = std::fabs(x1y2) + std::fabs(x2y1);
+  }
+  /// |v-a|^2 and |w-a|^2.
+  void lift(const Point2& v, const Point2& w, double& hv, double& hw) const {
+    const double vx = v.x - ax, vy = v.y - ay, wx = w.x - ax, wy = w.y - ay;
+    hv = vx * vx + vy * vy;
+    hw = wx * wx + wy * wy;
+  }
+  double ax = 0, ay = 0;            // the corner a the rows are translated by
+  double hx = 0, hy = 0, cross = 0;  // the minors
+  double phx = 0, phy = 0, pcross = 0;  // their permanents
+};
+
 /// nearer_determinant_filter split in two: the part that depends only on the triangle
 /// abc, computed once (`NearerFilter f(a, b, c)`), and per question `f.sign(v, w)`. The
 /// determinant is the same polynomial regrouped along the row (v - w, |v-a|^2 - |w-a|^2):
@@ -103,34 +134,20 @@ inline int crossing_determinant_filter(const Point2& a, const Point2& b, const P
 /// the exact sign either way.
 struct NearerFilter {
   NearerFilter() = default;
-  NearerFilter(const Point2& a, const Point2& b, const Point2& c) : ax(a.x), ay(a.y) {
-    const double x1 = b.x - a.x, y1 = b.y - a.y;
-    const double x2 = c.x - a.x, y2 = c.y - a.y;
-    const double h1 = x1 * x1 + y1 * y1;
-    const double h2 = x2 * x2 + y2 * y2;
-    ca = h1 * x2 - h2 * x1;
-    cb = h1 * y2 - h2 * y1;
-    const double x1y2 = x1 * y2, x2y1 = x2 * y1;
-    cc = x1y2 - x2y1;
-    pa = h1 * std::fabs(x2) + h2 * std::fabs(x1);
-    pb = h1 * std::fabs(y2) + h2 * std::fabs(y1);
-    pc = std::fabs(x1y2) + std::fabs(x2y1);
-  }
+  NearerFilter(const Point2& a, const Point2& b, const Point2& c) : rows(a, b, c) {}
   /// = the sign nearer_determinant_filter(a, b, c, v, w) proves, or 0.
   int sign(const Point2& v, const Point2& w) const { return sign(v, w, v.x - w.x, v.y - w.y); }
   /// The same given x3 = v.x - w.x and y3 = v.y - w.y (rounded: the values sign(v, w)
   /// computes), for a caller asking about one v, w and many triangles.
   int sign(const Point2& v, const Point2& w, double x3, double y3) const {
-    const double vx = v.x - ax, vy = v.y - ay, wx = w.x - ax, wy = w.y - ay;
-    const double hv = vx * vx + vy * vy, hw = wx * wx + wy * wy;
+    double hv, hw;
+    rows.lift(v, w, hv, hw);
     const double h3 = hv - hw;
-    const double det = (y3 * ca - x3 * cb) + h3 * cc;
-    const double permanent = (std::fabs(y3) * pa + std::fabs(x3) * pb) + (hv + hw) * pc;
+    const double det = (y3 * rows.hx - x3 * rows.hy) + h3 * rows.cross;  // A = hx, B = hy, C = cross
+    const double permanent = (std::fabs(y3) * rows.phx + std::fabs(x3) * rows.phy) + (hv + hw) * rows.pcross;
     return -decide(det, kLiftedDifferenceBound * permanent);
   }
-  double ax = 0, ay = 0;     // the corner a the rows are translated by
-  double ca = 0, cb = 0, cc = 0;  // A, B, C above
-  double pa = 0, pb = 0, pc = 0;  // their permanents
+  FixedRows rows;  // of (a, b, c)
 };
 
 /// crossing_determinant_filter split in two the same way: the rows (b - a, |b-a|^2) and
@@ -142,32 +159,18 @@ struct NearerFilter {
 /// (P, Q 7; R 4; h2 = hd - hc 5; k = 10; the permanent 11), so the same bound holds.
 struct CrossingFilter {
   CrossingFilter() = default;
-  CrossingFilter(const Point2& a, const Point2& b, const Point2& e) : ax(a.x), ay(a.y) {
-    const double x1 = b.x - a.x, y1 = b.y - a.y;
-    const double x3 = e.x - a.x, y3 = e.y - a.y;
-    const double h1 = x1 * x1 + y1 * y1;
-    const double h3 = x3 * x3 + y3 * y3;
-    cp = h1 * y3 - h3 * y1;
-    cq = h1 * x3 - h3 * x1;
-    const double x1y3 = x1 * y3, x3y1 = x3 * y1;
-    cr = x1y3 - x3y1;
-    pp = h1 * std::fabs(y3) + h3 * std::fabs(y1);
-    pq = h1 * std::fabs(x3) + h3 * std::fabs(x1);
-    pr = std::fabs(x1y3) + std::fabs(x3y1);
-  }
+  CrossingFilter(const Point2& a, const Point2& b, const Point2& e) : rows(a, b, e) {}
   /// = the sign crossing_determinant_filter(a, b, c, d, e) proves, or 0.
   int sign(const Point2& c, const Point2& d) const {
     const double x2 = d.x - c.x, y2 = d.y - c.y;
-    const double cx = c.x - ax, cy = c.y - ay, dx = d.x - ax, dy = d.y - ay;
-    const double hc = cx * cx + cy * cy, hd = dx * dx + dy * dy;
+    double hc, hd;
+    rows.lift(c, d, hc, hd);
     const double h2 = hd - hc;
-    const double det = (x2 * cp - y2 * cq) - h2 * cr;
-    const double permanent = (std::fabs(x2) * pp + std::fabs(y2) * pq) + (hc + hd) * pr;
+    const double det = (x2 * rows.hy - y2 * rows.hx) - h2 * rows.cross;  // P = hy, Q = hx, R = cross
+    const double permanent = (std::fabs(x2) * rows.phy + std::fabs(y2) * rows.phx) + (hc + hd) * rows.pcross;
     return decide(det, kLiftedDifferenceBound * permanent);
   }
-  double ax = 0, ay = 0;
-  double cp = 0, cq = 0, cr = 0;
-  double pp = 0, pq = 0, pr = 0;
+  FixedRows rows;  // of (a, b, e)
 };
 
 // Out of line (predicates.cpp): the exact stages.
