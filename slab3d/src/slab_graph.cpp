@@ -361,8 +361,19 @@ int t2_edge_slot(std::uint32_t e) { return kT2Slot[e % 3]; }
 
 SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
   SlabTets g;
+  build_graph(lower, upper, g);
+  return g;
+}
+
+void build_graph(const PlaneMesh& lower, const PlaneMesh& upper, SlabTets& g) {
+  g.v.clear();
+  g.n.clear();
+  g.kind.clear();
+  g.t12_lower_edge.clear();
+  g.t12_upper_edge.clear();
+  g.t1_count = g.t2_count = 0;
   g.lower_vertices = static_cast<std::uint32_t>(lower.vertex_count());
-  if (lower.triangle_count() == 0 || upper.triangle_count() == 0) return g;
+  if (lower.triangle_count() == 0 || upper.triangle_count() == 0) return;
   const std::uint32_t nl = g.lower_vertices;
 
   // t1 and t2: each plane triangle with the nearest site of the other plane.
@@ -542,7 +553,6 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
     for (std::int32_t x : nb) unlinked |= x == kUnlinked;
   }
   if (unlinked) inconsistent("a face has no neighbour");
-  return g;
 }
 
 }  // namespace strata::slab3d

@@ -52,6 +52,9 @@ struct SlabTets {
 /// G (walks start from the previous answer). Throws std::logic_error if the walks find an
 /// inconsistent overlay (an internal error: it cannot happen for valid triangulations).
 SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper);
+/// The same into g: its previous contents are replaced, and its vectors' storage is
+/// reused (build_solid recycles it from slab to slab: no fresh memory per slab).
+void build_graph(const PlaneMesh& lower, const PlaneMesh& upper, SlabTets& g);
 
 /// For tests: slot (0..3) of the face of a t1 (lower) or t2 (upper) that contains the
 /// edge of half-edge e of its plane triangle.

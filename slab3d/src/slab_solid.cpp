@@ -18,8 +18,15 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 SlabWork eliminate_slab(const PlaneMesh& lower, const PlaneMesh& upper, bool verify) {
   SlabWork w;
+  eliminate_slab(lower, upper, verify, w);
+  return w;
+}
+
+void eliminate_slab(const PlaneMesh& lower, const PlaneMesh& upper, bool verify, SlabWork& w) {
+  w.keep = std::vector<std::uint8_t>();  // the slab's own (drop_tets keeps it)
+  w.verification.clear();
   auto clock = std::chrono::steady_clock::now();
-  w.g = build_graph(lower, upper);  // (a) graph G
+  build_graph(lower, upper, w.g);  // (a) graph G, in w's storage
   const SlabTets& g = w.g;
   w.graph_seconds = seconds_since(clock);
   w.graph.t1 = g.t1_count;  // every tet, by kind (SlabTets numbers t1, t2, then t12)
@@ -36,7 +43,6 @@ SlabWork eliminate_slab(const PlaneMesh& lower, const PlaneMesh& upper, bool ver
   w.after_outside = count_kept(g, w.keep);
   w.after_non_solid = remove_non_solid(g, w.keep);  // (c) non-solid connections
   w.elimination_seconds = seconds_since(clock);
-  return w;
 }
 
 SlabOutput process_slab(const PlaneMesh& lower, const PlaneMesh& upper, std::uint32_t lower_offset,

@@ -51,17 +51,27 @@ struct SlabWork {
 
 /// Graph G (and its tiling check if verify), (b) and (c).
 SlabWork eliminate_slab(const PlaneMesh& lower, const PlaneMesh& upper, bool verify);
+/// The same into w, every field replaced; the storage of w.g and w.admissible is reused
+/// (e.g. a spare that drop_tets filled), w.keep is new.
+void eliminate_slab(const PlaneMesh& lower, const PlaneMesh& upper, bool verify, SlabWork& w);
 
 /// w.g holds its tets (not only their counts).
 inline bool tets_loaded(const SlabWork& w) { return w.g.size() == w.keep.size(); }
 
 /// Frees w's tets and its admissible set, keeping their counts and w.keep: a slab costs
 /// then 1 byte per tet until a stage needs its tets again (build_graph gives them back).
-inline void drop_tets(SlabWork& w) {
+/// With `spare`, their storage moves there instead of being freed, for the next slab
+/// (eliminate_slab into the spare): memory freed and taken again slab after slab would
+/// be returned to the system and touched afresh each time.
+inline void drop_tets(SlabWork& w, SlabWork* spare = nullptr) {
   SlabTets counts;
   counts.lower_vertices = w.g.lower_vertices;
   counts.t1_count = w.g.t1_count;
   counts.t2_count = w.g.t2_count;
+  if (spare) {
+    spare->g = std::move(w.g);
+    spare->admissible = std::move(w.admissible);
+  }
   w.g = std::move(counts);
   w.admissible = std::vector<std::uint8_t>();
 }

@@ -112,7 +112,7 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   std::mutex judge_mutex;
   std::vector<std::uint8_t> done(slab_count, 0), judged(n, 0), sides(slab_count, 0), needed(slab_count, 0);
   std::vector<std::uint8_t> fast_ok(offset[n], 0);  // per vertex: the repair's fast test passes
-  auto judge = [&](std::size_t i, FastPlane& fast_plane) {
+  auto judge = [&](std::size_t i, FastPlane& fast_plane, SlabWork& spare) {
     std::size_t ready[2];
     std::size_t count = 0;
     {
@@ -135,16 +135,22 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
       const std::size_t q = ready[k];
       for (std::size_t s = q >= 1 ? q - 1 : q; s <= q && s < slab_count; ++s) {
         if (!clear[k]) needed[s] = 1;
-        if (++sides[s] == 2 && !needed[s]) drop_tets(work[s]);
+        if (++sides[s] == 2 && !needed[s]) drop_tets(work[s], &spare);
       }
     }
   };
-  std::vector<FastPlane> fast_planes(std::max(1u, threads));  // per worker: its buffers, reused
+  // Per worker: FastPlane's buffers, and the storage of the tets of the last slab it
+  // dropped, reused for its next slab.
+  std::vector<FastPlane> fast_planes(std::max(1u, threads));
+  std::vector<SlabWork> spares(std::max(1u, threads));
   parallel_for_workers(slab_count, threads, [&](std::size_t i, std::size_t worker) {
     if (meter && meter->stopped()) return;
     const bool same = reuse && !c.plane_changed[i] && !c.plane_changed[i + 1];
     if (!same || c.stale[i]) {
-      work[i] = eliminate_slab(planes[i], planes[i + 1], options.verify);
+      SlabWork w = std::move(spares[worker]);
+      spares[worker] = SlabWork{};
+      eliminate_slab(planes[i], planes[i + 1], options.verify, w);
+      work[i] = std::move(w);
       if (!same)
         c.finished[i] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], work[i],
                                     options.keep_tets, options.verify);
@@ -152,7 +158,7 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
     }
     if (same && (c.offset[i] != offset[i] || c.offset[i + 1] != offset[i + 1]))  // planes below changed
       rebase_slab(c.finished[i], c.offset[i], c.offset[i + 1], offset[i], offset[i + 1]);
-    judge(i, fast_planes[worker]);
+    judge(i, fast_planes[worker], spares[worker]);
     if (meter) meter->step("slabs");
   });
   if (meter && meter->stopped()) return;
