@@ -724,8 +724,11 @@ std::vector<VoronoiEdge> PlaneTriangulation::internal_skeleton() const {
   return out;
 }
 
-std::vector<VoronoiEdge> PlaneTriangulation::external_skeleton() const {
-  std::vector<VoronoiEdge> out;
+// Calls visit(t, i) for every edge of external_skeleton(), in its order: edge i of an
+// outside triangle t that is not a contour piece, once (from the lower triangle id, or
+// from t when the other side is infinite).
+template <class Visit>
+void PlaneTriangulation::for_each_external_dual_edge(Visit&& visit) const {
   for (TriangleId t = 0; t < tri_.triangle_count(); ++t) {
     if (is_inside(t) || tri_.is_infinite(t)) continue;
     const Triangle& tr = tri_.triangle(t);
@@ -733,9 +736,17 @@ std::vector<VoronoiEdge> PlaneTriangulation::external_skeleton() const {
       const TriangleId u = tr.n[i];
       if ((contour_bits(t) >> i) & 1u) continue;
       if (!tri_.is_infinite(u) && u < t) continue;
-      out.push_back({t, u, tr.v[kNext[i]], tr.v[kPrev[i]]});
+      visit(t, i);
     }
   }
+}
+
+std::vector<VoronoiEdge> PlaneTriangulation::external_skeleton() const {
+  std::vector<VoronoiEdge> out;
+  for_each_external_dual_edge([&](TriangleId t, int i) {
+    const Triangle& tr = tri_.triangle(t);
+    out.push_back({t, tr.n[i], tr.v[kNext[i]], tr.v[kPrev[i]]});
+  });
   return out;
 }
 
@@ -762,35 +773,30 @@ void PlaneTriangulation::for_each_external_voronoi_edge(Emit&& emit) const {
   for (TriangleId t = 0; t < f; ++t) {
     if (!is_inside(t) && !tri_.is_infinite(t)) centre[t] = circumcenter(t);
   }
-  for (TriangleId t = 0; t < f; ++t) {
-    if (is_inside(t) || tri_.is_infinite(t)) continue;
-    const Triangle& tr = tri_.triangle(t);
+  for_each_external_dual_edge([&](TriangleId t, int i) {
     const geom::Point2 c0 = centre[t];
-    if (!finite_point(c0)) continue;
-    for (int i = 0; i < 3; ++i) {
-      const TriangleId u = tr.n[i];
-      if ((contour_bits(t) >> i) & 1u) continue;
-      const bool ray = tri_.is_infinite(u);
-      if (!ray && u < t) continue;
-      const VertexId ea = tr.v[kNext[i]];
-      const VertexId eb = tr.v[kPrev[i]];
-      geom::Point2 d;
-      if (ray) {
-        const geom::Point2& a = tri_.point(ea);
-        const geom::Point2& b = tri_.point(eb);
-        d = {b.y - a.y, -(b.x - a.x)};  // right of a->b: out of the hull
-      } else {
-        // (u is outside too, across an edge that is not a contour piece; were it not, its
-        // centre is computed here.)
-        const geom::Point2 c1 = is_inside(u) ? circumcenter(u) : centre[u];
-        if (!finite_point(c1)) continue;
-        d = {c1.x - c0.x, c1.y - c0.y};
-      }
-      const std::uint32_t ca = contour(ea);
-      const std::uint32_t cb = contour(eb);
-      emit(c0, d, ray, ca != kNoContour && cb != kNoContour && ca != cb);
+    if (!finite_point(c0)) return;
+    const Triangle& tr = tri_.triangle(t);
+    const TriangleId u = tr.n[i];
+    const bool ray = tri_.is_infinite(u);
+    const VertexId ea = tr.v[kNext[i]];
+    const VertexId eb = tr.v[kPrev[i]];
+    geom::Point2 d;
+    if (ray) {
+      const geom::Point2& a = tri_.point(ea);
+      const geom::Point2& b = tri_.point(eb);
+      d = {b.y - a.y, -(b.x - a.x)};  // right of a->b: out of the hull
+    } else {
+      // (u is outside too, across an edge that is not a contour piece; were it not, its
+      // centre is computed here.)
+      const geom::Point2 c1 = is_inside(u) ? circumcenter(u) : centre[u];
+      if (!finite_point(c1)) return;
+      d = {c1.x - c0.x, c1.y - c0.y};
     }
-  }
+    const std::uint32_t ca = contour(ea);
+    const std::uint32_t cb = contour(eb);
+    emit(c0, d, ray, ca != kNoContour && cb != kNoContour && ca != cb);
+  });
 }
 
 namespace {

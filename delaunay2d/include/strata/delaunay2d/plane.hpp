@@ -264,6 +264,8 @@ class PlaneTriangulation {
   bool fix_obtuse_angles(std::vector<VertexId>& work, std::vector<VertexId>& touched,
                          const std::vector<std::uint8_t>& inside_left);
   void classify();
+  template <class Visit>
+  void for_each_external_dual_edge(Visit&& visit) const;
   template <class Emit>
   void for_each_external_voronoi_edge(Emit&& emit) const;
   VertexId split_missing_piece(VertexId a);
