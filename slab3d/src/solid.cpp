@@ -189,11 +189,7 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   std::vector<SlabOutput> repaired(changed.size());
   parallel_for(changed.size(), threads, [&](std::size_t k) {
     const std::size_t i = changed[k];
-    if (!tets_loaded(work[i])) {  // (the repair has built them, unless it changed them back)
-      std::vector<std::uint8_t> keep = std::move(work[i].keep);
-      work[i].g = build_graph(planes[i], planes[i + 1]);
-      work[i].keep = std::move(keep);
-    }
+    if (!tets_loaded(work[i])) build_graph(planes[i], planes[i + 1], work[i].g);  // (else built by the repair)
     repaired[k] = finish_slab(planes[i], planes[i + 1], offset[i], offset[i + 1], work[i], options.keep_tets,
                               options.verify);
     c.stale[i] = 1;
