@@ -231,7 +231,6 @@ STRATA_TEST(tiling_check_catches_corruption) {
     slab3d::SlabTets g = good;
     g.v.pop_back();
     g.n.pop_back();
-    g.kind.pop_back();
     CHECK(!slab3d::check_slab_tiling(lo, up, g).ok);
   }
   {  // a broken link

@@ -44,7 +44,7 @@ SlabCheck check_slab_tiling(const PlaneMesh& lower, const PlaneMesh& upper, cons
                             bool hull_faces_exhaustive) {
   const SlabPoints sp{lower, upper, g.lower_vertices};
   const std::uint32_t total = g.lower_vertices + static_cast<std::uint32_t>(upper.vertex_count());
-  if (g.v.size() != g.n.size() || g.v.size() != g.kind.size()) return {false, "array sizes differ"};
+  if (g.v.size() != g.n.size()) return {false, "array sizes differ"};
   if (lower.triangle_count() == 0 || upper.triangle_count() == 0) {
     return g.v.empty() ? SlabCheck{} : SlabCheck{false, "tets without two triangulated planes"};
   }
@@ -64,22 +64,20 @@ SlabCheck check_slab_tiling(const PlaneMesh& lower, const PlaneMesh& upper, cons
                                : below == 1 ? geom::TetKind::T2
                                : below == 2 ? geom::TetKind::T12
                                             : geom::TetKind{};
-    if (g.kind[t] != want) return fail("kind does not match the planes of the vertices", t);
+    if (g.kind(t) != want) return fail("kind (its slot range) does not match the planes of the vertices", t);
     if (t < g.t1_count) {
       std::array<std::uint32_t, 3> a{v[0], v[1], v[2]}, b{lower.corner[3 * t], lower.corner[3 * t + 1],
                                                           lower.corner[3 * t + 2]};
       std::sort(a.begin(), a.end());
       std::sort(b.begin(), b.end());
-      if (a != b || g.kind[t] != geom::TetKind::T1) return fail("t1 facet is not its lower triangle", t);
+      if (a != b) return fail("t1 facet is not its lower triangle", t);
     } else if (t < g.t1_count + g.t2_count) {
       const std::size_t u = t - g.t1_count;
       std::array<std::uint32_t, 3> a{v[0], v[1], v[2]},
           b{sp.nl + upper.corner[3 * u], sp.nl + upper.corner[3 * u + 1], sp.nl + upper.corner[3 * u + 2]};
       std::sort(a.begin(), a.end());
       std::sort(b.begin(), b.end());
-      if (a != b || g.kind[t] != geom::TetKind::T2) return fail("t2 facet is not its upper triangle", t);
-    } else if (g.kind[t] != geom::TetKind::T12) {
-      return fail("tet after the t1 and t2 is not a t12", t);
+      if (a != b) return fail("t2 facet is not its upper triangle", t);
     }
     if (geom::orient3d(sp.p(v[0]), sp.p(v[1]), sp.p(v[2]), sp.p(v[3])) <= 0)
       return fail("tet not positively oriented (or flat)", t);

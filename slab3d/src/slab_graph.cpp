@@ -368,7 +368,6 @@ SlabTets build_graph(const PlaneMesh& lower, const PlaneMesh& upper) {
 void build_graph(const PlaneMesh& lower, const PlaneMesh& upper, SlabTets& g) {
   g.v.clear();
   g.n.clear();
-  g.kind.clear();
   g.t12_lower_edge.clear();
   g.t12_upper_edge.clear();
   g.t1_count = g.t2_count = 0;
@@ -386,7 +385,6 @@ void build_graph(const PlaneMesh& lower, const PlaneMesh& upper, SlabTets& g) {
   const std::size_t expected = 3 * (std::size_t{g.t1_count} + g.t2_count);
   g.v.reserve(expected);
   g.n.reserve(expected);
-  g.kind.reserve(expected);
   const std::size_t expected_t12 = expected - g.t1_count - g.t2_count;
   g.t12_lower_edge.reserve(expected_t12);
   g.t12_upper_edge.reserve(expected_t12);
@@ -394,13 +392,11 @@ void build_graph(const PlaneMesh& lower, const PlaneMesh& upper, SlabTets& g) {
     const std::uint32_t* c = &lower.corner[3 * t];
     g.v.push_back({c[0], c[2], c[1], kNone});  // apex set by the walks
     g.n.push_back({kUnlinked, kUnlinked, kUnlinked, kPlaneFace});
-    g.kind.push_back(geom::TetKind::T1);
   }
   for (std::uint32_t t = 0; t < g.t2_count; ++t) {
     const std::uint32_t* c = &upper.corner[3 * t];
     g.v.push_back({nl + c[0], nl + c[1], nl + c[2], kNone});
     g.n.push_back({kUnlinked, kUnlinked, kUnlinked, kPlaneFace});
-    g.kind.push_back(geom::TetKind::T2);
   }
 
   // t12: walk along the Voronoi edge of every lower edge ab, from the circumcentre of
@@ -443,7 +439,6 @@ void build_graph(const PlaneMesh& lower, const PlaneMesh& upper, SlabTets& g) {
 
   // The t12 of every upper edge (its half-edge of smaller index).
   const std::uint32_t first_t12 = g.t1_count + g.t2_count;
-  g.kind.resize(g.v.size(), geom::TetKind::T12);  // the walks appended only t12
   const std::size_t t12_count = g.v.size() - first_t12;
   std::vector<std::uint32_t> offset(upper.corner.size() + 1, 0);
   for (std::uint32_t f : g.t12_upper_edge) ++offset[f + 1];

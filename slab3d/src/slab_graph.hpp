@@ -37,13 +37,17 @@ struct SlabTets {
   std::vector<std::array<std::uint32_t, 4>> v;
   /// n[t][k]: the tet across the face opposite v[t][k], or kHullFace / kPlaneFace.
   std::vector<std::array<std::int32_t, 4>> n;
-  std::vector<geom::TetKind> kind;
   /// Per t12 (index t - t1_count - t2_count): a half-edge of its lower edge ab and of its
   /// upper edge cd (for the region class of the edges).
   std::vector<std::uint32_t> t12_lower_edge;
   std::vector<std::uint32_t> t12_upper_edge;
 
   std::uint32_t first_t12() const { return t1_count + t2_count; }
+  /// The kind of tet t, from its slot range: t1 in [0, t1_count), t2 up to first_t12(),
+  /// t12 after.
+  geom::TetKind kind(std::size_t t) const {
+    return t < t1_count ? geom::TetKind::T1 : t < first_t12() ? geom::TetKind::T2 : geom::TetKind::T12;
+  }
   std::size_t size() const { return v.size(); }
 };
 

@@ -89,7 +89,7 @@ SlabOutput finish_slab(const PlaneMesh& lower, const PlaneMesh& upper, std::uint
       if (!keep[t]) continue;
       const std::array<std::uint32_t, 4>& tv = g.v[t];
       out.tets.push_back({global(tv[0]), global(tv[1]), global(tv[2]), global(tv[3])});
-      out.kinds.push_back(g.kind[t]);
+      out.kinds.push_back(g.kind(t));
     }
   }
   out.surface_seconds = seconds_since(clock);
