@@ -9,6 +9,12 @@
 #include "predicates_cross_inline.hpp"  // geom::fast: the same predicates, filters inlined
 #include "strata/geom/predicates.hpp"
 
+#if defined(__GNUC__)
+#define STRATA_NO_INLINE __attribute__((noinline))
+#else
+#define STRATA_NO_INLINE
+#endif
+
 namespace strata::slab3d {
 namespace {
 
@@ -64,21 +70,33 @@ struct PendingFace {
 
 /// The Voronoi cells of the upper plane as rings: for each site s, its outgoing
 /// half-edges counter-clockwise from out_edge[s] (ring(s)), and whether s is on the hull.
+/// Per ring position also the triangle of that half-edge and the neighbour it leads to
+/// (the walks ask both several times per position), and per half-edge its position in
+/// its start's ring (a walk entering a cell across an edge finds its place at once).
 /// Built once per slab: every walk visits a cell several times.
 class CellRings {
  public:
-  explicit CellRings(const PlaneMesh& m) : begin_(m.vertex_count() + 1, 0), edges_(m.corner.size()) {
+  struct Slot {
+    std::uint32_t tri;        // triangle of the ring half-edge (its circumcentre: a cell vertex)
+    std::uint32_t neighbour;  // end of the ring half-edge (the cell edge's other site)
+  };
+  explicit CellRings(const PlaneMesh& m)
+      : begin_(m.vertex_count() + 1, 0), edges_(m.corner.size()), slots_(m.corner.size()), pos_(m.corner.size()) {
     for (std::uint32_t e = 0; e < m.corner.size(); ++e) ++begin_[m.corner[e] + 1];
     for (std::size_t v = 1; v < begin_.size(); ++v) begin_[v] += begin_[v - 1];
     hull_.assign(m.vertex_count(), 0);
     for (std::uint32_t s = 0; s < m.vertex_count(); ++s) {
-      std::uint32_t* out = &edges_[begin_[s]];
-      const std::uint32_t* const last = &edges_[0] + begin_[s + 1];
+      const std::uint32_t first = begin_[s];
+      std::uint32_t k = first;
+      const std::uint32_t last = begin_[s + 1];
       const std::uint32_t start = m.out_edge[s];
       std::uint32_t e = start;
       for (;;) {
-        if (out == last) inconsistent("a vertex ring is longer than its degree");
-        *out++ = e;
+        if (k == last) inconsistent("a vertex ring is longer than its degree");
+        edges_[k] = e;
+        slots_[k] = {e / 3, m.corner[next_he(e)]};
+        pos_[e] = k - first;
+        ++k;
         const std::int32_t t = m.twin[prev_he(e)];
         if (t < 0) {
           hull_[s] = 1;
@@ -87,16 +105,21 @@ class CellRings {
         e = static_cast<std::uint32_t>(t);
         if (e == start) break;
       }
-      if (out != last) inconsistent("a vertex ring is shorter than its degree");
+      if (k != last) inconsistent("a vertex ring is shorter than its degree");
     }
   }
   const std::uint32_t* ring(std::uint32_t s) const { return &edges_[begin_[s]]; }
+  const Slot* slots(std::uint32_t s) const { return &slots_[begin_[s]]; }
   std::size_t size(std::uint32_t s) const { return begin_[s + 1] - begin_[s]; }
   bool hull(std::uint32_t s) const { return hull_[s] != 0; }
+  /// Position of half-edge e in ring(corner[e]).
+  std::uint32_t position(std::uint32_t e) const { return pos_[e]; }
 
  private:
   std::vector<std::uint32_t> begin_;
   std::vector<std::uint32_t> edges_;
+  std::vector<Slot> slots_;
+  std::vector<std::uint32_t> pos_;
   std::vector<std::uint8_t> hull_;
 };
 
@@ -151,20 +174,33 @@ class EdgeWalker {
     crossing_ready_ = false;
   }
 
-  /// The Voronoi edge of ab, inside the cell of s (entered across the cell edge shared
-  /// with `came`, or starting inside the cell when came == kNone), leaves the cell across
-  /// the upper Voronoi edge of sw: returns true with w and a half-edge h of sw.
-  /// With a known target, the edge ends in the target cell (cells are convex: the
+  /// The Voronoi edge of ab, inside the cell of s (starting inside the cell when `first`,
+  /// else entered across the cell edge the previous exit() crossed: s is its w), leaves
+  /// the cell across the upper Voronoi edge of sw: returns true with w and a half-edge h
+  /// of sw. With a known target, the edge ends in the target cell (cells are convex: the
   /// segment never leaves the cell of its far end), so no crossing needs the o2 test.
-  bool exit(std::uint32_t s, std::uint32_t came, std::uint32_t& w, std::uint32_t& h) {
+  bool exit(std::uint32_t s, bool first, std::uint32_t& w, std::uint32_t& h) {
     if (s == target_) return false;
     out_ = rings_.ring(s);
+    slot_ = rings_.slots(s);
     m_ = rings_.size(s);
     s_ = s;
-    const std::size_t k = rings_.hull(s) ? exit_hull_cell(came) : exit_cell(came);
-    if (k == kNoEdge || !ends_later(neighbour(k))) return false;
-    w = neighbour(k);
-    h = k < m_ ? out_[k] : prev_he(out_[m_ - 1]);
+    const std::size_t k = rings_.hull(s) ? exit_hull_cell(first) : exit_cell(first);
+    if (k == kNoEdge) return false;
+    const std::uint32_t next = neighbour(k);
+    if (!ends_later(next)) return false;
+    w = next;
+    // The position of the crossed edge in the ring of w, where the walk goes on: the
+    // twin of s -> w (none on the hull: then s is w's last neighbour, position m), or,
+    // across the last ray of a hull cell, h = w -> s itself.
+    if (k < m_) {
+      h = out_[k];
+      const std::int32_t th = upper_.twin[h];
+      entry_ = th >= 0 ? rings_.position(static_cast<std::uint32_t>(th)) : rings_.size(next);
+    } else {
+      h = prev_he(out_[m_ - 1]);
+      entry_ = rings_.position(h);
+    }
     return true;
   }
 
@@ -185,15 +221,15 @@ class EdgeWalker {
   // the circumcentres of triangles i-1 and i (cyclically); at a hull vertex edge 0 and
   // edge m are the rays of the two hull edges.
   std::uint32_t neighbour(std::size_t i) const {
-    return i < m_ ? upper_.corner[next_he(out_[i])] : upper_.corner[prev_he(out_[m_ - 1])];
+    return i < m_ ? slot_[i].neighbour : upper_.corner[prev_he(out_[m_ - 1])];
   }
   // Side of the circumcentre of the triangle of ring edge i.
-  int vertex_side(std::size_t i) { return tri_side(out_[i] / 3); }
+  int vertex_side(std::size_t i) { return tri_side(slot_[i].tri); }
 
   // The exit edge of an interior cell, or kNoEdge if the line misses it (the sides never
   // change: not possible for consistent predicates, and then the walk stops here).
-  std::size_t exit_cell(std::uint32_t came) {
-    if (came == kNone) {
+  std::size_t exit_cell(bool first) {
+    if (first) {
       // Scan from vertex 0 towards the a-to-b change: forwards through a run nearer to
       // a, backwards through a run nearer to b.
       if (vertex_side(0) > 0) {
@@ -205,9 +241,8 @@ class EdgeWalker {
       }
       return kNoEdge;
     }
-    std::size_t j = 0;
-    while (j < m_ && neighbour(j) != came) ++j;
-    if (j == m_) inconsistent("a walk entered a cell from a non-neighbour");
+    const std::size_t j = entry_;
+    if (j >= m_) inconsistent("a walk entered an inner cell across a hull edge");
     // Entered across edge j (vertex j-1 nearer to b, vertex j nearer to a): the exit is
     // where the run nearer to a that starts at vertex j ends.
     const int entry = vertex_side(j);
@@ -226,15 +261,14 @@ class EdgeWalker {
     if (p == m_ + 1) return ray_side(false);
     return vertex_side(p - 1);
   }
-  std::size_t exit_hull_cell(std::uint32_t came) {
-    if (came == kNone) {
+  std::size_t exit_hull_cell(bool first) {
+    if (first) {
       for (std::size_t i = 0; i <= m_; ++i)
         if (chain_side(i) > 0 && chain_side(i + 1) < 0) return i;
       return kNoEdge;
     }
-    std::size_t j = 0;
-    while (j <= m_ && neighbour(j) != came) ++j;
-    if (j > m_) inconsistent("a walk entered a cell from a non-neighbour");
+    const std::size_t j = entry_;
+    if (j > m_) inconsistent("a walk entered a cell across a non-edge");
     for (std::size_t i = j + 1; i <= m_; ++i)
       if (chain_side(i) != chain_side(i + 1)) return i;
     for (std::size_t i = j; i-- > 0;)
@@ -244,15 +278,24 @@ class EdgeWalker {
 
   // +1 if a is nearer than b to the circumcentre of upper triangle t, else -1.
   int tri_side(std::uint32_t t) { return stamp_[t] == walk_ ? side_[t] : new_tri_side(t); }
+  // = geom::nearer_to_circumcenter_sos(T, a, b): a and b are distinct vertices (distinct
+  // ranks), so its first test (the same rank) never answers; then the split filter, and
+  // the exact stage out of line (it needs the triangle's corners and ranks, which the
+  // filter does not).
   int new_tri_side(std::uint32_t t) {
-    const std::uint32_t* c = &upper_.corner[3 * t];
-    // PlaneMesh triangles are counter-clockwise.
-    const int sd = geom::fast::nearer_to_circumcenter_ccw_sos(
-        circle_[t], upper_.points[c[0]], upper_.rank(c[0]), upper_.points[c[1]], upper_.rank(c[1]),
-        upper_.points[c[2]], upper_.rank(c[2]), a_, ra_, b_, rb_, abx_, aby_);
-    if (sd == 0) inconsistent("a circumcentre on both sides of a bisector");
+    int sd = circle_[t].sign(a_, b_, abx_, aby_);
+    if (sd == 0) sd = exact_tri_side(t);
     stamp_[t] = walk_;
     side_[t] = static_cast<std::int8_t>(sd);
+    return sd;
+  }
+  STRATA_NO_INLINE int exact_tri_side(std::uint32_t t) const {
+    const std::uint32_t* c = &upper_.corner[3 * t];
+    // PlaneMesh triangles are counter-clockwise.
+    const int sd = geom::detail::nearer_sos_exact(upper_.points[c[0]], upper_.rank(c[0]), upper_.points[c[1]],
+                                                  upper_.rank(c[1]), upper_.points[c[2]], upper_.rank(c[2]), a_,
+                                                  ra_, b_, rb_, 1);
+    if (sd == 0) inconsistent("a circumcentre on both sides of a bisector");
     return sd;
   }
   // Side of the far end of a hull ray of s: the ray of hull edge s -> w (first) or
@@ -294,6 +337,8 @@ class EdgeWalker {
   std::uint32_t target_ = kNone;
   std::uint32_t end_ = 0;
   const std::uint32_t* out_ = nullptr;
+  const CellRings::Slot* slot_ = nullptr;
+  std::uint32_t entry_ = 0;  // after exit() returned true: the ring position the walk enters w at
   std::uint32_t s_ = 0;
   std::size_t m_ = 0;
   std::uint32_t ia_ = 0, ib_ = 0, io2_ = 0;
@@ -320,9 +365,9 @@ void walk_lower_edge(SlabTets& g, const PlaneMesh& lower, const PlaneMesh& upper
   std::uint32_t prev_tet = e / 3;
   int prev_slot = kT1Slot[e % 3];
   std::uint32_t s = apex;
-  std::uint32_t came = kNone;
+  bool first = true;
   std::uint32_t w = 0, h = 0;
-  for (std::size_t steps = 0; walker.exit(s, came, w, h); ++steps) {
+  for (std::size_t steps = 0; walker.exit(s, first, w, h); ++steps) {
     if (steps > upper.vertex_count()) inconsistent("a Voronoi edge walk does not end");
     const std::uint32_t t = static_cast<std::uint32_t>(g.v.size());
     // orient3d(a, b, s, w) has the sign of (b - a) x (w - s) when a, b lie below s, w.
@@ -342,7 +387,7 @@ void walk_lower_edge(SlabTets& g, const PlaneMesh& lower, const PlaneMesh& upper
     link(g, t, 3, prev_tet, prev_slot);  // face a b s, opposite w
     prev_tet = t;
     prev_slot = 2;  // face a b w, opposite s
-    came = s;
+    first = false;
     s = w;
   }
   walker.set_end_cell(s);
