@@ -433,15 +433,14 @@ void build_graph(const PlaneMesh& lower, const PlaneMesh& upper, SlabTets& g) {
   const std::size_t expected_t12 = expected - g.t1_count - g.t2_count;
   g.t12_lower_edge.reserve(expected_t12);
   g.t12_upper_edge.reserve(expected_t12);
-  for (std::uint32_t t = 0; t < g.t1_count; ++t) {
-    const std::uint32_t* c = &lower.corner[3 * t];
-    g.v.push_back({c[0], c[2], c[1], kNone});  // apex set by the walks
-    g.n.push_back({kUnlinked, kUnlinked, kUnlinked, kPlaneFace});
-  }
-  for (std::uint32_t t = 0; t < g.t2_count; ++t) {
-    const std::uint32_t* c = &upper.corner[3 * t];
-    g.v.push_back({nl + c[0], nl + c[1], nl + c[2], kNone});
-    g.n.push_back({kUnlinked, kUnlinked, kUnlinked, kPlaneFace});
+  g.v.resize(std::size_t{g.t1_count} + g.t2_count);
+  g.n.assign(g.v.size(), {kUnlinked, kUnlinked, kUnlinked, kPlaneFace});
+  {
+    std::array<std::uint32_t, 4>* out = g.v.data();
+    const std::uint32_t* c = lower.corner.data();
+    for (std::uint32_t t = 0; t < g.t1_count; ++t, c += 3) *out++ = {c[0], c[2], c[1], kNone};  // apex set by the walks
+    c = upper.corner.data();
+    for (std::uint32_t t = 0; t < g.t2_count; ++t, c += 3) *out++ = {nl + c[0], nl + c[1], nl + c[2], kNone};
   }
 
   // t12: walk along the Voronoi edge of every lower edge ab, from the circumcentre of
@@ -588,10 +587,12 @@ void build_graph(const PlaneMesh& lower, const PlaneMesh& upper, SlabTets& g) {
     for (std::uint32_t t = 0; t < g.t2_count; ++t) g.v[g.t1_count + t][3] = apex_upper[t];
   }
 
-  bool unlinked = false;  // one test at the end: the loop has no branch
-  for (const auto& nb : g.n) {
-    for (std::int32_t x : nb) unlinked |= x == kUnlinked;
-  }
+  // One test at the end, over the neighbours as one flat array: the loop has no branch
+  // (and vectorizes).
+  const std::int32_t* nb = g.n.empty() ? nullptr : g.n[0].data();
+  const std::size_t nb_count = 4 * g.n.size();
+  int unlinked = 0;
+  for (std::size_t i = 0; i < nb_count; ++i) unlinked |= nb[i] == kUnlinked;
   if (unlinked) inconsistent("a face has no neighbour");
 }
 
