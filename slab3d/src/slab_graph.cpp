@@ -481,16 +481,18 @@ void build_graph(const PlaneMesh& lower, const PlaneMesh& upper, SlabTets& g) {
     }
   }
 
-  // The t12 of every upper edge (its half-edge of smaller index).
+  // The t12 of every upper edge (its half-edge f of smaller index) as a list: head[f] the
+  // last one (kNone if none), next[t - first_t12] the one before t.
   const std::uint32_t first_t12 = g.t1_count + g.t2_count;
-  const std::size_t t12_count = g.v.size() - first_t12;
-  std::vector<std::uint32_t> offset(upper.corner.size() + 1, 0);
-  for (std::uint32_t f : g.t12_upper_edge) ++offset[f + 1];
-  for (std::size_t i = 1; i < offset.size(); ++i) offset[i] += offset[i - 1];
-  std::vector<std::uint32_t> by_edge(t12_count);
-  {
-    std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
-    for (std::uint32_t k = 0; k < t12_count; ++k) by_edge[fill[g.t12_upper_edge[k]]++] = first_t12 + k;
+  struct {
+    std::vector<std::uint32_t> head, next;
+  } chains;
+  chains.head.assign(upper.corner.size(), kNone);
+  chains.next.resize(g.t12_upper_edge.size());
+  for (std::uint32_t k = 0; k < g.t12_upper_edge.size(); ++k) {
+    std::uint32_t& head = chains.head[g.t12_upper_edge[k]];
+    chains.next[k] = head;
+    head = first_t12 + k;
   }
   // Around every upper edge cd: the chain of t12 holding it runs along cd's Voronoi edge
   // across the lower cells u0 ... uk, consecutive t12 sharing the face c d u_i. The ends
@@ -498,6 +500,7 @@ void build_graph(const PlaneMesh& lower, const PlaneMesh& upper, SlabTets& g) {
   // near_left tells which is which: that t2 shares the face c d u with the chain's end.
   // Without t12, cd lies in one lower cell and its two t2 share their apex and the face.
   std::vector<PendingFace> pending(nl);
+  std::vector<std::uint32_t> flat;  // the inner upper edges without t12 (their half-edge f)
   std::vector<std::uint32_t> chain_ends;  // the lower vertices of the current chain's faces
   auto set_apex = [&](std::uint32_t t, std::uint32_t x) {
     if (apex_upper[t] == kNone) apex_upper[t] = x;
@@ -509,9 +512,10 @@ void build_graph(const PlaneMesh& lower, const PlaneMesh& upper, SlabTets& g) {
     const std::int32_t tf = upper.twin[f];
     if (tf >= 0 && static_cast<std::uint32_t>(tf) < f) continue;
     const std::uint32_t ft = static_cast<std::uint32_t>(tf);  // valid when tf >= 0
-    if (offset[f] == offset[f + 1]) {
+    if (chains.head[f] == kNone) {
       if (tf >= 0) {
         link(g, t2_tet(f), kT2Slot[f % 3], t2_tet(ft), kT2Slot[ft % 3]);
+        flat.push_back(f);
       } else {
         g.n[t2_tet(f)][kT2Slot[f % 3]] = kHullFace;
       }
@@ -520,8 +524,9 @@ void build_graph(const PlaneMesh& lower, const PlaneMesh& upper, SlabTets& g) {
     // Faces c d u of the chain: a vertex u held by two t12 links them; one held by a
     // single t12 is an end of the chain.
     chain_ends.clear();
-    for (std::uint32_t k = offset[f]; k < offset[f + 1]; ++k) {
-      const std::uint32_t t = by_edge[k];
+    // (The order along the list does not matter: links are symmetric, and each end is
+    // told apart by near_left.)
+    for (std::uint32_t t = chains.head[f]; t != kNone; t = chains.next[t - first_t12]) {
       for (int i = 0; i < 2; ++i) {
         const std::uint32_t u = g.v[t][i];
         const int slot = 1 - i;  // face c d v_i, opposite v_{1-i}
@@ -556,8 +561,18 @@ void build_graph(const PlaneMesh& lower, const PlaneMesh& upper, SlabTets& g) {
     }
     if (!end_found[0] || !end_found[1]) inconsistent("a chain around an edge is not closed");
   }
-  {  // Spread across edges without t12; a region of such edges with no apex yet (the
-     // upper plane within one lower cell) gets one by a greedy walk.
+  bool every_apex = true;
+  for (std::uint32_t t = 0; t < g.t2_count; ++t) every_apex &= apex_upper[t] != kNone;
+  if (every_apex) {
+    // Nothing to spread: only the check that the two t2 across each edge without t12
+    // have one apex (the spread below does it edge by edge).
+    for (std::uint32_t f : flat) {
+      if (apex_upper[f / 3] != apex_upper[static_cast<std::uint32_t>(upper.twin[f]) / 3])
+        inconsistent("a Voronoi edge without crossings joins two cells");
+    }
+    for (std::uint32_t t = 0; t < g.t2_count; ++t) g.v[g.t1_count + t][3] = apex_upper[t];
+  } else {  // Spread across edges without t12; a region of such edges with no apex yet
+            // (the upper plane within one lower cell) gets one by a greedy walk.
     std::vector<std::uint32_t> queue;
     for (std::uint32_t t = 0; t < g.t2_count; ++t)
       if (apex_upper[t] != kNone) queue.push_back(t);
@@ -568,7 +583,7 @@ void build_graph(const PlaneMesh& lower, const PlaneMesh& upper, SlabTets& g) {
           const std::int32_t te = upper.twin[e];
           if (te < 0) continue;
           const std::uint32_t f = std::min(e, static_cast<std::uint32_t>(te));
-          if (offset[f] != offset[f + 1]) continue;
+          if (chains.head[f] != kNone) continue;
           const std::uint32_t u = static_cast<std::uint32_t>(te) / 3;
           if (apex_upper[u] == kNone) {
             apex_upper[u] = apex_upper[t];
