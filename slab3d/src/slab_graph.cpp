@@ -246,11 +246,24 @@ class EdgeWalker {
     // Entered across edge j (vertex j-1 nearer to b, vertex j nearer to a): the exit is
     // where the run nearer to a that starts at vertex j ends.
     const int entry = vertex_side(j);
-    for (std::size_t d = 1, i = j + 1; d < m_; ++d, ++i) {
-      if (i == m_) i = 0;
-      if (vertex_side(i) != entry) return i;
+    // The vertices change side twice around the cell (at the entry and at the exit), so
+    // the test can start halfway round, where a line through the cell tends to leave it:
+    // if that vertex p is still in the run, the exit is the first change after p, else
+    // it is just after the last vertex of the run before p.
+    std::size_t p = j + m_ / 2;
+    if (p >= m_) p -= m_;
+    if (vertex_side(p) == entry) {
+      for (std::size_t i = p + 1;; ++i) {
+        if (i == m_) i = 0;
+        if (i == j) return kNoEdge;
+        if (vertex_side(i) != entry) return i;
+      }
     }
-    return kNoEdge;
+    for (std::size_t i = p;;) {
+      const std::size_t before = i == 0 ? m_ - 1 : i - 1;
+      if (before == j || vertex_side(before) == entry) return i;
+      i = before;
+    }
   }
 
   // The same at a hull vertex: the cell boundary is the chain ray 0, vertices 0 .. m-1,
