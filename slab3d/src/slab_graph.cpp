@@ -574,21 +574,20 @@ void build_graph(const PlaneMesh& lower, const PlaneMesh& upper, SlabTets& g) {
     }
     if (!end_found[0] || !end_found[1]) inconsistent("a chain around an edge is not closed");
   }
-  bool every_apex = true;
-  for (std::uint32_t t = 0; t < g.t2_count; ++t) every_apex &= apex_upper[t] != kNone;
-  if (every_apex) {
-    // Nothing to spread: only the check that the two t2 across each edge without t12
-    // have one apex (the spread below does it edge by edge).
-    for (std::uint32_t f : flat) {
-      if (apex_upper[f / 3] != apex_upper[static_cast<std::uint32_t>(upper.twin[f]) / 3])
-        inconsistent("a Voronoi edge without crossings joins two cells");
-    }
-    for (std::uint32_t t = 0; t < g.t2_count; ++t) g.v[g.t1_count + t][3] = apex_upper[t];
-  } else {  // Spread across edges without t12; a region of such edges with no apex yet
-            // (the upper plane within one lower cell) gets one by a greedy walk.
+  {  // Across each inner edge without t12 the two t2 share their apex: check it where
+     // both are known, and spread it where one is; a region of such edges with no apex
+     // yet (the upper plane within one lower cell) gets one by a greedy walk.
     std::vector<std::uint32_t> queue;
-    for (std::uint32_t t = 0; t < g.t2_count; ++t)
-      if (apex_upper[t] != kNone) queue.push_back(t);
+    for (std::uint32_t f : flat) {
+      const std::uint32_t x = f / 3, y = static_cast<std::uint32_t>(upper.twin[f]) / 3;
+      if (apex_upper[x] != kNone && apex_upper[y] != kNone) {
+        if (apex_upper[x] != apex_upper[y]) inconsistent("a Voronoi edge without crossings joins two cells");
+      } else if (apex_upper[x] != kNone) {
+        queue.push_back(x);
+      } else if (apex_upper[y] != kNone) {
+        queue.push_back(y);
+      }
+    }
     for (std::uint32_t seed = 0;; ++seed) {
       for (std::size_t head = 0; head < queue.size(); ++head) {
         const std::uint32_t t = queue[head];
