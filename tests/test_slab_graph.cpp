@@ -108,6 +108,49 @@ STRATA_TEST(random_real_points_match_brute_force) {
   }
 }
 
+// Upper points clustered inside one lower Voronoi cell: many upper edges have no t12, so
+// their triangles get the apex by the spread across such edges (from the triangles around
+// the cluster, or by a greedy walk when the whole upper plane lies in one cell).
+STRATA_TEST(upper_clusters_inside_one_lower_cell_match_brute_force) {
+  Rng rng{6};
+  for (int round = 0; round < 40; ++round) {
+    std::vector<geom::Point2> a, b;
+    const int na = 3 + rng.below(5);
+    for (int i = 0; i < na; ++i) a.push_back({10 * rng.unit(), 10 * rng.unit()});
+    const geom::Point2 centre = a[rng.below(na)];
+    const int nb = 4 + rng.below(6);
+    for (int i = 0; i < nb; ++i) b.push_back({centre.x + 0.2 * rng.unit() - 0.1, centre.y + 0.2 * rng.unit() - 0.1});
+    const int far = round % 3;  // 0: the whole upper plane in one cell
+    for (int i = 0; i < far; ++i) b.push_back({10 * rng.unit(), 10 * rng.unit()});
+    if (test::all_collinear(a) || test::all_collinear(b)) continue;
+    matches_brute_force(a, b, 0.0, 0.5 + rng.unit(), 5);
+    matches_brute_force(b, a, 0.0, 0.5 + rng.unit(), 5);
+  }
+}
+
+// Cells with many vertices, cocircular ones included: the upper plane is a centre and
+// points of the circle x^2 + y^2 = 25 (the exit search around a cell starts halfway from
+// the entry), the lower plane random integer points.
+STRATA_TEST(high_degree_cells_match_brute_force) {
+  const std::vector<geom::Point2> circle = {{5, 0},  {4, 3},  {3, 4},  {0, 5},   {-3, 4},  {-4, 3},
+                                            {-5, 0}, {-4, -3}, {-3, -4}, {0, -5}, {3, -4}, {4, -3}};
+  Rng rng{7};
+  for (int round = 0; round < 30; ++round) {
+    std::vector<geom::Point2> b = {{0, 0}};
+    for (const geom::Point2& p : circle)
+      if (rng.below(4) != 0) b.push_back(p);
+    std::vector<geom::Point2> a;
+    const int na = 3 + rng.below(4);
+    while (static_cast<int>(a.size()) < na) {
+      const geom::Point2 p{static_cast<double>(rng.below(11)) - 5, static_cast<double>(rng.below(11)) - 5};
+      if (std::find(a.begin(), a.end(), p) == a.end()) a.push_back(p);
+    }
+    if (test::all_collinear(a) || test::all_collinear(b)) continue;
+    matches_brute_force(a, b, 0.0, 1.0 + rng.below(2), 1);
+    matches_brute_force(b, a, 0.0, 1.0 + rng.below(2), 1);
+  }
+}
+
 STRATA_TEST(larger_slabs_tile_the_hull) {
   Rng rng{5};
   for (int round = 0; round < 6; ++round) {
