@@ -614,12 +614,11 @@ void build_graph(const PlaneMesh& lower, const PlaneMesh& upper, SlabTets& g) {
     for (std::uint32_t t = 0; t < g.t2_count; ++t) g.v[g.t1_count + t][3] = apex_upper[t];
   }
 
-  // One test at the end, over the neighbours as one flat array: the loop has no branch
-  // (and vectorizes).
-  const std::int32_t* nb = g.n.empty() ? nullptr : g.n[0].data();
-  const std::size_t nb_count = 4 * g.n.size();
+  // One test at the end: the loop has no branch (and vectorizes). Each row is read as its
+  // own four entries (indexing one std::array past its end would be undefined).
   int unlinked = 0;
-  for (std::size_t i = 0; i < nb_count; ++i) unlinked |= nb[i] == kUnlinked;
+  for (const std::array<std::int32_t, 4>& nb : g.n)
+    unlinked |= (nb[0] == kUnlinked) | (nb[1] == kUnlinked) | (nb[2] == kUnlinked) | (nb[3] == kUnlinked);
   if (unlinked) inconsistent("a face has no neighbour");
 }
 
