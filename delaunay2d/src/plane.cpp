@@ -953,12 +953,11 @@ struct ClippedSegment {
 
 // One sample of a phase-0 walk from a to b, kept for phase 1, which walks the same
 // segment from the same end with the same steps while it is outside the region: the
-// location of the sample at parameter u, found by tri_.locate(x, hint), and where the
-// segment leaves that triangle.
+// location of the sample at parameter u (locate_walk: the same from any hint), and where
+// the segment leaves that triangle.
 struct WalkSample {
   double u;
   Location loc;
-  TriangleId hint;
   double out;
   int edge;
   bool leaves;
@@ -1012,10 +1011,6 @@ class FaceCache {
   std::size_t mask_ = 0;
 };
 
-bool same_location(const Location& l, const Location& r) {
-  return l.kind == r.kind && l.triangle == r.triangle && l.index == r.index;
-}
-
 // The location "strictly inside finite triangle t".
 Location face_location(TriangleId t) {
   Location loc;
@@ -1024,11 +1019,10 @@ Location face_location(TriangleId t) {
   return loc;
 }
 
-// Point location for the walks of step (d), equal to t.locate(x, hint) (the walks'
-// results, and the hint of the next call, are those of locate): when x is strictly
-// inside the finite triangle `guess` (the neighbour across the edge the walk left by,
-// exactly: three orientation predicates), locate finds that triangle too, from any start
-// (a point strictly inside one triangle is in no other); else locate itself is asked.
+// t.locate(x, hint), faster when x is strictly inside the finite triangle `guess` (the
+// neighbour across the edge the walk left by, exactly: three orientation predicates):
+// locate finds that triangle too, from any start (a point strictly inside one triangle is
+// in no other); else locate itself is asked.
 Location locate_along(const Triangulation& t, const geom::Point2& x, TriangleId hint,
                       TriangleId guess) {
   if (guess != kNoTriangle) {
@@ -1052,6 +1046,119 @@ Location locate_along(const Triangulation& t, const geom::Point2& x, TriangleId 
     }
   }
   return t.locate(x, hint);
+}
+
+bool finite_triangle(const Triangle& tr) {
+  return std::max(tr.v[0], std::max(tr.v[1], tr.v[2])) != kInfiniteVertex;
+}
+
+// x in the relative interior of edge loc.index of finite triangle loc.triangle: the
+// triangle of the two on that edge that the walk x -> far goes into (ends of the edge
+// strictly on either side of the line x far); when that does not tell (the walk along the
+// edge), the lower triangle id. On a hull edge, the finite triangle.
+Location canonical_edge(const Triangulation& t, const Location& loc, const geom::Point2& x,
+                        const geom::Point2& far) {
+  const Triangle& tr = t.triangle(loc.triangle);
+  const TriangleId n = tr.n[loc.index];
+  const Triangle& nt = t.triangle(n);
+  if (!finite_triangle(nt)) return loc;
+  // The edge p -> q has loc.triangle on its left: the walk goes into it when p is left
+  // of x -> far and q right of it.
+  const int sp = geom::fast::orient2d(x, far, t.point(tr.v[kNext[loc.index]]));
+  const int sq = geom::fast::orient2d(x, far, t.point(tr.v[kPrev[loc.index]]));
+  const bool here = sp > 0 && sq < 0 ? true : sp < 0 && sq > 0 ? false : loc.triangle < n;
+  if (here) return loc;
+  Location r = loc;
+  r.triangle = n;
+  r.index = nt.n[0] == loc.triangle ? 0 : nt.n[1] == loc.triangle ? 1 : 2;
+  return r;
+}
+
+// x equal to vertex v (loc's vertex): the finite triangle around v whose corner at v holds
+// the direction x -> far (its other corners right-or-on then left-or-on the line x far,
+// not both on); the lower id if two do (the walk along an edge); if none does (v on the
+// hull, the walk going out of it), the lowest id of the finite triangles around v.
+Location canonical_vertex(const Triangulation& t, const Location& loc, const geom::Point2& x,
+                          const geom::Point2& far) {
+  const VertexId v = t.triangle(loc.triangle).v[loc.index];
+  const TriangleId first = t.incident_triangle(v);
+  TriangleId best = kNoTriangle;
+  TriangleId lowest = kNoTriangle;
+  TriangleId tri = first;
+  do {
+    const Triangle& tr = t.triangle(tri);
+    const int i = tr.v[0] == v ? 0 : tr.v[1] == v ? 1 : 2;
+    if (finite_triangle(tr)) {
+      lowest = std::min(lowest, tri);
+      const int s1 = geom::fast::orient2d(x, far, t.point(tr.v[kNext[i]]));
+      const int s2 = geom::fast::orient2d(x, far, t.point(tr.v[kPrev[i]]));
+      if (s1 <= 0 && s2 >= 0 && (s1 != 0 || s2 != 0)) best = std::min(best, tri);
+    }
+    tri = tr.n[kNext[i]];
+  } while (tri != first);
+  Location r = loc;
+  r.triangle = best != kNoTriangle ? best : lowest;
+  const Triangle& rt = t.triangle(r.triangle);
+  r.index = rt.v[0] == v ? 0 : rt.v[1] == v ? 1 : 2;
+  return r;
+}
+
+// x strictly beyond the hull edge of infinite triangle loc.triangle: the infinite triangle
+// of the hull edge p -> q by which the ray x -> far enters the hull, i.e. the edge x sees
+// (strictly) with p right of the line x far and q left of or on it. The hull edges x sees
+// are a chain, seen from x in angular order, so along it the sides change at most once:
+// the search goes on along p -> q from an edge with q right, back from one with p left or
+// on, and stops at the end of the chain. Kind None when the ray does not enter the hull
+// (x sees no such edge): the rest of the walk is beyond the hull.
+Location canonical_outside(const Triangulation& t, const Location& loc, const geom::Point2& x,
+                           const geom::Point2& far) {
+  TriangleId tri = loc.triangle;
+  int dir = 0;  // +1: on, along p -> q; -1: back
+  for (;;) {
+    const Triangle& tr = t.triangle(tri);
+    const int inf = tr.v[0] == kInfiniteVertex ? 0 : tr.v[1] == kInfiniteVertex ? 1 : 2;
+    const geom::Point2& p = t.point(tr.v[kNext[inf]]);
+    const geom::Point2& q = t.point(tr.v[kPrev[inf]]);
+    if (dir != 0 && !(geom::fast::orient2d(p, q, x) > 0)) return Location{};  // chain's end
+    const int sp = geom::fast::orient2d(x, far, p);
+    const int sq = geom::fast::orient2d(x, far, q);
+    if (sp < 0 && sq >= 0) {
+      Location r;
+      r.kind = Location::Kind::Outside;
+      r.triangle = tri;
+      r.index = inf;
+      return r;
+    }
+    if (dir == 0) {
+      // p left or on, q right: the change along the chain is the other one (the line x far
+      // meets the hull behind x). The ray does not go towards the line of p q (the hull
+      // is on the far side of it): it never reaches the hull.
+      if (sp >= 0 && sq < 0) return Location{};
+      if (geom::cross_of_differences(p, q, x, far) >= 0) return Location{};
+      dir = sq < 0 ? 1 : -1;
+    }
+    tri = dir > 0 ? tr.n[kNext[inf]] : tr.n[kPrev[inf]];
+  }
+}
+
+// The location of sample x of a walk towards `far`, the same from any hint and guess
+// (so the walks' results do not depend on where the previous walk ended): inside a
+// triangle, that triangle; otherwise the rules of canonical_edge, canonical_vertex and
+// canonical_outside (along the direction x -> far; x == far, the walk's last sample:
+// the lower-id rules, and None beyond the hull).
+Location locate_walk(const Triangulation& t, const geom::Point2& x, const geom::Point2& far,
+                     TriangleId hint, TriangleId guess) {
+  const Location loc = locate_along(t, x, hint, guess);
+  switch (loc.kind) {
+    case Location::Kind::Edge:
+      return canonical_edge(t, loc, x, far);
+    case Location::Kind::Vertex:
+      return canonical_vertex(t, loc, x, far);
+    case Location::Kind::Outside:
+      return canonical_outside(t, loc, x, far);
+    default:
+      return loc;
+  }
 }
 
 }  // namespace
@@ -1114,12 +1221,13 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
     walks += clipped[k].walked ? (segments[k].separates ? 3 : 1) : 0;
   }
   FaceCache ends(walks);
-  const auto locate_sample = [&](const geom::Point2& x, TriangleId guess, bool first) {
+  const auto locate_sample = [&](const geom::Point2& x, const geom::Point2& far, TriangleId guess,
+                                 bool first) {
     if (first) {
       const TriangleId t = ends.find(x);
       if (t != kNoTriangle) return face_location(t);
     }
-    const Location loc = locate_along(tri_, x, hint, guess);
+    const Location loc = locate_walk(tri_, x, far, hint, guess);
     if (first && loc.kind == Location::Kind::Face) ends.add(x, loc.triangle);
     return loc;
   };
@@ -1133,15 +1241,14 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
     for (double u = 0; u <= len;) {
       const geom::Point2 x = lerp(a, b, u / len);
       if (!snapped_in_range(x)) break;
-      const TriangleId from = hint;
-      const Location loc = locate_sample(x, guess, u == 0);
+      const Location loc = locate_sample(x, b, guess, u == 0);
       if (loc.kind == Location::Kind::None) break;
       hint = loc.triangle;
       const Triangle& tr = tri_.triangle(loc.triangle);
       bool leaves = false;
       int edge = -1;
       const double out = exit_parameter(tri_, tr, a, ab, len, u, leaves, &edge);
-      if (keep) samples.push_back({u, loc, from, out, edge, leaves});
+      if (keep) samples.push_back({u, loc, out, edge, leaves});
       if (!leaves || out > len) break;
       if (edge >= 0 && ((contour_bits(loc.triangle) >> edge) & 1u)) {
         VertexId p = tr.v[kNext[edge]];
@@ -1194,21 +1301,16 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
     for (double u = 0; u <= len;) {
       const geom::Point2 x = lerp(a, b, u / len);
       if (!snapped_in_range(x)) break;
-      // The sample is phase 0's if at the same u (the same point) and located from the
-      // same hint, or inside one triangle (then any hint finds it).
+      // The sample is phase 0's if at the same u (the same point: the same location).
       Location loc;
       const WalkSample* same = nullptr;
       if (kept != kept_end && kept->u == u) {
-        if (kept->loc.kind == Location::Kind::Face || kept->hint == hint) {
-          loc = kept->loc;
-        } else {
-          loc = locate_sample(x, guess, u == 0);
-        }
-        if (same_location(loc, kept->loc)) same = kept++;
+        loc = kept->loc;
+        same = kept++;
       } else {
-        loc = locate_sample(x, guess, u == 0);
+        kept = kept_end;
+        loc = locate_sample(x, b, guess, u == 0);
       }
-      if (same == nullptr) kept = kept_end;
       if (loc.kind == Location::Kind::None) break;
       hint = loc.triangle;
       const Triangle& tr = tri_.triangle(loc.triangle);
