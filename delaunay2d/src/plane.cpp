@@ -1023,8 +1023,8 @@ Location face_location(TriangleId t) {
 // neighbour across the edge the walk left by, exactly: three orientation predicates):
 // locate finds that triangle too, from any start (a point strictly inside one triangle is
 // in no other); else locate itself is asked.
-Location locate_along(const Triangulation& t, const geom::Point2& x, TriangleId hint,
-                      TriangleId guess) {
+STRATA_ALWAYS_INLINE inline Location locate_along(const Triangulation& t, const geom::Point2& x,
+                                                 TriangleId hint, TriangleId guess) {
   if (guess != kNoTriangle) {
     const Triangle& tr = t.triangle(guess);
     if (std::max(tr.v[0], std::max(tr.v[1], tr.v[2])) != kInfiniteVertex) {
@@ -1146,8 +1146,9 @@ Location canonical_outside(const Triangulation& t, const Location& loc, const ge
 // triangle, that triangle; otherwise the rules of canonical_edge, canonical_vertex and
 // canonical_outside (along the direction x -> far; x == far, the walk's last sample:
 // the lower-id rules, and None beyond the hull).
-Location locate_walk(const Triangulation& t, const geom::Point2& x, const geom::Point2& far,
-                     TriangleId hint, TriangleId guess) {
+STRATA_ALWAYS_INLINE inline Location locate_walk(const Triangulation& t, const geom::Point2& x,
+                                                const geom::Point2& far, TriangleId hint,
+                                                TriangleId guess) {
   const Location loc = locate_along(t, x, hint, guess);
   switch (loc.kind) {
     case Location::Kind::Edge:
