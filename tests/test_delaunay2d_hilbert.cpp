@@ -13,24 +13,28 @@
 
 using strata::delaunay2d::hilbert_key;
 using strata::delaunay2d::hilbert_order;
+using strata::delaunay2d::hilbert_order_coarse;
 using strata::delaunay2d::kHilbertBits;
+using strata::delaunay2d::kHilbertCoarseBits;
 
 namespace {
 
 constexpr std::uint32_t kSide = 1u << kHilbertBits;
+constexpr std::uint32_t kCoarseSide = 1u << kHilbertCoarseBits;
 
 // The direct definition: at each scale add the quadrant's offset, then rotate/reflect the
 // coordinates so that the sub-square is in standard position.
-std::uint64_t reference_key(std::uint32_t x, std::uint32_t y) {
+// (side: the grid's side, a power of two; kSide unless told.)
+std::uint64_t reference_key(std::uint32_t x, std::uint32_t y, std::uint32_t side = kSide) {
   std::uint64_t key = 0;
-  for (std::uint32_t s = kSide / 2; s > 0; s /= 2) {
+  for (std::uint32_t s = side / 2; s > 0; s /= 2) {
     const std::uint32_t rx = (x & s) ? 1u : 0u;
     const std::uint32_t ry = (y & s) ? 1u : 0u;
     key += static_cast<std::uint64_t>(s) * s * ((3u * rx) ^ ry);
     if (ry == 0) {
       if (rx == 1) {
-        x = kSide - 1 - x;
-        y = kSide - 1 - y;
+        x = side - 1 - x;
+        y = side - 1 - y;
       }
       std::swap(x, y);
     }
@@ -95,7 +99,9 @@ STRATA_TEST(hilbert_keys_of_a_corner_block_are_a_path_of_neighbours) {
 // hilbert_order against its definition: indices sorted by (key, index), the key of a point
 // being that of its cell on the grid hilbert_order lays over the bounding box (the same
 // mapping, restated; the order of the pairs is what the radix sort must reproduce).
-std::vector<std::uint32_t> reference_order(const std::vector<strata::geom::Point2>& points) {
+// (side: that grid's side, kSide for hilbert_order, 2^kHilbertCoarseBits for the coarse one.)
+std::vector<std::uint32_t> reference_order(const std::vector<strata::geom::Point2>& points,
+                                           std::uint32_t side = kSide) {
   double lo_x = points[0].x, hi_x = points[0].x, lo_y = points[0].y, hi_y = points[0].y;
   for (const auto& p : points) {
     lo_x = std::min(lo_x, p.x);
@@ -104,14 +110,14 @@ std::vector<std::uint32_t> reference_order(const std::vector<strata::geom::Point
     hi_y = std::max(hi_y, p.y);
   }
   const double span = std::max(hi_x * 0.5 - lo_x * 0.5, hi_y * 0.5 - lo_y * 0.5);
-  const double cells = static_cast<double>(kSide - 1);
+  const double cells = static_cast<double>(side - 1);
   const double scale = span > 0 ? cells / span * 0.5 : 0.0;
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
   for (std::uint32_t i = 0; i < points.size(); ++i) {
     const double fx = (points[i].x * 0.5 - lo_x * 0.5) * scale;
     const double fy = (points[i].y * 0.5 - lo_y * 0.5) * scale;
     keyed.push_back({reference_key(static_cast<std::uint32_t>(std::clamp(fx, 0.0, cells)),
-                                   static_cast<std::uint32_t>(std::clamp(fy, 0.0, cells))),
+                                   static_cast<std::uint32_t>(std::clamp(fy, 0.0, cells)), side),
                      i});
   }
   std::sort(keyed.begin(), keyed.end());
@@ -120,11 +126,12 @@ std::vector<std::uint32_t> reference_order(const std::vector<strata::geom::Point
   return order;
 }
 
-STRATA_TEST(hilbert_order_sorts_by_key_then_index) {
+STRATA_TEST(hilbert_order_sorts_by_key_then_index) {  // and hilbert_order_coarse on its grid
   // Sizes on both sides of the switch to the radix sort, with repeated points (equal
   // keys: ties by index), clustered points (keys sharing their high digits) and spread ones.
   std::uint64_t state = 0x2545F4914F6CDD1Dull;
   int mismatches = 0;
+  int coarse_mismatches = 0;
   for (const std::size_t n : {1u, 2u, 7u, 255u, 256u, 257u, 1000u, 5000u, 20000u}) {
     for (int kind = 0; kind < 3; ++kind) {
       std::vector<strata::geom::Point2> pts;
@@ -137,10 +144,13 @@ STRATA_TEST(hilbert_order_sorts_by_key_then_index) {
         if (kind == 2) pts.push_back({1e6 + x * 1e-6, -5.0 + y * 1e-9});           // a cluster
       }
       if (hilbert_order(pts) != reference_order(pts)) ++mismatches;
+      if (hilbert_order_coarse(pts) != reference_order(pts, kCoarseSide)) ++coarse_mismatches;
     }
   }
   CHECK_EQ(mismatches, 0);
+  CHECK_EQ(coarse_mismatches, 0);
   CHECK(hilbert_order({}).empty());
+  CHECK(hilbert_order_coarse({}).empty());
 }
 
 STRATA_TEST_MAIN()

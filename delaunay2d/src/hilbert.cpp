@@ -83,9 +83,9 @@ constexpr HilbertTables3 kHilbert3 = make_hilbert_tables3();
 // Sorts (key, index) pairs by key, keeping the given order among equal keys (LSD radix
 // sort, 11 bits a pass; passes whose digit is the same for every key are skipped). The
 // pairs come in index order, so the result is the lexicographic order of the pairs.
+template <int kKeyBits, int kDigitBits>
 void radix_sort(std::vector<std::pair<std::uint64_t, std::uint32_t>>& keyed) {
-  constexpr int kDigitBits = 11;
-  constexpr int kPasses = (2 * kBits + kDigitBits - 1) / kDigitBits;
+  constexpr int kPasses = (kKeyBits + kDigitBits - 1) / kDigitBits;
   constexpr std::size_t kBuckets = std::size_t{1} << kDigitBits;
   const std::size_t n = keyed.size();
   std::vector<std::uint32_t> count(kPasses * kBuckets, 0);
@@ -109,12 +109,12 @@ void radix_sort(std::vector<std::pair<std::uint64_t, std::uint32_t>>& keyed) {
   }
 }
 
-}  // namespace
-
-std::uint64_t hilbert_key(std::uint32_t x, std::uint32_t y) {
+// The key of cell (x, y) of a grid of 2^kLevels cells a side.
+template <int kLevels>
+std::uint64_t key_of_cell(std::uint32_t x, std::uint32_t y) {
   std::uint64_t key = 0;
   unsigned state = 0;
-  for (int level = kBits - kLevelsPerStep; level >= 0; level -= kLevelsPerStep) {
+  for (int level = kLevels - kLevelsPerStep; level >= 0; level -= kLevelsPerStep) {
     const unsigned index = state << 6 | ((x >> level) & 7u) << 3 | ((y >> level) & 7u);
     key = key << 6 | kHilbert3.digits[index];
     state = kHilbert3.next[index];
@@ -122,7 +122,17 @@ std::uint64_t hilbert_key(std::uint32_t x, std::uint32_t y) {
   return key;
 }
 
-std::vector<std::uint32_t> hilbert_order(const std::vector<geom::Point2>& points) {
+}  // namespace
+
+std::uint64_t hilbert_key(std::uint32_t x, std::uint32_t y) { return key_of_cell<kBits>(x, y); }
+
+namespace {
+
+// hilbert_order on a grid of 2^levels cells a side (levels: a multiple of 3, at most kBits);
+// the key of a cell is that of hilbert_key's curve at that depth.
+template <int kLevels>
+std::vector<std::uint32_t> hilbert_order_levels(const std::vector<geom::Point2>& points) {
+  static_assert(kLevels % kLevelsPerStep == 0 && kLevels <= kBits, "whole steps");
   const std::size_t n = points.size();
   std::vector<std::uint32_t> order(n);
   if (n == 0) return order;
@@ -136,7 +146,7 @@ std::vector<std::uint32_t> hilbert_order(const std::vector<geom::Point2>& points
   // One scale for both axes (keeps the curve's locality); spans may overflow to inf for
   // huge coordinates, so scale each bound first.
   const double span = std::max(hi_x * 0.5 - lo_x * 0.5, hi_y * 0.5 - lo_y * 0.5);
-  const double cells = static_cast<double>((1u << kBits) - 1);
+  const double cells = static_cast<double>((1u << kLevels) - 1);
   const double scale = span > 0 ? cells / span * 0.5 : 0.0;
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -144,17 +154,28 @@ std::vector<std::uint32_t> hilbert_order(const std::vector<geom::Point2>& points
     const double fy = (points[i].y * 0.5 - lo_y * 0.5) * scale;
     const auto cx = static_cast<std::uint32_t>(std::clamp(fx, 0.0, cells));
     const auto cy = static_cast<std::uint32_t>(std::clamp(fy, 0.0, cells));
-    keyed[i] = {hilbert_key(cx, cy), static_cast<std::uint32_t>(i)};
+    keyed[i] = {key_of_cell<kLevels>(cx, cy), static_cast<std::uint32_t>(i)};
   }
   // Sorted by key, ties by index (a radix sort keeps the index order of equal keys;
   // std::sort on the pairs for few points, where the passes' counters would dominate).
   if (n < 256) {
     std::sort(keyed.begin(), keyed.end());
   } else {
-    radix_sort(keyed);
+    // (11-bit digits: 4 passes for 42-bit keys; 12-bit: 2 passes for the coarse 24-bit ones.)
+    radix_sort<2 * kLevels, kLevels == kBits ? 11 : 12>(keyed);
   }
   for (std::size_t i = 0; i < n; ++i) order[i] = keyed[i].second;
   return order;
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> hilbert_order(const std::vector<geom::Point2>& points) {
+  return hilbert_order_levels<kBits>(points);
+}
+
+std::vector<std::uint32_t> hilbert_order_coarse(const std::vector<geom::Point2>& points) {
+  return hilbert_order_levels<kHilbertCoarseBits>(points);
 }
 
 }  // namespace strata::delaunay2d

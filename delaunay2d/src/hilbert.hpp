@@ -21,4 +21,12 @@ std::uint64_t hilbert_key(std::uint32_t x, std::uint32_t y);
 /// no geometric decision depends on it.
 std::vector<std::uint32_t> hilbert_order(const std::vector<geom::Point2>& points);
 
+/// Bits per coordinate of hilbert_order_coarse's grid.
+inline constexpr int kHilbertCoarseBits = 12;
+
+/// hilbert_order on a grid of 2^kHilbertCoarseBits cells a side over the same bounding
+/// box (the curve at that depth; points of one cell in index order). Cheaper (24-bit keys:
+/// two sort passes instead of four), for orders that only keep walks short.
+std::vector<std::uint32_t> hilbert_order_coarse(const std::vector<geom::Point2>& points);
+
 }  // namespace strata::delaunay2d

@@ -1186,8 +1186,10 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
   // Each segment is walked both ways: one that ends on a piece (clipped at the bounding
   // box, say) finds it on the way in.
   // Segments are walked in spatial (Hilbert) order of their midpoints, so each walk
-  // starts near where the last one ended: the location cost is then linear. Points and
-  // crossings are inserted in the segments' given order, as they come from the caller.
+  // starts near where the last one ended: the location cost is then linear. (The order
+  // changes only that cost: the locations are canonical, see locate_walk; a coarse curve
+  // is enough.) Points and crossings are inserted in the segments' given order, as they
+  // come from the caller.
   std::vector<std::uint32_t> walk_order;
   std::vector<ClippedSegment> clipped(segments.size());
   {
@@ -1206,7 +1208,7 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
       c.b = {s.a.x + d.x * t1, s.a.y + d.y * t1};
       c.walked = true;
     }
-    walk_order = hilbert_order(middles);
+    walk_order = hilbert_order_coarse(middles);
   }
   // The forward walks of phase 0, sample by sample, for phase 1 (see WalkSample).
   std::vector<WalkSample> samples;
