@@ -1215,6 +1215,9 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
   samples.reserve(4 * segments.size());
   std::vector<std::uint32_t> samples_from(segments.size(), 0);
   std::vector<std::uint32_t> samples_to(segments.size(), 0);
+  // Separating segments whose phase-1 walk would repeat phase 0's forward walk without a
+  // candidate (see find_crossings): phase 1 skips them.
+  std::vector<std::uint8_t> repeated(segments.size(), 0);
   std::uint32_t walk = 0;  // tag of the walk in progress
   // Location of a sample (= tri_.locate(x, hint)); a walk's first sample is an end of its
   // segment, looked up among the ends located before.
@@ -1224,6 +1227,12 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
     walks += clipped[k].walked ? (segments[k].separates ? 3 : 1) : 0;
   }
   FaceCache ends(walks);
+  // A sample phase 1 takes as a candidate's place (inside the region, see its loop).
+  const auto in_region = [&](const Location& loc) {
+    return (loc.kind == Location::Kind::Face && is_inside(loc.triangle)) ||
+           (loc.kind == Location::Kind::Edge && is_inside(loc.triangle) &&
+            !((contour_bits(loc.triangle) >> loc.index) & 1u));
+  };
   const auto locate_sample = [&](const geom::Point2& x, const geom::Point2& far, TriangleId guess,
                                  bool first) {
     if (first) {
@@ -1234,13 +1243,17 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
     if (first && loc.kind == Location::Kind::Face) ends.add(x, loc.triangle);
     return loc;
   };
+  // Returns (for a kept walk) whether phase 1 would only repeat it and find no candidate:
+  // no sample in the region and every step past the exit (then phase 1 takes the same
+  // samples, at the same u: see its loop).
   const auto find_crossings = [&](const geom::Point2& a, const geom::Point2& b, bool keep) {
     const geom::Point2 ab{b.x - a.x, b.y - a.y};
     const double len = std::sqrt(dist2(a, b));
-    if (!(len > 0)) return;
+    if (!(len > 0)) return true;
     const double nudge = std::max(len * 1e-9, diag * 1e-12);
     const double min_step = std::max(len / 1024, diag * 1e-6);  // along an edge, say
     TriangleId guess = kNoTriangle;
+    bool repeated = true;
     for (double u = 0; u <= len;) {
       const geom::Point2 x = lerp(a, b, u / len);
       if (!snapped_in_range(x)) break;
@@ -1251,7 +1264,10 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
       bool leaves = false;
       int edge = -1;
       const double out = exit_parameter(tri_, tr, a, ab, len, u, leaves, &edge);
-      if (keep) samples.push_back({u, loc, out, edge, leaves});
+      if (keep) {
+        samples.push_back({u, loc, out, edge, leaves});
+        if (in_region(loc)) repeated = false;
+      }
       if (!leaves || out > len) break;
       if (edge >= 0 && ((contour_bits(loc.triangle) >> edge) & 1u)) {
         VertexId p = tr.v[kNext[edge]];
@@ -1270,22 +1286,24 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
       } else {
         u = u + min_step;
         guess = kNoTriangle;
+        repeated = false;  // phase 1 steps on by nudge, not min_step
       }
     }
+    return repeated;
   };
   for (const std::uint32_t k : walk_order) {
     const ClippedSegment& c = clipped[k];
     if (!segments[k].separates || !c.walked) continue;
     samples_from[k] = static_cast<std::uint32_t>(samples.size());
     walk = 2 * k;
-    find_crossings(c.a, c.b, true);
+    repeated[k] = find_crossings(c.a, c.b, true);
     samples_to[k] = static_cast<std::uint32_t>(samples.size());
     walk = 2 * k + 1;
     find_crossings(c.b, c.a, false);
   }
   for (const std::uint32_t k : walk_order) {
     const ClippedSegment& c = clipped[k];
-    if (!c.walked) continue;
+    if (!c.walked || repeated[k]) continue;
     const geom::Point2& a = c.a;
     const geom::Point2& b = c.b;
     const geom::Point2 ab{b.x - a.x, b.y - a.y};
@@ -1317,10 +1335,7 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
       if (loc.kind == Location::Kind::None) break;
       hint = loc.triangle;
       const Triangle& tr = tri_.triangle(loc.triangle);
-      const bool in_face = loc.kind == Location::Kind::Face && is_inside(loc.triangle);
-      const bool in_edge = loc.kind == Location::Kind::Edge && is_inside(loc.triangle) &&
-                           !((contour_bits(loc.triangle) >> loc.index) & 1u);
-      if (!in_face && !in_edge) {
+      if (!in_region(loc)) {
         // Not inside the region here: jump to where the segment leaves this triangle
         // (beyond the hull: to where it crosses the line of this hull edge; if it never
         // does, the rest of the segment is beyond the hull).
