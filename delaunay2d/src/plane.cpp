@@ -1291,15 +1291,28 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
     }
     return repeated;
   };
+  // The two walks of a segment start with the one from the end nearer to where the last
+  // walk ended (the other then starts where that one ends). The order of the walks changes
+  // only the cost: locations are canonical, crossings are sorted by walk afterwards, and
+  // the forward walk's samples are kept per segment.
+  geom::Point2 last_end{0, 0};
   for (const std::uint32_t k : walk_order) {
     const ClippedSegment& c = clipped[k];
     if (!segments[k].separates || !c.walked) continue;
+    const bool back_first = dist2(last_end, c.b) < dist2(last_end, c.a);
+    if (back_first) {
+      walk = 2 * k + 1;
+      find_crossings(c.b, c.a, false);
+    }
     samples_from[k] = static_cast<std::uint32_t>(samples.size());
     walk = 2 * k;
     repeated[k] = find_crossings(c.a, c.b, true);
     samples_to[k] = static_cast<std::uint32_t>(samples.size());
-    walk = 2 * k + 1;
-    find_crossings(c.b, c.a, false);
+    if (!back_first) {
+      walk = 2 * k + 1;
+      find_crossings(c.b, c.a, false);
+    }
+    last_end = back_first ? c.b : c.a;
   }
   for (const std::uint32_t k : walk_order) {
     const ClippedSegment& c = clipped[k];
