@@ -387,6 +387,67 @@ STRATA_TEST(skeleton_points_on_random_planes) {
   }
 }
 
+STRATA_TEST(skeleton_points_do_not_depend_on_where_the_walks_start) {
+  // Step (d) locates its samples canonically: a point on an edge, on a vertex or beyond
+  // the hull gets the same triangle whichever triangle the walk to it starts from. So
+  // segments that add nothing (short ones beyond the hull, in the corners of the box),
+  // walked in among the others, change where the next walks start but not the result.
+  // Pixel-traced shapes crossed along grid lines and diagonals put samples exactly on
+  // edges and vertices.
+  Rng rng(77);
+  int compared = 0;
+  for (int round = 0; round < 24; ++round) {
+    const std::vector<Contour> cs =
+        round % 2 == 0 ? traced_annulus(7 + int(rng.below(5)), 2 + int(rng.below(3)))
+                       : std::vector<Contour>{circle(0, 0, 8, 16 + int(rng.below(40)))};
+    PlaneTriangulation plain(cs, 0.0);
+    PlaneTriangulation decoyed(cs, 0.0);
+    const Box box = plain.bounding_box();
+    std::vector<Segment2> segments;
+    const auto grid = [&](double lo, double hi) {
+      return std::floor(lo) + std::floor((hi - lo + 1) * rng.unit()) * (rng.below(2) ? 1.0 : 0.5);
+    };
+    for (int k = 0; k < 12; ++k) {
+      const double x0 = grid(box.lo.x, box.hi.x), y0 = grid(box.lo.y, box.hi.y);
+      const double x1 = grid(box.lo.x, box.hi.x), y1 = grid(box.lo.y, box.hi.y);
+      switch (k % 3) {
+        case 0: segments.push_back({{x0, y0}, {x1, y0}, k % 2 == 0}); break;   // along a row
+        case 1: segments.push_back({{x0, y0}, {x0, y1}, k % 2 == 0}); break;   // a column
+        default: segments.push_back({{x0, y0}, {x0 + (y1 - y0), y1}, true}); break;  // diagonal
+      }
+    }
+    const double r = (box.hi.x - box.lo.x) / 5;
+    const double cy = (box.lo.y + box.hi.y) / 2;
+    const PlaneTriangulation other(
+        {circle(box.lo.x + 1.2 * r, cy, r, 24), circle(box.hi.x - 1.2 * r, cy, r, 24)}, 1.0);
+    const auto evs = other.external_skeleton_segments(box);
+    segments.insert(segments.end(), evs.begin(), evs.end());
+    // Decoys: tiny segments at the box's corners (beyond the hull of these shapes).
+    std::vector<Segment2> with_decoys;
+    const double e = (box.hi.x - box.lo.x) * 1e-3;
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+      with_decoys.push_back(segments[k]);
+      const Point2 corner{k % 2 ? box.lo.x : box.hi.x, (k / 2) % 2 ? box.lo.y : box.hi.y};
+      const double sx = corner.x == box.lo.x ? 1 : -1, sy = corner.y == box.lo.y ? 1 : -1;
+      with_decoys.push_back({{corner.x + sx * e, corner.y + sy * e},
+                             {corner.x + 2 * sx * e, corner.y + 3 * sy * e}, k % 3 == 0});
+    }
+    const std::size_t added = plain.add_skeleton_points(segments);
+    CHECK_EQ(decoyed.add_skeleton_points(with_decoys), added);
+    require_valid(decoyed, "after (d) with decoys");
+    CHECK_EQ(decoyed.vertex_count(), plain.vertex_count());
+    if (decoyed.vertex_count() != plain.vertex_count()) continue;
+    int different = 0;
+    for (VertexId v = 0; v < plain.vertex_count(); ++v) {
+      if (!(decoyed.point(v) == plain.point(v)) || decoyed.kind(v) != plain.kind(v)) ++different;
+    }
+    CHECK_EQ(different, 0);
+    CHECK_EQ(decoyed.stats().added_containment, plain.stats().added_containment);
+    ++compared;
+  }
+  CHECK(compared > 0);
+}
+
 STRATA_TEST(skeleton_points_from_a_segment_entering_from_beyond_the_hull) {
   // The segment starts in a corner of the bounding box, beyond the hull, and crosses the
   // disk diagonally: the walk must enter the hull and sample the inside part only.
