@@ -953,12 +953,11 @@ struct ClippedSegment {
 
 // One sample of a phase-0 walk from a to b, kept for phase 1, which walks the same
 // segment from the same end with the same steps while it is outside the region: the
-// location of the sample at parameter u, found by tri_.locate(x, hint), and where the
-// segment leaves that triangle.
+// location of the sample at parameter u (locate_walk: the same from any hint), and where
+// the segment leaves that triangle.
 struct WalkSample {
   double u;
   Location loc;
-  TriangleId hint;
   double out;
   int edge;
   bool leaves;
@@ -1012,10 +1011,6 @@ class FaceCache {
   std::size_t mask_ = 0;
 };
 
-bool same_location(const Location& l, const Location& r) {
-  return l.kind == r.kind && l.triangle == r.triangle && l.index == r.index;
-}
-
 // The location "strictly inside finite triangle t".
 Location face_location(TriangleId t) {
   Location loc;
@@ -1024,13 +1019,12 @@ Location face_location(TriangleId t) {
   return loc;
 }
 
-// Point location for the walks of step (d), equal to t.locate(x, hint) (the walks'
-// results, and the hint of the next call, are those of locate): when x is strictly
-// inside the finite triangle `guess` (the neighbour across the edge the walk left by,
-// exactly: three orientation predicates), locate finds that triangle too, from any start
-// (a point strictly inside one triangle is in no other); else locate itself is asked.
-Location locate_along(const Triangulation& t, const geom::Point2& x, TriangleId hint,
-                      TriangleId guess) {
+// t.locate(x, hint), faster when x is strictly inside the finite triangle `guess` (the
+// neighbour across the edge the walk left by, exactly: three orientation predicates):
+// locate finds that triangle too, from any start (a point strictly inside one triangle is
+// in no other); else locate itself is asked.
+STRATA_ALWAYS_INLINE inline Location locate_along(const Triangulation& t, const geom::Point2& x,
+                                                 TriangleId hint, TriangleId guess) {
   if (guess != kNoTriangle) {
     const Triangle& tr = t.triangle(guess);
     if (std::max(tr.v[0], std::max(tr.v[1], tr.v[2])) != kInfiniteVertex) {
@@ -1052,6 +1046,120 @@ Location locate_along(const Triangulation& t, const geom::Point2& x, TriangleId 
     }
   }
   return t.locate(x, hint);
+}
+
+bool finite_triangle(const Triangle& tr) {
+  return std::max(tr.v[0], std::max(tr.v[1], tr.v[2])) != kInfiniteVertex;
+}
+
+// x in the relative interior of edge loc.index of finite triangle loc.triangle: the
+// triangle of the two on that edge that the walk x -> far goes into (ends of the edge
+// strictly on either side of the line x far); when that does not tell (the walk along the
+// edge), the lower triangle id. On a hull edge, the finite triangle.
+Location canonical_edge(const Triangulation& t, const Location& loc, const geom::Point2& x,
+                        const geom::Point2& far) {
+  const Triangle& tr = t.triangle(loc.triangle);
+  const TriangleId n = tr.n[loc.index];
+  const Triangle& nt = t.triangle(n);
+  if (!finite_triangle(nt)) return loc;
+  // The edge p -> q has loc.triangle on its left: the walk goes into it when p is left
+  // of x -> far and q right of it.
+  const int sp = geom::fast::orient2d(x, far, t.point(tr.v[kNext[loc.index]]));
+  const int sq = geom::fast::orient2d(x, far, t.point(tr.v[kPrev[loc.index]]));
+  const bool here = sp > 0 && sq < 0 ? true : sp < 0 && sq > 0 ? false : loc.triangle < n;
+  if (here) return loc;
+  Location r = loc;
+  r.triangle = n;
+  r.index = nt.n[0] == loc.triangle ? 0 : nt.n[1] == loc.triangle ? 1 : 2;
+  return r;
+}
+
+// x equal to vertex v (loc's vertex): the finite triangle around v whose corner at v holds
+// the direction x -> far (its other corners right-or-on then left-or-on the line x far,
+// not both on); the lower id if two do (the walk along an edge); if none does (v on the
+// hull, the walk going out of it), the lowest id of the finite triangles around v.
+Location canonical_vertex(const Triangulation& t, const Location& loc, const geom::Point2& x,
+                          const geom::Point2& far) {
+  const VertexId v = t.triangle(loc.triangle).v[loc.index];
+  const TriangleId first = t.incident_triangle(v);
+  TriangleId best = kNoTriangle;
+  TriangleId lowest = kNoTriangle;
+  TriangleId tri = first;
+  do {
+    const Triangle& tr = t.triangle(tri);
+    const int i = tr.v[0] == v ? 0 : tr.v[1] == v ? 1 : 2;
+    if (finite_triangle(tr)) {
+      lowest = std::min(lowest, tri);
+      const int s1 = geom::fast::orient2d(x, far, t.point(tr.v[kNext[i]]));
+      const int s2 = geom::fast::orient2d(x, far, t.point(tr.v[kPrev[i]]));
+      if (s1 <= 0 && s2 >= 0 && (s1 != 0 || s2 != 0)) best = std::min(best, tri);
+    }
+    tri = tr.n[kNext[i]];
+  } while (tri != first);
+  Location r = loc;
+  r.triangle = best != kNoTriangle ? best : lowest;
+  const Triangle& rt = t.triangle(r.triangle);
+  r.index = rt.v[0] == v ? 0 : rt.v[1] == v ? 1 : 2;
+  return r;
+}
+
+// x strictly beyond the hull edge of infinite triangle loc.triangle: the infinite triangle
+// of the hull edge p -> q by which the ray x -> far enters the hull, i.e. the edge x sees
+// (strictly) with p right of the line x far and q left of or on it. The hull edges x sees
+// are a chain, seen from x in angular order, so along it the sides change at most once:
+// the search goes on along p -> q from an edge with q right, back from one with p left or
+// on, and stops at the end of the chain. Kind None when the ray does not enter the hull
+// (x sees no such edge): the rest of the walk is beyond the hull.
+Location canonical_outside(const Triangulation& t, const Location& loc, const geom::Point2& x,
+                           const geom::Point2& far) {
+  TriangleId tri = loc.triangle;
+  int dir = 0;  // +1: on, along p -> q; -1: back
+  for (;;) {
+    const Triangle& tr = t.triangle(tri);
+    const int inf = tr.v[0] == kInfiniteVertex ? 0 : tr.v[1] == kInfiniteVertex ? 1 : 2;
+    const geom::Point2& p = t.point(tr.v[kNext[inf]]);
+    const geom::Point2& q = t.point(tr.v[kPrev[inf]]);
+    if (dir != 0 && !(geom::fast::orient2d(p, q, x) > 0)) return Location{};  // chain's end
+    const int sp = geom::fast::orient2d(x, far, p);
+    const int sq = geom::fast::orient2d(x, far, q);
+    if (sp < 0 && sq >= 0) {
+      Location r;
+      r.kind = Location::Kind::Outside;
+      r.triangle = tri;
+      r.index = inf;
+      return r;
+    }
+    if (dir == 0) {
+      // p left or on, q right: the change along the chain is the other one (the line x far
+      // meets the hull behind x). The ray does not go towards the line of p q (the hull
+      // is on the far side of it): it never reaches the hull.
+      if (sp >= 0 && sq < 0) return Location{};
+      if (geom::cross_of_differences(p, q, x, far) >= 0) return Location{};
+      dir = sq < 0 ? 1 : -1;
+    }
+    tri = dir > 0 ? tr.n[kNext[inf]] : tr.n[kPrev[inf]];
+  }
+}
+
+// The location of sample x of a walk towards `far`, the same from any hint and guess
+// (so the walks' results do not depend on where the previous walk ended): inside a
+// triangle, that triangle; otherwise the rules of canonical_edge, canonical_vertex and
+// canonical_outside (along the direction x -> far; x == far, the walk's last sample:
+// the lower-id rules, and None beyond the hull).
+STRATA_ALWAYS_INLINE inline Location locate_walk(const Triangulation& t, const geom::Point2& x,
+                                                const geom::Point2& far, TriangleId hint,
+                                                TriangleId guess) {
+  const Location loc = locate_along(t, x, hint, guess);
+  switch (loc.kind) {
+    case Location::Kind::Edge:
+      return canonical_edge(t, loc, x, far);
+    case Location::Kind::Vertex:
+      return canonical_vertex(t, loc, x, far);
+    case Location::Kind::Outside:
+      return canonical_outside(t, loc, x, far);
+    default:
+      return loc;
+  }
 }
 
 }  // namespace
@@ -1078,8 +1186,10 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
   // Each segment is walked both ways: one that ends on a piece (clipped at the bounding
   // box, say) finds it on the way in.
   // Segments are walked in spatial (Hilbert) order of their midpoints, so each walk
-  // starts near where the last one ended: the location cost is then linear. Points and
-  // crossings are inserted in the segments' given order, as they come from the caller.
+  // starts near where the last one ended: the location cost is then linear. (The order
+  // changes only that cost: the locations are canonical, see locate_walk; a coarse curve
+  // is enough.) Points and crossings are inserted in the segments' given order, as they
+  // come from the caller.
   std::vector<std::uint32_t> walk_order;
   std::vector<ClippedSegment> clipped(segments.size());
   {
@@ -1098,13 +1208,16 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
       c.b = {s.a.x + d.x * t1, s.a.y + d.y * t1};
       c.walked = true;
     }
-    walk_order = hilbert_order(middles);
+    walk_order = hilbert_order_coarse(middles);
   }
   // The forward walks of phase 0, sample by sample, for phase 1 (see WalkSample).
   std::vector<WalkSample> samples;
   samples.reserve(4 * segments.size());
   std::vector<std::uint32_t> samples_from(segments.size(), 0);
   std::vector<std::uint32_t> samples_to(segments.size(), 0);
+  // Separating segments whose phase-1 walk would repeat phase 0's forward walk without a
+  // candidate (see find_crossings): phase 1 skips them.
+  std::vector<std::uint8_t> repeated(segments.size(), 0);
   std::uint32_t walk = 0;  // tag of the walk in progress
   // Location of a sample (= tri_.locate(x, hint)); a walk's first sample is an end of its
   // segment, looked up among the ends located before.
@@ -1114,34 +1227,47 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
     walks += clipped[k].walked ? (segments[k].separates ? 3 : 1) : 0;
   }
   FaceCache ends(walks);
-  const auto locate_sample = [&](const geom::Point2& x, TriangleId guess, bool first) {
+  // A sample phase 1 takes as a candidate's place (inside the region, see its loop).
+  const auto in_region = [&](const Location& loc) {
+    return (loc.kind == Location::Kind::Face && is_inside(loc.triangle)) ||
+           (loc.kind == Location::Kind::Edge && is_inside(loc.triangle) &&
+            !((contour_bits(loc.triangle) >> loc.index) & 1u));
+  };
+  const auto locate_sample = [&](const geom::Point2& x, const geom::Point2& far, TriangleId guess,
+                                 bool first) {
     if (first) {
       const TriangleId t = ends.find(x);
       if (t != kNoTriangle) return face_location(t);
     }
-    const Location loc = locate_along(tri_, x, hint, guess);
+    const Location loc = locate_walk(tri_, x, far, hint, guess);
     if (first && loc.kind == Location::Kind::Face) ends.add(x, loc.triangle);
     return loc;
   };
+  // Returns (for a kept walk) whether phase 1 would only repeat it and find no candidate:
+  // no sample in the region and every step past the exit (then phase 1 takes the same
+  // samples, at the same u: see its loop).
   const auto find_crossings = [&](const geom::Point2& a, const geom::Point2& b, bool keep) {
     const geom::Point2 ab{b.x - a.x, b.y - a.y};
     const double len = std::sqrt(dist2(a, b));
-    if (!(len > 0)) return;
+    if (!(len > 0)) return true;
     const double nudge = std::max(len * 1e-9, diag * 1e-12);
     const double min_step = std::max(len / 1024, diag * 1e-6);  // along an edge, say
     TriangleId guess = kNoTriangle;
+    bool repeated = true;
     for (double u = 0; u <= len;) {
       const geom::Point2 x = lerp(a, b, u / len);
       if (!snapped_in_range(x)) break;
-      const TriangleId from = hint;
-      const Location loc = locate_sample(x, guess, u == 0);
+      const Location loc = locate_sample(x, b, guess, u == 0);
       if (loc.kind == Location::Kind::None) break;
       hint = loc.triangle;
       const Triangle& tr = tri_.triangle(loc.triangle);
       bool leaves = false;
       int edge = -1;
       const double out = exit_parameter(tri_, tr, a, ab, len, u, leaves, &edge);
-      if (keep) samples.push_back({u, loc, from, out, edge, leaves});
+      if (keep) {
+        samples.push_back({u, loc, out, edge, leaves});
+        if (in_region(loc)) repeated = false;
+      }
       if (!leaves || out > len) break;
       if (edge >= 0 && ((contour_bits(loc.triangle) >> edge) & 1u)) {
         VertexId p = tr.v[kNext[edge]];
@@ -1160,22 +1286,37 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
       } else {
         u = u + min_step;
         guess = kNoTriangle;
+        repeated = false;  // phase 1 steps on by nudge, not min_step
       }
     }
+    return repeated;
   };
+  // The two walks of a segment start with the one from the end nearer to where the last
+  // walk ended (the other then starts where that one ends). The order of the walks changes
+  // only the cost: locations are canonical, crossings are sorted by walk afterwards, and
+  // the forward walk's samples are kept per segment.
+  geom::Point2 last_end{0, 0};
   for (const std::uint32_t k : walk_order) {
     const ClippedSegment& c = clipped[k];
     if (!segments[k].separates || !c.walked) continue;
+    const bool back_first = dist2(last_end, c.b) < dist2(last_end, c.a);
+    if (back_first) {
+      walk = 2 * k + 1;
+      find_crossings(c.b, c.a, false);
+    }
     samples_from[k] = static_cast<std::uint32_t>(samples.size());
     walk = 2 * k;
-    find_crossings(c.a, c.b, true);
+    repeated[k] = find_crossings(c.a, c.b, true);
     samples_to[k] = static_cast<std::uint32_t>(samples.size());
-    walk = 2 * k + 1;
-    find_crossings(c.b, c.a, false);
+    if (!back_first) {
+      walk = 2 * k + 1;
+      find_crossings(c.b, c.a, false);
+    }
+    last_end = back_first ? c.b : c.a;
   }
   for (const std::uint32_t k : walk_order) {
     const ClippedSegment& c = clipped[k];
-    if (!c.walked) continue;
+    if (!c.walked || repeated[k]) continue;
     const geom::Point2& a = c.a;
     const geom::Point2& b = c.b;
     const geom::Point2 ab{b.x - a.x, b.y - a.y};
@@ -1194,28 +1335,20 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
     for (double u = 0; u <= len;) {
       const geom::Point2 x = lerp(a, b, u / len);
       if (!snapped_in_range(x)) break;
-      // The sample is phase 0's if at the same u (the same point) and located from the
-      // same hint, or inside one triangle (then any hint finds it).
+      // The sample is phase 0's if at the same u (the same point: the same location).
       Location loc;
       const WalkSample* same = nullptr;
       if (kept != kept_end && kept->u == u) {
-        if (kept->loc.kind == Location::Kind::Face || kept->hint == hint) {
-          loc = kept->loc;
-        } else {
-          loc = locate_sample(x, guess, u == 0);
-        }
-        if (same_location(loc, kept->loc)) same = kept++;
+        loc = kept->loc;
+        same = kept++;
       } else {
-        loc = locate_sample(x, guess, u == 0);
+        kept = kept_end;
+        loc = locate_sample(x, b, guess, u == 0);
       }
-      if (same == nullptr) kept = kept_end;
       if (loc.kind == Location::Kind::None) break;
       hint = loc.triangle;
       const Triangle& tr = tri_.triangle(loc.triangle);
-      const bool in_face = loc.kind == Location::Kind::Face && is_inside(loc.triangle);
-      const bool in_edge = loc.kind == Location::Kind::Edge && is_inside(loc.triangle) &&
-                           !((contour_bits(loc.triangle) >> loc.index) & 1u);
-      if (!in_face && !in_edge) {
+      if (!in_region(loc)) {
         // Not inside the region here: jump to where the segment leaves this triangle
         // (beyond the hull: to where it crosses the line of this hull edge; if it never
         // does, the rest of the segment is beyond the hull).
