@@ -19,14 +19,21 @@ struct KindRanges {
   bool t12(std::uint32_t u) const { return u >= n12; }
 };
 
+// While remove_non_solid runs, keep[t] holds flags besides kKept (all cleared before it
+// returns): kVisited for the tets of the current search, kDecided0 / kDecided1 for a tet
+// whose verdict in a plane the current pass already has (kDecided0: a t1 / t2 in the one
+// plane it meets in a vertex, or a t12 in the lower plane; kDecided1: a t12 in the upper
+// plane). Keeping them in keep's bytes costs no per-tet array of stamps.
+constexpr std::uint8_t kKept = 1, kVisited = 2, kDecided0 = 4, kDecided1 = 8;
+
 /// A quick sufficient test: a kept tet with a facet in plane p is reachable from t
 /// across faces containing sigma = t's vertices in p in at most two steps (one for a t12:
 /// its neighbours across the faces holding its edge; two for a t1 / t2 at its apex,
 /// through a t12 holding the apex). When it fails, the full search decides.
-bool touches_facet_tet(const SlabTets& g, const KindRanges& r, const std::uint8_t* keep, std::uint32_t t,
-                       int p, bool edge) {
+inline bool touches_facet_tet(const SlabTets& g, const KindRanges& r, const std::uint8_t* keep, std::uint32_t t,
+                              int p, bool edge) {
   auto kept_facet = [&](std::int32_t nb) {
-    return nb >= 0 && keep[static_cast<std::uint32_t>(nb)] && r.facet(static_cast<std::uint32_t>(nb), p);
+    return nb >= 0 && (keep[static_cast<std::uint32_t>(nb)] & kKept) && r.facet(static_cast<std::uint32_t>(nb), p);
   };
   // Slots of a t12 whose faces hold its edge in plane p: the faces opposite its two
   // vertices in the other plane (lower vertices are slots 0, 1; upper 2, 3).
@@ -37,7 +44,7 @@ bool touches_facet_tet(const SlabTets& g, const KindRanges& r, const std::uint8_
     const std::int32_t u = g.n[t][k];
     if (u < 0) continue;
     const std::uint32_t w = static_cast<std::uint32_t>(u);
-    if (!r.t12(w) || !keep[w]) continue;
+    if (!r.t12(w) || !(keep[w] & kKept)) continue;
     if (kept_facet(g.n[w][other0]) || kept_facet(g.n[w][other0 + 1])) return true;
   }
   return false;
@@ -60,55 +67,53 @@ TetCounts count_kept(const SlabTets& g, const std::vector<std::uint8_t>& keep) {
   return c;
 }
 
-void remove_outside(const PlaneMesh& lower, const PlaneMesh& upper, const SlabTets& g,
-                    std::vector<std::uint8_t>& keep) {
-  keep.assign(g.size(), 1);
+TetCounts remove_outside(const PlaneMesh& lower, const PlaneMesh& upper, const SlabTets& g,
+                         std::vector<std::uint8_t>& keep) {
+  keep.resize(g.size());  // every entry is written below
+  TetCounts c;
   // A t1 / t2 meets the other plane in its apex: outside if the apex lies strictly
   // outside that plane's region (only a Steiner point of the repair can).
   const std::vector<std::uint8_t> lower_in = region_vertices(lower), upper_in = region_vertices(upper);
-  for (std::uint32_t t = 0; t < g.t1_count; ++t) keep[t] = lower.inside[t] && upper_in[g.v[t][3] - g.lower_vertices];
-  for (std::uint32_t t = 0; t < g.t2_count; ++t)
-    keep[g.t1_count + t] = upper.inside[t] && lower_in[g.v[g.t1_count + t][3]];
+  for (std::uint32_t t = 0; t < g.t1_count; ++t) {
+    const bool k = lower.inside[t] && upper_in[g.v[t][3] - g.lower_vertices];
+    keep[t] = k;
+    c.t1 += k;
+  }
+  for (std::uint32_t t = 0; t < g.t2_count; ++t) {
+    const bool k = upper.inside[t] && lower_in[g.v[g.t1_count + t][3]];
+    keep[g.t1_count + t] = k;
+    c.t2 += k;
+  }
   const std::uint32_t first = g.first_t12();
   for (std::size_t k = 0; k < g.t12_lower_edge.size(); ++k) {
-    if (lower.outside_edge(g.t12_lower_edge[k]) || upper.outside_edge(g.t12_upper_edge[k]))
-      keep[first + k] = 0;
+    const bool in = !lower.outside_edge(g.t12_lower_edge[k]) && !upper.outside_edge(g.t12_upper_edge[k]);
+    keep[first + k] = in;
+    c.t12 += in;
   }
+  return c;
 }
 
-std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::vector<std::uint8_t>& keep) {
+std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::size_t vertex_count, std::vector<std::uint8_t>& keep,
+                                        TetCounts counts) {
   std::vector<TetCounts> passes;
   const std::uint32_t n = static_cast<std::uint32_t>(g.size());
   const KindRanges r(g);
-  // Pass stamp per (tet, plane) where the tet meets the plane in a vertex or an edge: a
-  // t1 / t2 in one plane (index t), a t12 in both (t for the lower, n + t - n12 for the upper).
-  std::vector<std::uint32_t> decided(std::size_t{n} + (n - r.n12), 0);
-  auto decided_at = [&](std::uint32_t t, int p) -> std::uint32_t& {
-    return decided[p == 1 && r.t12(t) ? n + (t - r.n12) : t];
-  };
-  std::vector<std::uint32_t> visited(n, 0);  // search stamp per tet
-  std::uint32_t search = 0;
+  std::uint8_t* const kp = keep.data();
   // After the first pass only a tet whose sigma lies in a removed tet can change its
   // verdict: else no tet holding sigma was removed and its component is the same.
-  // dirty[x] == pass: slab vertex x belongs to a tet removed by the previous pass (sized
-  // on demand: a vertex beyond its end is not dirty).
-  std::vector<std::uint32_t> dirty;
-  std::vector<std::uint32_t> component, removed;
-  std::uint32_t pass = 1;
+  // dirty[x]: slab vertex x belongs to a tet removed by the previous pass (sized at the
+  // second pass; dirty_list: the vertices marked).
+  std::vector<std::uint8_t> dirty;
+  std::vector<std::uint32_t> dirty_list, component, removed, decided_list;
   // Decides t in plane p, where it meets the plane in sigma = {s0, s1} (an edge) or s0 == s1
-  // (a vertex).
+  // (a vertex). Precondition: t kept, not yet decided in p this pass.
   auto decide = [&](std::uint32_t t, int p, std::uint32_t s0, std::uint32_t s1) {
     const bool edge = s0 != s1;
-    if (pass > 1) {
-      auto is_dirty = [&](std::uint32_t x) { return x < dirty.size() && dirty[x] == pass; };
-      if (!is_dirty(s0) || (edge && !is_dirty(s1))) return;
-    }
-    if (touches_facet_tet(g, r, keep.data(), t, p, edge)) return;  // the common case
+    if (touches_facet_tet(g, r, kp, t, p, edge)) return;  // the common case
     // The kept tets around sigma reachable across faces containing sigma.
-    ++search;
     component.clear();
     component.push_back(t);
-    visited[t] = search;
+    kp[t] |= kVisited;
     // It stops at the first tet with a facet in plane p: the tets found so far are
     // connected to it, hence solid; the others are decided by their own test.
     bool solid = false;
@@ -122,41 +127,74 @@ std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::vector<std::uint
         const std::int32_t nb = nu[k];
         if (nb < 0) continue;
         const std::uint32_t w = static_cast<std::uint32_t>(nb);
-        if (!keep[w] || visited[w] == search) continue;
+        const std::uint8_t kw = kp[w];
+        if ((kw & (kKept | kVisited)) != kKept) continue;  // removed, or found already
         if (r.facet(w, p)) {
           solid = true;
           break;
         }
-        visited[w] = search;
+        kp[w] = static_cast<std::uint8_t>(kw | kVisited);
         component.push_back(w);
       }
     }
     // Every tet of the component (found) meeting plane p exactly in sigma gets the same verdict.
     for (std::uint32_t u : component) {
+      kp[u] = static_cast<std::uint8_t>(kp[u] & ~kVisited);
       if (edge ? !r.t12(u) : !r.vertex(u, p)) continue;
-      decided_at(u, p) = pass;
+      const std::uint8_t bit = p == 1 && r.t12(u) ? kDecided1 : kDecided0;
+      if (!(kp[u] & bit)) {
+        kp[u] = static_cast<std::uint8_t>(kp[u] | bit);
+        decided_list.push_back(u);
+      }
       if (!solid) removed.push_back(u);
     }
   };
-  for (;; ++pass) {
+  for (std::uint32_t pass = 1;; ++pass) {
     removed.clear();
     // t1: the apex in the upper plane; t2: the apex in the lower plane; t12: both edges.
-    for (std::uint32_t t = 0; t < r.n1; ++t)
-      if (keep[t] && decided[t] != pass) decide(t, 1, g.v[t][3], g.v[t][3]);
-    for (std::uint32_t t = r.n1; t < r.n12; ++t)
-      if (keep[t] && decided[t] != pass) decide(t, 0, g.v[t][3], g.v[t][3]);
-    for (std::uint32_t t = r.n12; t < n; ++t) {
-      if (!keep[t]) continue;
-      if (decided[t] != pass) decide(t, 0, g.v[t][0], g.v[t][1]);
-      if (decided[n + (t - r.n12)] != pass) decide(t, 1, g.v[t][2], g.v[t][3]);
+    // A t1 / t2 is kept and undecided when its flags are exactly kKept.
+    if (pass == 1) {
+      for (std::uint32_t t = 0; t < r.n1; ++t)
+        if (kp[t] == kKept) decide(t, 1, g.v[t][3], g.v[t][3]);
+      for (std::uint32_t t = r.n1; t < r.n12; ++t)
+        if (kp[t] == kKept) decide(t, 0, g.v[t][3], g.v[t][3]);
+      for (std::uint32_t t = r.n12; t < n; ++t) {
+        if (!(kp[t] & kKept)) continue;
+        if (!(kp[t] & kDecided0)) decide(t, 0, g.v[t][0], g.v[t][1]);
+        if (!(kp[t] & kDecided1)) decide(t, 1, g.v[t][2], g.v[t][3]);
+      }
+    } else {  // only where every vertex of sigma is dirty
+      const std::uint8_t* d = dirty.data();
+      for (std::uint32_t t = 0; t < r.n12; ++t) {
+        const std::uint32_t x = g.v[t][3];
+        if (d[x] && kp[t] == kKept) decide(t, t < r.n1 ? 1 : 0, x, x);
+      }
+      for (std::uint32_t t = r.n12; t < n; ++t) {
+        const std::array<std::uint32_t, 4>& tv = g.v[t];
+        const bool lower = d[tv[0]] && d[tv[1]], upper = d[tv[2]] && d[tv[3]];
+        if (!(lower || upper) || !(kp[t] & kKept)) continue;
+        if (lower && !(kp[t] & kDecided0)) decide(t, 0, tv[0], tv[1]);
+        if (upper && !(kp[t] & kDecided1)) decide(t, 1, tv[2], tv[3]);
+      }
     }
-    for (std::uint32_t u : removed) keep[u] = 0;
-    passes.push_back(count_kept(g, keep));
+    for (std::uint32_t u : decided_list) kp[u] = static_cast<std::uint8_t>(kp[u] & kKept);
+    decided_list.clear();
+    // The counts follow the removals (a t12 may be listed twice: once per plane).
+    for (std::uint32_t u : removed) {
+      if (!kp[u]) continue;
+      kp[u] = 0;
+      --(u < r.n1 ? counts.t1 : u < r.n12 ? counts.t2 : counts.t12);
+    }
+    passes.push_back(counts);
     if (removed.empty()) break;
+    if (dirty.empty()) dirty.assign(vertex_count, 0);
+    for (std::uint32_t x : dirty_list) dirty[x] = 0;
+    dirty_list.clear();
     for (std::uint32_t u : removed) {
       for (std::uint32_t x : g.v[u]) {
-        if (x >= dirty.size()) dirty.resize(x + 1, 0);  // grows geometrically
-        dirty[x] = pass + 1;
+        if (dirty[x]) continue;
+        dirty[x] = 1;
+        dirty_list.push_back(x);
       }
     }
   }

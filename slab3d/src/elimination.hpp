@@ -7,6 +7,7 @@
 //       containing sigma to a tet that has a facet in that plane. Repeated to a fixed point.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -18,14 +19,17 @@ namespace strata::slab3d {
 /// Counts the kept tets (keep[t] != 0) by kind.
 TetCounts count_kept(const SlabTets& g, const std::vector<std::uint8_t>& keep);
 
-/// Step (b): keep[t] = 0 for every tet with an outside facet, edge or apex in either plane.
-/// keep is resized to g.size() and starts all kept.
-void remove_outside(const PlaneMesh& lower, const PlaneMesh& upper, const SlabTets& g,
-                    std::vector<std::uint8_t>& keep);
+/// Step (b): keep is resized to g.size(), keep[t] = 0 for every tet with an outside facet,
+/// edge or apex in either plane, 1 for the others. Returns the kept counts by kind.
+TetCounts remove_outside(const PlaneMesh& lower, const PlaneMesh& upper, const SlabTets& g,
+                         std::vector<std::uint8_t>& keep);
 
 /// Step (c), to the fixed point. Each pass decides every tet against the kept set of the
 /// previous pass (so the result does not depend on visiting order); returns the kept
-/// counts after each pass (the last pass removes nothing).
-std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::vector<std::uint8_t>& keep);
+/// counts after each pass (the last pass removes nothing). Preconditions: every keep[t]
+/// is 0 or 1 (as remove_outside leaves it), `counts` is count_kept(g, keep), and every
+/// vertex id of g is below vertex_count (lower plus upper plane vertices).
+std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::size_t vertex_count, std::vector<std::uint8_t>& keep,
+                                        TetCounts counts);
 
 }  // namespace strata::slab3d

@@ -38,10 +38,10 @@ void eliminate_slab(const PlaneMesh& lower, const PlaneMesh& upper, bool verify,
     if (!c.ok) w.verification.push_back("slab tiling: " + c.message);
   }
   clock = std::chrono::steady_clock::now();
-  remove_outside(lower, upper, g, w.keep);  // (b) outside edges and facets
+  w.after_outside = remove_outside(lower, upper, g, w.keep);  // (b) outside edges and facets
   w.admissible = w.keep;
-  w.after_outside = count_kept(g, w.keep);
-  w.after_non_solid = remove_non_solid(g, w.keep);  // (c) non-solid connections
+  w.after_non_solid =  // (c) non-solid connections
+      remove_non_solid(g, lower.vertex_count() + upper.vertex_count(), w.keep, w.after_outside);
   w.elimination_seconds = seconds_since(clock);
 }
 
