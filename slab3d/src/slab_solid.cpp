@@ -72,7 +72,6 @@ SlabOutput finish_slab(const PlaneMesh& lower, const PlaneMesh& upper, std::uint
   out.graph_seconds = w.graph_seconds;
   out.elimination_seconds = w.elimination_seconds;
   out.verification = w.verification;
-  out.kept = count_kept(g, keep);
 
   auto clock = std::chrono::steady_clock::now();
   const std::uint32_t lv = g.lower_vertices, upper_shift = upper_offset - lv;  // mod 2^32
@@ -81,9 +80,12 @@ SlabOutput finish_slab(const PlaneMesh& lower, const PlaneMesh& upper, std::uint
   out.upper_covered.assign(upper.triangle_count(), 0);
   std::copy(keep.begin(), keep.begin() + g.t1_count, out.lower_covered.begin());
   std::copy(keep.begin() + g.t1_count, keep.begin() + g.first_t12(), out.upper_covered.begin());
-  // (d) faces no other kept tet shares
-  for_each_surface_face(g, keep, lower_offset, upper_offset,
-                        [&](const std::array<std::uint32_t, 3>& f) { out.faces.push_back(f); });
+  // (d) faces no other kept tet shares, and the kept counts (a range per kind)
+  auto add_face = [&](const std::array<std::uint32_t, 3>& f) { out.faces.push_back(f); };
+  out.kept.t1 = for_each_surface_face(g, keep, lower_offset, upper_offset, 0, g.t1_count, add_face);
+  out.kept.t2 = for_each_surface_face(g, keep, lower_offset, upper_offset, g.t1_count, g.first_t12(), add_face);
+  out.kept.t12 = for_each_surface_face(g, keep, lower_offset, upper_offset, g.first_t12(),
+                                       static_cast<std::uint32_t>(g.size()), add_face);
   if (keep_tets) {
     for (std::uint32_t t = 0; t < g.size(); ++t) {
       if (!keep[t]) continue;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -117,27 +118,42 @@ inline std::array<std::uint32_t, 3> outward_face(const std::array<std::uint32_t,
   }
 }
 
-/// Calls face(f) for every face of a kept tet of g (keep[t] != 0) that no other kept tet
-/// shares and that does not lie in a plane, in tet order: f outward, in global vertex ids
-/// (slab vertex x plus lower_offset below, or upper_offset - g.lower_vertices above).
+/// Calls face(f) for every face of a kept tet t of g (keep[t] != 0, from <= t < to) that
+/// no other kept tet shares and that does not lie in a plane, in tet order (and slot order
+/// within a tet): f outward, in global vertex ids (slab vertex x plus lower_offset below,
+/// or upper_offset - g.lower_vertices above). Returns the number of kept tets in
+/// [from, to). Precondition: from <= to <= g.size().
+template <class Face>
+std::size_t for_each_surface_face(const SlabTets& g, const std::vector<std::uint8_t>& keep,
+                                  std::uint32_t lower_offset, std::uint32_t upper_offset, std::uint32_t from,
+                                  std::uint32_t to, Face&& face) {
+  const std::uint32_t lv = g.lower_vertices, upper_shift = upper_offset - lv;  // mod 2^32
+  const std::uint8_t* kp = keep.data();
+  // No kept tet across the face (a hull face, or a removed neighbour), and not in a plane.
+  auto open = [kp](std::int32_t nb) {
+    return nb != kPlaneFace && (nb < 0 || !kp[static_cast<std::uint32_t>(nb)]);
+  };
+  auto global = [&](std::uint32_t x) { return x + (x < lv ? lower_offset : upper_shift); };
+  std::size_t kept = 0;
+  for (std::uint32_t t = from; t < to; ++t) {
+    if (!kp[t]) continue;
+    ++kept;
+    const std::array<std::uint32_t, 4>& tv = g.v[t];
+    const std::array<std::int32_t, 4>& tn = g.n[t];
+    // outward_face(tv, k) for k = 0..3, written out
+    if (open(tn[0])) face(std::array<std::uint32_t, 3>{global(tv[1]), global(tv[3]), global(tv[2])});
+    if (open(tn[1])) face(std::array<std::uint32_t, 3>{global(tv[0]), global(tv[2]), global(tv[3])});
+    if (open(tn[2])) face(std::array<std::uint32_t, 3>{global(tv[0]), global(tv[3]), global(tv[1])});
+    if (open(tn[3])) face(std::array<std::uint32_t, 3>{global(tv[0]), global(tv[1]), global(tv[2])});
+  }
+  return kept;
+}
+
+/// for_each_surface_face over every tet of g.
 template <class Face>
 void for_each_surface_face(const SlabTets& g, const std::vector<std::uint8_t>& keep, std::uint32_t lower_offset,
                            std::uint32_t upper_offset, Face&& face) {
-  const std::uint32_t lv = g.lower_vertices, upper_shift = upper_offset - lv;  // mod 2^32
-  const std::uint32_t size = static_cast<std::uint32_t>(g.size());
-  for (std::uint32_t t = 0; t < size; ++t) {
-    if (!keep[t]) continue;
-    const std::array<std::uint32_t, 4>& tv = g.v[t];
-    const std::array<std::int32_t, 4>& tn = g.n[t];
-    for (int k = 0; k < 4; ++k) {
-      const std::int32_t nb = tn[k];
-      if (nb == kPlaneFace || (nb >= 0 && keep[static_cast<std::uint32_t>(nb)])) continue;
-      const std::array<std::uint32_t, 3> f = outward_face(tv, k);
-      face(std::array<std::uint32_t, 3>{f[0] + (f[0] < lv ? lower_offset : upper_shift),
-                                        f[1] + (f[1] < lv ? lower_offset : upper_shift),
-                                        f[2] + (f[2] < lv ? lower_offset : upper_shift)});
-    }
-  }
+  for_each_surface_face(g, keep, lower_offset, upper_offset, 0, static_cast<std::uint32_t>(g.size()), face);
 }
 
 }  // namespace strata::slab3d
