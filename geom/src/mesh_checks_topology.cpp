@@ -68,13 +68,14 @@ struct LinkScratch {
   UnionFind uf{0};
 };
 
-// Is the link of a vertex (its edges (a, b), one per incident triangle) a single cycle or
-// a single path? First the fast test for the common case, a closed disk around the
-// vertex: the edges, as the triangles orient them, form one directed cycle.
-bool link_is_one_fan(const std::vector<std::array<std::uint32_t, 2>>& link, LinkScratch& w) {
-  if (detail::edges_form_one_directed_cycle(link.data(), link.size())) return true;
+// Is the link of a vertex (its n edges (a, b), one per incident triangle) a single cycle
+// or a single path? (The caller first tries the fast test for the common case, a closed
+// disk around the vertex: the edges, as the triangles orient them, form one directed
+// cycle; this is the general test.)
+bool link_is_one_fan(const std::array<std::uint32_t, 2>* link, std::size_t n_edges, LinkScratch& w) {
   w.ids.clear();
-  for (const auto& [a, b] : link) {
+  for (std::size_t k = 0; k < n_edges; ++k) {
+    const auto [a, b] = link[k];
     w.ids.push_back(a);
     w.ids.push_back(b);
   }
@@ -86,8 +87,8 @@ bool link_is_one_fan(const std::vector<std::array<std::uint32_t, 2>>& link, Link
   const std::size_t n = w.ids.size();
   w.degree.assign(n, 0);
   w.uf.reset(n);
-  for (const auto& [a, b] : link) {
-    const auto la = local(a), lb = local(b);
+  for (std::size_t k = 0; k < n_edges; ++k) {
+    const auto la = local(link[k][0]), lb = local(link[k][1]);
     ++w.degree[la];
     ++w.degree[lb];
     w.uf.unite(la, lb);
@@ -125,23 +126,41 @@ MeshTopology analyze_topology(const SurfaceMesh& mesh) {
   MeshTopology topo;
   topo.triangles = tris.size();
 
-  // Components: union of the vertices of every proper triangle.
-  UnionFind uf(nv);
-  std::vector<bool> used(nv, false);
+  // Vertex links (CSR): for every proper triangle (u, v, w), the edge (v, w) in the link
+  // of u, (w, u) in that of v, (u, v) in that of w; each link in triangle order.
+  std::vector<std::uint32_t> start(nv + 1, 0);
   for (const auto& f : tris) {
     if (index_degenerate(f)) {
       ++topo.index_degenerate_triangles;
       continue;
     }
-    uf.unite(f[0], f[1]);
-    uf.unite(f[1], f[2]);
-    for (const auto v : f) used[v] = true;
+    for (const auto v : f) ++start[v + 1];
   }
+  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
   // Later passes skip the index-degenerate triangles; usually there are none to test for.
   const bool any_index_degenerate = topo.index_degenerate_triangles > 0;
   const auto improper = [any_index_degenerate](const std::array<std::uint32_t, 3>& f) {
     return any_index_degenerate && index_degenerate(f);
   };
+  std::vector<std::array<std::uint32_t, 2>> links(start[nv]);
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (const auto& f : tris) {
+      if (improper(f)) continue;
+      links[fill[f[0]]++] = {f[1], f[2]};
+      links[fill[f[1]]++] = {f[2], f[0]};
+      links[fill[f[2]]++] = {f[0], f[1]};
+    }
+  }
+
+  // Components: union of the vertices of every proper triangle, numbered in the order of
+  // their first triangles.
+  UnionFind uf(nv);
+  for (const auto& f : tris) {
+    if (improper(f)) continue;
+    uf.unite(f[0], f[1]);
+    uf.unite(f[1], f[2]);
+  }
   constexpr std::uint32_t kNone = MeshTopology::kNoComponent;
   std::vector<std::uint32_t> comp_of_root(nv, kNone);
   std::vector<std::uint32_t> comp_of_tri(tris.size(), kNone);
@@ -157,109 +176,65 @@ MeshTopology analyze_topology(const SurfaceMesh& mesh) {
     comp_of_tri[t] = comp_of_root[r];
     ++topo.components[comp_of_tri[t]].triangles;
   }
-  for (std::size_t v = 0; v < nv; ++v)
-    if (used[v]) {
-      ++topo.used_vertices;
-      ++topo.components[comp_of_root[uf.find(static_cast<std::uint32_t>(v))]].vertices;
-    }
   std::vector<bool> comp_bad(topo.components.size(), false);
 
-  // Edges: sort the 3 undirected edges of every proper triangle.
-  struct EdgeUse {
-    std::uint32_t lo, hi, tri;
-    bool forward;  // the triangle traverses it lo -> hi
-  };
-  // Ordered by (lo, hi, tri): bucketed by lo (a counting sort, linear), each bucket
-  // (the few edges from one vertex to higher ones) sorted on its own.
-  std::vector<std::uint32_t> bucket(nv + 1, 0);
-  for (const auto& f : tris)
-    if (!improper(f))
-      for (int k = 0; k < 3; ++k) ++bucket[std::min(f[k], f[(k + 1) % 3]) + 1];
-  for (std::size_t v = 0; v < nv; ++v) bucket[v + 1] += bucket[v];
-  std::vector<EdgeUse> uses(bucket[nv]);
-  {
-    std::vector<std::uint32_t> fill(bucket.begin(), bucket.end() - 1);
-    for (std::size_t t = 0; t < tris.size(); ++t) {
-      const auto& f = tris[t];
-      if (improper(f)) continue;
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t a = f[k], b = f[(k + 1) % 3];
-        uses[fill[std::min(a, b)]++] = {std::min(a, b), std::max(a, b), static_cast<std::uint32_t>(t), a < b};
-      }
-    }
-  }
-  {
-    const auto before = [](const EdgeUse& x, const EdgeUse& y) {
-      return x.hi != y.hi ? x.hi < y.hi : x.tri < y.tri;
-    };
-    // The keys (hi, tri) of a bucket are distinct (a proper triangle has each edge once),
-    // so any sort gives the same order: insertion for the usual few, std::sort beyond.
-    for (std::size_t v = 0; v < nv; ++v) {
-      EdgeUse* const first = uses.data() + bucket[v];
-      EdgeUse* const last = uses.data() + bucket[v + 1];
-      if (last - first > 16) {
-        std::sort(first, last, before);
-        continue;
-      }
-      for (EdgeUse* i = first + (first != last); i < last; ++i) {
-        const EdgeUse x = *i;
-        EdgeUse* j = i;
-        for (; j != first && before(x, *(j - 1)); --j) *j = *(j - 1);
-        *j = x;
-      }
-    }
-  }
-  for (std::size_t i = 0; i < uses.size();) {
-    std::size_t j = i;
-    std::size_t forward = 0;
-    while (j < uses.size() && uses[j].lo == uses[i].lo && uses[j].hi == uses[i].hi) {
-      if (uses[j].forward) ++forward;
-      ++j;
-    }
-    const std::size_t count = j - i;
-    const std::uint32_t c = comp_of_tri[uses[i].tri];
-    ++topo.edges;
-    ++topo.components[c].edges;
-    if (count == 1) {
-      ++topo.boundary_edges;
-      comp_bad[c] = true;
-    } else if (count > 2) {
-      ++topo.nonmanifold_edges;
-      comp_bad[c] = true;
-    }
-    if (forward > 1 || count - forward > 1) {
-      ++topo.misoriented_edges;
-      comp_bad[c] = true;
-    }
-    i = j;
-  }
-
-  // Vertex links, from the incidence lists (CSR).
-  std::vector<std::uint32_t> start(nv + 1, 0);
-  for (const auto& f : tris)
-    if (!improper(f))
-      for (const auto v : f) ++start[v + 1];
-  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
-  std::vector<std::uint32_t> incident(start[nv]);
-  {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t t = 0; t < tris.size(); ++t)
-      if (!improper(tris[t]))
-        for (const auto v : tris[t]) incident[fill[v]++] = static_cast<std::uint32_t>(t);
-  }
-  std::vector<std::array<std::uint32_t, 2>> link;
+  // Per used vertex v: its link, and the undirected edges (v, w) with w > v (so every edge
+  // once, at its smaller end). The triangles using edge (v, w) are those of v's link
+  // edges with w as an end: (w, x) when the triangle traverses v -> w, (x, w) when it
+  // traverses w -> v.
   LinkScratch scratch;
-  for (std::size_t v = 0; v < nv; ++v) {
-    if (start[v] == start[v + 1]) continue;
-    link.clear();
-    for (std::uint32_t k = start[v]; k < start[v + 1]; ++k) {
-      const auto& f = tris[incident[k]];
-      const int at = f[0] == v ? 0 : (f[1] == v ? 1 : 2);
-      link.push_back({f[(at + 1) % 3], f[(at + 2) % 3]});
+  struct EdgeEnd {
+    std::uint32_t w;
+    bool forward;  // the triangle traverses v -> w
+  };
+  std::vector<EdgeEnd> ends;
+  for (std::size_t vi = 0; vi < nv; ++vi) {
+    const auto v = static_cast<std::uint32_t>(vi);
+    const std::uint32_t first = start[v], n = start[v + 1] - first;
+    if (n == 0) continue;
+    const std::uint32_t c = comp_of_root[uf.find(v)];
+    ComponentTopology& comp = topo.components[c];
+    ++topo.used_vertices;
+    ++comp.vertices;
+    const std::array<std::uint32_t, 2>* const link = links.data() + first;
+    if (detail::edges_form_one_directed_cycle(link, n)) {
+      // One directed cycle: each link vertex w is the head of one link edge and the tail
+      // of another, so (v, w) is in exactly two triangles, traversed once each way.
+      std::uint32_t higher = 0;
+      for (std::uint32_t k = 0; k < n; ++k) higher += link[k][0] > v;
+      topo.edges += higher;
+      comp.edges += higher;
+      continue;
     }
-    if (!link_is_one_fan(link, scratch)) {
+    if (!link_is_one_fan(link, n, scratch)) {
       ++topo.nonmanifold_vertices;
-      comp_bad[comp_of_root[uf.find(static_cast<std::uint32_t>(v))]] = true;
+      comp_bad[c] = true;
+    }
+    ends.clear();
+    for (std::uint32_t k = 0; k < n; ++k) {
+      if (link[k][0] > v) ends.push_back({link[k][0], true});
+      if (link[k][1] > v) ends.push_back({link[k][1], false});
+    }
+    std::sort(ends.begin(), ends.end(), [](const EdgeEnd& x, const EdgeEnd& y) { return x.w < y.w; });
+    for (std::size_t i = 0; i < ends.size();) {
+      std::size_t j = i;
+      std::size_t forward = 0;
+      for (; j < ends.size() && ends[j].w == ends[i].w; ++j) forward += ends[j].forward;
+      const std::size_t count = j - i;
+      ++topo.edges;
+      ++comp.edges;
+      if (count == 1) {
+        ++topo.boundary_edges;
+        comp_bad[c] = true;
+      } else if (count > 2) {
+        ++topo.nonmanifold_edges;
+        comp_bad[c] = true;
+      }
+      if (forward > 1 || count - forward > 1) {
+        ++topo.misoriented_edges;
+        comp_bad[c] = true;
+      }
+      i = j;
     }
   }
 
