@@ -78,6 +78,28 @@ class Lexer {
 
   std::size_t remaining() const { return s_.size() - pos_; }
 
+  // The next token when it is a short decimal (detail::read_short_decimal): its value and
+  // line, the token consumed, as next() would. Otherwise false, with nothing consumed (the
+  // caller then reads the token with next(), which sees the same text).
+  bool next_short_decimal(double& value, std::size_t& line) {
+    const std::size_t pos = pos_;
+    const std::size_t line_before = line_;
+    skip_space();
+    // The token is a short decimal when the longest short-decimal prefix is followed by
+    // the end of the token.
+    const char* const last = s_.data() + s_.size();
+    const char* const end = detail::read_short_decimal_prefix(s_.data() + pos_, last, value);
+    if (end != nullptr && (end == last || kClass.ends_token[static_cast<unsigned char>(*end)])) {
+      pos_ = static_cast<std::size_t>(end - s_.data());
+      line = line_;
+      last_line_ = line_;
+      return true;
+    }
+    pos_ = pos;
+    line_ = line_before;
+    return false;
+  }
+
  private:
 
   static bool is_space(char c) { return kClass.space[static_cast<unsigned char>(c)]; }
@@ -212,15 +234,28 @@ class Parser {
       geom::Contour contour;
       std::vector<std::uint32_t> lines;
       for (;;) {
+        // Fast path: both coordinates short decimals (what number() would read them as).
+        double px = 0.0, py = 0.0;
+        std::size_t x_line = 0, y_line = 0;
+        if (lex_.next_short_decimal(px, x_line)) {
+          if (!lex_.next_short_decimal(py, y_line)) {
+            const Token y = lex_.next();
+            if (y.text == "}") fail(y, "the contour ends after an x without its y");
+            py = number(y, "a number (y)");
+          }
+          contour.points.push_back({px, py});
+          lines.push_back(clamp_line(x_line));
+          continue;
+        }
         const Token x = lex_.next();
         if (x.text == "}") break;
         if (x.end())
           fail(x, "unexpected end of file in the contour opened at line " +
                       std::to_string(open.line) + " (missing '}')");
-        const double px = number(x, "a number or '}'");
+        px = number(x, "a number or '}'");
         const Token y = lex_.next();
         if (y.text == "}") fail(y, "the contour ends after an x without its y");
-        const double py = number(y, "a number (y)");
+        py = number(y, "a number (y)");
         contour.points.push_back({px, py});
         lines.push_back(clamp_line(x.line));
       }
@@ -277,7 +312,15 @@ CntDocument read_cnt(const std::string& path) {
     throw InputError(where, "is a directory, not a .cnt file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(where, "cannot open the file");
+  // One read into a buffer of the file's size when it is known (no regrowth), then
+  // blocks for whatever follows (a file that grew, or a size the system does not tell).
   std::string bytes;
+  if (const std::uintmax_t size = std::filesystem::file_size(path, ec);
+      !ec && size < std::numeric_limits<std::size_t>::max() / 2) {
+    bytes.resize(static_cast<std::size_t>(size));
+    in.read(bytes.data(), static_cast<std::streamsize>(size));
+    bytes.resize(static_cast<std::size_t>(in.gcount()));
+  }
   char block[1 << 16];
   while (in.read(block, sizeof block) || in.gcount() > 0)
     bytes.append(block, static_cast<std::size_t>(in.gcount()));

@@ -108,13 +108,15 @@ inline char* shortest_chars(char* first, double v) {
   return std::to_chars(first, first + kShortestRoom, v).ptr;
 }
 
-/// Reads [first, last) when it is a short decimal: [-]digits[.digits] (a digit on both
-/// sides of the point) of at most 19 digits in all, with a value below 2^53 as an integer
-/// of those digits and at most 22 digits after the point. Then value = m / 10^k with m and
-/// 10^k exact doubles, and the one correctly rounded division gives the correctly rounded
-/// value of the text: the value std::from_chars (general format) reads. Returns false,
-/// leaving `value` alone, for any other text.
-inline bool read_short_decimal(const char* first, const char* last, double& value) {
+/// Reads the longest prefix of [first, last) of the form [-]digits[.digits] (a digit on
+/// both sides of the point, when there is a point) and returns its end, when it is a short
+/// decimal: at most 19 digits in all, with a value below 2^53 as an integer of those digits
+/// and at most 22 digits after the point. Then value = m / 10^k with m and 10^k exact
+/// doubles, and the one correctly rounded division gives the correctly rounded value of
+/// the text: the value std::from_chars (general format) reads. Returns nullptr, leaving
+/// `value` alone, when the prefix is not a short decimal (or a point follows the digits
+/// without a digit after it).
+inline const char* read_short_decimal_prefix(const char* first, const char* last, double& value) {
   static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                       1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
                                       1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
@@ -122,22 +124,32 @@ inline bool read_short_decimal(const char* first, const char* last, double& valu
   const bool negative = p != last && *p == '-';
   if (negative) ++p;
   std::uint64_t m = 0;
-  int digits = 0;
   const char* const int_begin = p;
-  for (; p != last && *p >= '0' && *p <= '9'; ++p, ++digits)
+  for (; p != last && static_cast<unsigned char>(*p - '0') < 10; ++p)
     m = m * 10 + static_cast<std::uint64_t>(*p - '0');
-  if (p == int_begin) return false;
+  if (p == int_begin) return nullptr;
+  int digits = static_cast<int>(p - int_begin);
   int k = 0;
   if (p != last && *p == '.') {
     const char* const frac_begin = ++p;
-    for (; p != last && *p >= '0' && *p <= '9'; ++p, ++digits)
+    for (; p != last && static_cast<unsigned char>(*p - '0') < 10; ++p)
       m = m * 10 + static_cast<std::uint64_t>(*p - '0');
     k = static_cast<int>(p - frac_begin);
-    if (k == 0) return false;
+    if (k == 0) return nullptr;
+    digits += k;
   }
-  if (p != last || digits > 19 || k > 22 || m > (std::uint64_t{1} << 53)) return false;
+  if (digits > 19 || k > 22 || m > (std::uint64_t{1} << 53)) return nullptr;
   const double magnitude = static_cast<double>(m) / kPow10[k];
   value = negative ? -magnitude : magnitude;
+  return p;
+}
+
+/// Reads [first, last) when it is a short decimal (read_short_decimal_prefix() reads all
+/// of it). Returns false, leaving `value` alone, for any other text.
+inline bool read_short_decimal(const char* first, const char* last, double& value) {
+  double v = 0.0;
+  if (read_short_decimal_prefix(first, last, v) != last) return false;
+  value = v;
   return true;
 }
 
