@@ -316,6 +316,13 @@ VertexId PlaneTriangulation::input_next(VertexId v) const {
 void PlaneTriangulation::make_records_explicit() {
   if (!kind_.empty() || first_.empty()) return;
   const std::size_t n = first_.back();
+  // Room for the points (b) and (c) add, as for the points (see build): no reallocation
+  // (a copy into fresh memory) at the first one.
+  const std::size_t room = n + n / 2 + 16;
+  kind_.reserve(room);
+  contour_.reserve(room);
+  next_.reserve(room);
+  prev_.reserve(room);
   kind_.assign(n, VertexKind::Contour);
   contour_.resize(n);
   next_.resize(n);
@@ -621,6 +628,7 @@ void PlaneTriangulation::classify() {
   contour_edge_bits_.assign(f, 0);
   contour_edges_.clear();
   if (tri_.dimension() < 2) return;
+  contour_edges_.reserve(next_.size());  // at most one piece per vertex
   // Contour marks, in one pass over the triangles (an edge xy is a piece if one follows
   // the other on a contour); remember where each piece x->next(x) is, for the list below.
   std::vector<std::uint32_t> piece_at(next_.size(), 0xFFFFFFFFu);  // t * 3 + edge, t has x->y

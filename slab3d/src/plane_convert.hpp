@@ -39,8 +39,11 @@ PlaneMesh convert(const delaunay2d::Triangulation& tri, double z, geom::Rank ran
   m.twin.resize(3 * std::size_t{finite});
   m.inside.assign(finite, 0);
   m.contour.assign(3 * std::size_t{finite}, 0);
+  // out_edge as set_out_edges makes it, in the same pass (half-edges in increasing order).
+  m.out_edge.assign(m.points.size(), kNone);
   std::uint32_t* const corner = m.corner.data();
   std::int32_t* const twin = m.twin.data();
+  std::uint32_t* const out = m.out_edge.data();
   for (std::size_t t = 0; t < count; ++t) {
     const std::uint32_t f = dense[t];
     if (f == kNone) continue;
@@ -61,10 +64,11 @@ PlaneMesh convert(const delaunay2d::Triangulation& tri, double z, geom::Rank ran
         te = static_cast<std::int32_t>(3 * g + q);
       }
       twin[e] = te;
+      std::uint32_t& slot = out[tr.v[j]];
+      if (slot == kNone || te < 0) slot = e;
     }
     classify(static_cast<delaunay2d::TriangleId>(t), f, m);
   }
-  set_out_edges(m);
   return m;
 }
 

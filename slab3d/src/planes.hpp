@@ -32,6 +32,21 @@ using RefinedPlanes = std::vector<std::unique_ptr<delaunay2d::PlaneTriangulation
 RefinedPlanes refine_planes(const geom::ContourStack& stack, const ReconstructOptions& options,
                             ProgressMeter* meter = nullptr);
 
+/// The flat meshes and point counters of every section after steps (a)-(d).
+struct PlaneMeshes {
+  std::vector<PlaneMesh> meshes;               ///< plane_mesh_from(plane i, section_rank_base(i))
+  std::vector<delaunay2d::PlaneStats> stats;  ///< plane i's stats()
+};
+
+/// The same meshes and stats as plane_meshes(refine_planes(stack, options, meter)) (and
+/// the same exceptions), without keeping every PlaneTriangulation: each worker streams
+/// its run of consecutive sections through three reused planes (step (d) of plane i needs
+/// the external skeletons of planes i - 1 and i + 1 after their (c)), converting each
+/// plane as soon as its (d) is done. So the planes' arrays are mapped once per worker
+/// instead of once per plane. A stopped `meter` gives empty vectors.
+PlaneMeshes refine_plane_meshes(const geom::ContourStack& stack, const ReconstructOptions& options,
+                                ProgressMeter* meter = nullptr);
+
 /// The flat meshes of refined planes (in parallel on `threads`).
 std::vector<PlaneMesh> plane_meshes(const RefinedPlanes& planes, unsigned threads);
 

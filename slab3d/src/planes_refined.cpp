@@ -1,4 +1,7 @@
 // The per-plane stage with the refinements of delaunay2d (steps (a)-(d)).
+#include <algorithm>
+#include <array>
+#include <exception>
 #include <memory>
 #include <string>
 #include <utility>
@@ -13,6 +16,30 @@ namespace {
 
 std::string located(const char* what, std::size_t section, const std::exception& e) {
   return std::string(what) + " in section " + std::to_string(section) + ": " + e.what();
+}
+
+// Runs f, steps (a)-(c) of section i, with delaunay2d's exceptions as InvalidInputError.
+template <class F>
+void refine_step(std::size_t i, F&& f) {
+  try {
+    f();
+  } catch (const delaunay2d::DegenerateContourError& e) {
+    throw InvalidInputError(located("degenerate contour", i, e), i, e.contour());
+  } catch (const delaunay2d::RefinementError& e) {
+    throw InvalidInputError(located("contours cross or touch", i, e), i, e.contour());
+  } catch (const delaunay2d::CoordinateRangeError& e) {
+    throw InvalidInputError(located("coordinate out of range", i, e), i);
+  }
+}
+
+// Runs f, step (d) of section i, with delaunay2d's exception as InvalidInputError.
+template <class F>
+void skeleton_step(std::size_t i, F&& f) {
+  try {
+    f();
+  } catch (const delaunay2d::RefinementError& e) {
+    throw InvalidInputError(located("refinement failed", i, e), i, e.contour());
+  }
 }
 
 }  // namespace
@@ -35,15 +62,7 @@ RefinedPlanes refine_planes(const geom::ContourStack& stack, const ReconstructOp
   RefinedPlanes planes(n);
   parallel_for(n, threads, [&](std::size_t i) {  // (a) Delaunay, (b) containment, (c) obtuse
     if (meter && meter->stopped()) return;
-    try {
-      planes[i] = std::make_unique<PlaneTriangulation>(stack.sections[i]);
-    } catch (const delaunay2d::DegenerateContourError& e) {
-      throw InvalidInputError(located("degenerate contour", i, e), i, e.contour());
-    } catch (const delaunay2d::RefinementError& e) {
-      throw InvalidInputError(located("contours cross or touch", i, e), i, e.contour());
-    } catch (const delaunay2d::CoordinateRangeError& e) {
-      throw InvalidInputError(located("coordinate out of range", i, e), i);
-    }
+    refine_step(i, [&] { planes[i] = std::make_unique<PlaneTriangulation>(stack.sections[i]); });
     if (meter) meter->step("planes");
   });
   if (meter && meter->stopped()) return {};
@@ -75,18 +94,158 @@ RefinedPlanes refine_planes(const geom::ContourStack& stack, const ReconstructOp
     });
     parallel_for(n, threads, [&](std::size_t i) {
       if (meter && meter->stopped()) return;
-      if (!segments[i].empty()) {
-        try {
-          planes[i]->add_skeleton_points(segments[i]);
-        } catch (const delaunay2d::RefinementError& e) {
-          throw InvalidInputError(located("refinement failed", i, e), i, e.contour());
-        }
-      }
+      if (!segments[i].empty()) skeleton_step(i, [&] { planes[i]->add_skeleton_points(segments[i]); });
       if (meter) meter->step("skeleton");
     });
     if (meter && meter->stopped()) return {};
   }
   return planes;
+}
+
+namespace {
+
+// One worker's planes for refine_plane_meshes: plane j of a run lives in plane[j % 3]
+// (with its segments for its neighbours), reassigned plane after plane.
+struct PlaneWindow {
+  std::array<std::unique_ptr<delaunay2d::PlaneTriangulation>, 3> plane;
+  std::array<std::vector<delaunay2d::Segment2>, 3> to_prev;  // clipped to the box of j - 1
+  std::array<std::vector<delaunay2d::Segment2>, 3> to_next;  // clipped to the box of j + 1
+  std::vector<delaunay2d::Segment2> segments;                 // step (d)'s input
+  std::vector<delaunay2d::Box> box;                           // per plane of the run
+  std::vector<std::uint8_t> flat;                             // per plane of the run
+};
+
+// The first failure of a run in steps (a)-(c) and in the rest (lowest section first).
+struct RunErrors {
+  std::size_t refine_index = 0;
+  std::exception_ptr refine;
+  std::size_t skeleton_index = 0;
+  std::exception_ptr skeleton;
+};
+
+}  // namespace
+
+PlaneMeshes refine_plane_meshes(const geom::ContourStack& stack, const ReconstructOptions& options,
+                                ProgressMeter* meter) {
+  using delaunay2d::PlaneTriangulation;
+  const std::size_t n = stack.sections.size();
+  const unsigned threads = resolve_threads(options.threads);
+  const bool skeleton = options.skeleton_points && n > 1;
+  PlaneMeshes out;
+  out.meshes.resize(n);
+  out.stats.resize(n);
+  // Runs of consecutive sections. Each run also triangulates the sections just outside it
+  // (their skeletons reach into it), so a run per thread, a few more for the balance
+  // where there are many sections.
+  const std::size_t runs =
+      n == 0 ? 0
+      : threads <= 1
+          ? 1
+          : std::min<std::size_t>(n, std::max<std::size_t>(threads, std::min<std::size_t>(
+                                                                         4 * std::size_t{threads}, n / 16)));
+  std::vector<PlaneWindow> windows(std::min<std::size_t>(threads, std::max<std::size_t>(runs, 1)));
+  std::vector<RunErrors> errors(runs);
+  parallel_for_workers(runs, threads, [&](std::size_t r, std::size_t worker) {
+    PlaneWindow& win = windows[worker];
+    RunErrors& err = errors[r];
+    const std::size_t lo = n * r / runs;
+    const std::size_t hi = n * (r + 1) / runs;
+    const std::size_t first = skeleton && lo > 0 ? lo - 1 : lo;  // planes built: [first, last)
+    const std::size_t last = skeleton ? std::min(hi + 1, n) : hi;
+    const auto own = [&](std::size_t j) { return j >= lo && j < hi; };
+    const auto plane = [&](std::size_t j) -> PlaneTriangulation& {
+      std::unique_ptr<PlaneTriangulation>& p = win.plane[j % 3];
+      if (!p) p = std::make_unique<PlaneTriangulation>(std::vector<geom::Contour>{}, 0.0);
+      return *p;
+    };
+    win.box.assign(last - first, delaunay2d::Box{});
+    win.flat.assign(last - first, 0);
+    const auto flat = [&](std::size_t j) { return win.flat[j - first] != 0; };
+    const auto box = [&](std::size_t j) { return win.box[j - first]; };
+    // Plane k's segments for its neighbours in the run (after its (c), before its (d)).
+    const auto segments_of = [&](std::size_t k) {
+      std::vector<delaunay2d::Segment2>& prev = win.to_prev[k % 3];
+      std::vector<delaunay2d::Segment2>& next = win.to_next[k % 3];
+      prev.clear();
+      next.clear();
+      if (flat(k)) return;
+      const bool want_prev = k > 0 && own(k - 1) && !flat(k - 1);
+      const bool want_next = k + 1 < n && own(k + 1) && !flat(k + 1);
+      if (want_prev && want_next) {
+        plane(k).external_skeleton_segments(box(k - 1), box(k + 1), prev, next);
+      } else if (want_prev) {
+        prev = plane(k).external_skeleton_segments(box(k - 1));
+      } else if (want_next) {
+        next = plane(k).external_skeleton_segments(box(k + 1));
+      }
+    };
+    // Plane i's (d) (if asked for), then its mesh and stats.
+    const auto finish = [&](std::size_t i) {
+      PlaneTriangulation& p = plane(i);
+      if (skeleton) {
+        if (!flat(i)) {
+          std::vector<delaunay2d::Segment2>& s = win.segments;
+          s.clear();
+          if (i > 0) s.insert(s.end(), win.to_next[(i - 1) % 3].begin(), win.to_next[(i - 1) % 3].end());
+          if (i + 1 < n) s.insert(s.end(), win.to_prev[(i + 1) % 3].begin(), win.to_prev[(i + 1) % 3].end());
+          if (!s.empty()) {
+            try {
+              skeleton_step(i, [&] { p.add_skeleton_points(s); });
+            } catch (...) {
+              if (!err.skeleton) {
+                err.skeleton_index = i;
+                err.skeleton = std::current_exception();
+              }
+            }
+          }
+        }
+        if (meter) meter->step("skeleton");
+      }
+      out.stats[i] = p.stats();
+      out.meshes[i] = plane_mesh_from(p, section_rank_base(static_cast<std::uint32_t>(i)));
+    };
+    // Step j builds plane j, then the segments of plane j - 1 (the box of plane j is
+    // known), then finishes plane j - 2 (its neighbours' segments are known).
+    const std::size_t steps = last + (skeleton ? 2 : 0);
+    for (std::size_t j = first; j < steps; ++j) {
+      if (meter && meter->stopped()) return;
+      if (j < last) {
+        try {
+          const geom::Section& section = stack.sections[j];
+          refine_step(j, [&] { plane(j).assign(section.contours, section.z); });
+        } catch (...) {
+          if (own(j)) {  // (else its own run reports it)
+            err.refine_index = j;
+            err.refine = std::current_exception();
+          }
+          return;
+        }
+        win.box[j - first] = plane(j).bounding_box();
+        win.flat[j - first] = plane(j).triangulation().dimension() < 2 ? 1 : 0;
+        if (own(j) && meter) meter->step("planes");
+        if (!skeleton) {
+          finish(j);
+          continue;
+        }
+      }
+      try {
+        if (j >= first + 1 && j - 1 < last) segments_of(j - 1);
+        if (j >= first + 2 && own(j - 2)) finish(j - 2);
+      } catch (...) {
+        if (!err.skeleton) {
+          err.skeleton_index = j;
+          err.skeleton = std::current_exception();
+        }
+      }
+    }
+  });
+  // As refine_planes: the lowest failing section of steps (a)-(c), else of the rest.
+  for (const RunErrors& e : errors)
+    if (e.refine) std::rethrow_exception(e.refine);
+  for (const RunErrors& e : errors)
+    if (e.skeleton) std::rethrow_exception(e.skeleton);
+  if (meter && meter->stopped()) return {};
+  return out;
 }
 
 std::vector<PlaneMesh> plane_meshes(const RefinedPlanes& planes, unsigned threads) {
@@ -113,10 +272,10 @@ void add_plane_statistics(const RefinedPlanes& planes, Statistics& stats) {
 std::vector<PlaneMesh> triangulate_planes(const geom::ContourStack& stack,
                                           const ReconstructOptions& options, Statistics& stats,
                                           ProgressMeter* meter) {
-  const RefinedPlanes planes = refine_planes(stack, options, meter);
-  if (planes.empty() || (meter && meter->stopped())) return {};
-  add_plane_statistics(planes, stats);
-  return plane_meshes(planes, resolve_threads(options.threads));
+  PlaneMeshes planes = refine_plane_meshes(stack, options, meter);
+  if (planes.meshes.empty() || (meter && meter->stopped())) return {};
+  for (const delaunay2d::PlaneStats& s : planes.stats) add_plane_statistics(s, stats);
+  return std::move(planes.meshes);
 }
 
 }  // namespace strata::slab3d

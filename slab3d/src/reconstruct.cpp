@@ -67,6 +67,9 @@ std::size_t defects(const Statistics& s) { return s.nonmanifold_vertices + s.unc
 /// to save memory during the slabs and rebuilt on demand (ensure_refined()).
 struct PlaneSet {
   RefinedPlanes refined;               ///< empty while released
+  /// The planes' meshes made with them (refine_plane_meshes), for the first solve();
+  /// empty once taken (or when made from `refined`).
+  std::vector<PlaneMesh> meshes;
   std::vector<double> z;
   std::vector<std::uint8_t> inserted;  ///< 1 for a copy
   std::vector<geom::Rank> rank_base;   ///< per plane (PlaneMesh::rank_base)
@@ -131,10 +134,16 @@ Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressM
                      RepairProposals* proposals, double& planes_seconds) {
   const std::size_t n = set.size();
   const unsigned threads = resolve_threads(options.threads);
-  std::vector<PlaneMesh> planes(n);
-  parallel_for(n, threads, [&](std::size_t i) { planes[i] = mesh_of(set, i); });
-  set.stats.resize(n);
-  for (std::size_t i = 0; i < n; ++i) set.stats[i] = set.refined[i]->stats();
+  std::vector<PlaneMesh> planes;
+  if (set.refined.empty()) {  // the meshes and stats came with the set (input_planes)
+    planes = std::move(set.meshes);
+    set.meshes.clear();
+  } else {
+    planes.resize(n);
+    parallel_for(n, threads, [&](std::size_t i) { planes[i] = mesh_of(set, i); });
+    set.stats.resize(n);
+    for (std::size_t i = 0; i < n; ++i) set.stats[i] = set.refined[i]->stats();
+  }
   if (set.source) set.refined.clear();  // rebuilt only if a repair needs them
   Reconstruction r;
   RepairProposals round_proposals;
@@ -299,11 +308,14 @@ PlaneSet with_copies(PlaneSet& set, const ReconstructOptions& options, const Rep
   return out;
 }
 
-/// Step 1: the refined planes of the input sections (refine_planes), at their z, with
-/// their section rank bases; `meter` (optional) counts them.
+/// Step 1: the meshes and stats of the refined planes of the input sections (the planes
+/// themselves released: refine_plane_meshes), at their z, with their section rank bases;
+/// `meter` (optional) counts them.
 PlaneSet input_planes(const geom::ContourStack& stack, const ReconstructOptions& options, ProgressMeter* meter) {
   PlaneSet set;
-  set.refined = refine_planes(stack, options, meter);
+  PlaneMeshes made = refine_plane_meshes(stack, options, meter);
+  set.meshes = std::move(made.meshes);
+  set.stats = std::move(made.stats);
   const std::size_t n = stack.sections.size();
   for (const geom::Section& s : stack.sections) set.z.push_back(s.z);
   set.inserted.assign(n, 0);
