@@ -119,6 +119,7 @@ void PlaneTriangulation::clear() noexcept {
   inside_.clear();
   contour_edge_bits_.clear();
   contour_edges_.clear();
+  piece_at_.clear();
   stats_ = PlaneStats{};
 }
 
@@ -425,16 +426,21 @@ void PlaneTriangulation::refine() {
   tri_.touched_ = &touched;
   try {
     ++stats_.refinement_passes;
-    std::vector<VertexId> work = pieces_to_check(nullptr);
-    restore_containment(work, touched);
-    classify();
+    mark_pieces();
+    std::vector<VertexId> work = missing_pieces();
+    if (work.empty()) {  // nothing to split: the marks stand
+      classify_marked();
+    } else {
+      restore_containment(work, touched);
+      classify();
+    }
     if (options_.obtuse) {
       ++stats_.refinement_passes;
       std::vector<std::uint8_t> inside_left(stats_.contours, 1);
       for (const ContourEdge& e : contour_edges_) {
         inside_left[e.contour] = next_[e.a] == e.b ? 1 : 0;
       }
-      work = pieces_to_check(&inside_left);
+      work = obtuse_pieces(inside_left);
       if (fix_obtuse_angles(work, touched, inside_left)) classify();
     }
   } catch (...) {
@@ -442,6 +448,7 @@ void PlaneTriangulation::refine() {
     throw;
   }
   tri_.touched_ = nullptr;
+  piece_at_.clear();  // (only needed during the passes; copies of the plane skip it)
   stats_.unresolved_obtuse = 0;
   if (options_.obtuse) {
     for (const ContourEdge& e : contour_edges_) {
@@ -574,64 +581,62 @@ bool PlaneTriangulation::fix_obtuse_angles(std::vector<VertexId>& work,
 
 // ---- classification -------------------------------------------------------------------------
 
-// One pass over the triangles: the pieces that are not edges, and (given the inside side
-// of each contour) the pieces that see an obtuse angle in their inside triangle.
-std::vector<VertexId> PlaneTriangulation::pieces_to_check(
-    const std::vector<std::uint8_t>* inside_left) const {
-  const std::size_t n = next_.size();
-  std::vector<std::uint8_t> present(n, 0);
+std::vector<VertexId> PlaneTriangulation::missing_pieces() const {
   std::vector<VertexId> work;
-  const VertexId* const next = next_.data();
-  // Edge i of finite triangle t; `finite` false: t is infinite and edge i its finite one.
-  const auto check = [&](const Triangle& tr, int i, bool finite) {
-    const VertexId x = tr.v[kNext[i]];
-    const VertexId y = tr.v[kPrev[i]];
-    // t has the directed edge x->y: the piece x->y with t on its left, or the piece
-    // y->x with t on its right.
-    VertexId piece = kInfiniteVertex;
-    bool on_left = false;
-    if (next[x] == y) {
-      piece = x;
-      on_left = true;
-    } else if (next[y] == x) {
-      piece = y;
-    }
-    if (piece == kInfiniteVertex) return;
-    present[piece] = 1;
-    if (inside_left != nullptr && finite &&
-        ((*inside_left)[contour_[piece]] != 0) == on_left && obtuse_opposite(x, y, tr.v[i])) {
-      work.push_back(piece);
-    }
-  };
-  const Triangle* const tris = tri_.triangles().data();
-  const std::size_t f = tri_.triangle_count();
-  for (TriangleId t = 0; t < f; ++t) {
-    const Triangle& tr = tris[t];
-    const int inf = infinite_index(tr);
-    if (inf >= 0) {  // only the edge opposite the infinite vertex has two finite ends
-      check(tr, inf, false);
-      continue;
-    }
-    check(tr, 0, true);
-    check(tr, 1, true);
-    check(tr, 2, true);
-  }
+  const std::size_t n = next_.size();
   for (std::size_t v = 0; v < n; ++v) {
-    if (next_[v] != kInfiniteVertex && !present[v]) work.push_back(static_cast<VertexId>(v));
+    if (next_[v] != kInfiniteVertex && piece_at_[v] == 0xFFFFFFFFu) work.push_back(static_cast<VertexId>(v));
   }
   return work;
 }
 
+// Per piece x -> y (an edge: see piece_at_) of a contour whose region is on its left
+// (inside_left), the triangle on its left; else the one on its right. The order is that of
+// a scan of the triangles and their edges (t, then edge index): the key 3 t + edge index.
+std::vector<VertexId> PlaneTriangulation::obtuse_pieces(const std::vector<std::uint8_t>& inside_left) const {
+  std::vector<std::pair<std::uint32_t, VertexId>> found;  // (3 t + edge, piece)
+  const Triangle* const tris = tri_.triangles().data();
+  const std::size_t n = next_.size();
+  for (std::size_t v = 0; v < n; ++v) {
+    const VertexId x = static_cast<VertexId>(v);
+    const VertexId y = next_[x];
+    const std::uint32_t code = piece_at_[x];
+    if (y == kInfiniteVertex || code == 0xFFFFFFFFu) continue;
+    const TriangleId t = code / 3;
+    const int i = static_cast<int>(code % 3);
+    if (inside_left[contour_[x]] != 0) {  // t, which has x -> y as edge i
+      const Triangle& tr = tris[t];
+      if (infinite_index(tr) < 0 && obtuse_opposite(x, y, tr.v[i])) found.push_back({code, x});
+    } else {  // the triangle across, which has y -> x as edge j
+      const TriangleId u = tris[t].n[i];
+      const Triangle& ut = tris[u];
+      if (infinite_index(ut) >= 0) continue;
+      const int j = kNext[tri_.index_in(u, x)];  // x = ut.v[kPrev[j]], y = ut.v[kNext[j]]
+      if (obtuse_opposite(y, x, ut.v[j])) found.push_back({3 * u + static_cast<std::uint32_t>(j), x});
+    }
+  }
+  std::sort(found.begin(), found.end());
+  std::vector<VertexId> work;
+  work.reserve(found.size());
+  for (const auto& f : found) work.push_back(f.second);
+  const std::vector<VertexId> missing = missing_pieces();
+  work.insert(work.end(), missing.begin(), missing.end());
+  return work;
+}
+
 void PlaneTriangulation::classify() {
+  mark_pieces();
+  classify_marked();
+}
+
+void PlaneTriangulation::mark_pieces() {
   const std::size_t f = tri_.triangle_count();
-  inside_.assign(f, 0);
   contour_edge_bits_.assign(f, 0);
-  contour_edges_.clear();
+  piece_at_.assign(next_.size(), 0xFFFFFFFFu);
   if (tri_.dimension() < 2) return;
-  contour_edges_.reserve(next_.size());  // at most one piece per vertex
   // Contour marks, in one pass over the triangles (an edge xy is a piece if one follows
-  // the other on a contour); remember where each piece x->next(x) is, for the list below.
-  std::vector<std::uint32_t> piece_at(next_.size(), 0xFFFFFFFFu);  // t * 3 + edge, t has x->y
+  // the other on a contour); remember where each piece x->next(x) is.
+  std::uint32_t* const piece_at = piece_at_.data();
   const VertexId* const next = next_.data();
   const Triangle* const tris = tri_.triangles().data();
   std::uint8_t* const bits = contour_edge_bits_.data();
@@ -659,6 +664,15 @@ void PlaneTriangulation::classify() {
     }
     bits[t] = static_cast<std::uint8_t>(b);
   }
+}
+
+void PlaneTriangulation::classify_marked() {
+  const std::size_t f = tri_.triangle_count();
+  inside_.assign(f, 0);
+  contour_edges_.clear();
+  if (tri_.dimension() < 2) return;
+  contour_edges_.reserve(next_.size());  // at most one piece per vertex
+  const std::vector<std::uint32_t>& piece_at = piece_at_;
   // Flood fill from the unbounded region (outside), toggling across contour edges.
   std::vector<std::uint8_t> seen(f, 0);
   std::vector<TriangleId> stack;

@@ -259,11 +259,17 @@ class PlaneTriangulation {
   void build(const std::vector<geom::Contour>& contours);
   void clear() noexcept;  // empty, capacities kept
   void refine();
-  std::vector<VertexId> pieces_to_check(const std::vector<std::uint8_t>* inside_left) const;
+  // The pieces to look at, after mark_pieces(): those that are not edges (vertex order);
+  // with inside_left (after classify()), first those that see an obtuse angle in their
+  // inside triangle, in the order of that triangle and edge.
+  std::vector<VertexId> missing_pieces() const;
+  std::vector<VertexId> obtuse_pieces(const std::vector<std::uint8_t>& inside_left) const;
   void restore_containment(std::vector<VertexId>& work, std::vector<VertexId>& touched);
   bool fix_obtuse_angles(std::vector<VertexId>& work, std::vector<VertexId>& touched,
                          const std::vector<std::uint8_t>& inside_left);
-  void classify();
+  void classify();         // mark_pieces() then classify_marked()
+  void mark_pieces();      // contour_edge_bits_ and piece_at_ of the current triangles
+  void classify_marked();  // the rest of classify()
   template <class Visit>
   void for_each_external_dual_edge(Visit&& visit) const;
   template <class Emit>
@@ -302,6 +308,9 @@ class PlaneTriangulation {
   std::vector<std::uint8_t> inside_;
   std::vector<std::uint8_t> contour_edge_bits_;  // per triangle: bit i = edge i is contour
   std::vector<ContourEdge> contour_edges_;
+  // Per vertex x, set by mark_pieces(): 3 t + i where edge i of triangle t is the piece
+  // x -> next(x) directed as in t (0xFFFFFFFF: that piece is not an edge).
+  std::vector<std::uint32_t> piece_at_;
   PlaneStats stats_;
 };
 
