@@ -988,10 +988,12 @@ struct WalkSample {
 // Points already located strictly inside a triangle (the triangulation does not change
 // while the walks run, so such a point is still there): the walks of step (d) start at
 // the segments' ends, and the ends are Voronoi vertices shared by two or three segments.
-// Open addressing on the coordinates' bits; a point matches only an equal point.
+// Open addressing on the coordinates' bits; a point matches only an equal point. The
+// slots are the caller's storage (emptied here: only its capacity is reused).
+template <class Slot>
 class FaceCache {
  public:
-  explicit FaceCache(std::size_t points) {
+  FaceCache(std::size_t points, std::vector<Slot>& slots) : slots_(slots) {
     std::size_t size = 16;
     while (size < 2 * points) size <<= 1;
     slots_.assign(size, Slot{{0, 0}, kNoTriangle});
@@ -1017,10 +1019,6 @@ class FaceCache {
   }
 
  private:
-  struct Slot {
-    geom::Point2 x;
-    TriangleId triangle;
-  };
   std::size_t slot(const geom::Point2& x) const {
     std::uint64_t bx = 0;
     std::uint64_t by = 0;
@@ -1029,7 +1027,7 @@ class FaceCache {
     const std::uint64_t h = (bx ^ (by * 0x9E3779B97F4A7C15ull)) * 0xC2B2AE3D27D4EB4Full;
     return static_cast<std::size_t>(h >> 32) & mask_;
   }
-  std::vector<Slot> slots_;
+  std::vector<Slot>& slots_;  // Slot: {geom::Point2 x; TriangleId triangle;}
   std::size_t mask_ = 0;
 };
 
@@ -1248,7 +1246,7 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
   for (std::size_t k = 0; k < segments.size(); ++k) {
     walks += clipped[k].walked ? (segments[k].separates ? 3 : 1) : 0;
   }
-  FaceCache ends(walks);
+  FaceCache<LocatedEnd> ends(walks, located_ends_.slots);
   // A sample phase 1 takes as a candidate's place (inside the region, see its loop).
   const auto in_region = [&](const Location& loc) {
     return (loc.kind == Location::Kind::Face && is_inside(loc.triangle)) ||

@@ -312,6 +312,23 @@ class PlaneTriangulation {
   // x -> next(x) directed as in t (0xFFFFFFFF: that piece is not an edge).
   std::vector<std::uint32_t> piece_at_;
   PlaneStats stats_;
+  // Storage of add_skeleton_points' table of located walk ends, kept between calls (its
+  // capacity only: its contents mean nothing outside the call) so that a plane reused
+  // through assign() touches no fresh memory for it. A copy starts empty.
+  struct LocatedEnd {
+    geom::Point2 x;
+    TriangleId triangle;
+  };
+  struct LocatedEnds {
+    std::vector<LocatedEnd> slots;
+    LocatedEnds() = default;
+    LocatedEnds(const LocatedEnds&) noexcept {}
+    LocatedEnds& operator=(const LocatedEnds&) noexcept { return *this; }
+    LocatedEnds(LocatedEnds&&) noexcept = default;
+    LocatedEnds& operator=(LocatedEnds&&) noexcept = default;
+    ~LocatedEnds() = default;
+  };
+  LocatedEnds located_ends_;
 };
 
 }  // namespace strata::delaunay2d
