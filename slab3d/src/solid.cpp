@@ -293,8 +293,9 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
   for (const auto& f : caps)
     for (std::uint32_t x : f) index[x] = 0;
   // Numbers the marked vertices (ids[x] == 0) in global order, plane by plane, and lists
-  // their points.
+  // their points (reserved first: no regrowth, no fresh pages beyond the result's own).
   auto number = [&](std::vector<std::uint32_t>& ids, std::vector<geom::Point3>& points) {
+    points.reserve(points.size() + static_cast<std::size_t>(std::count(ids.begin(), ids.end(), 0u)));
     std::uint32_t next = 0;
     for (std::size_t i = 0; i < n; ++i) {
       for (std::uint32_t x = offset[i]; x < offset[i + 1]; ++x) {
@@ -318,6 +319,11 @@ void build_solid(const std::vector<PlaneMesh>& planes, const ReconstructOptions&
       for (const auto& t : s->tets)
         for (std::uint32_t x : t) tindex[x] = 0;
     number(tindex, r.tets.vertices);
+    std::size_t tet_count = 0;
+    for (const SlabOutput* s : slabs) tet_count += s->tets.size();
+    r.tets.tets.reserve(r.tets.tets.size() + tet_count);
+    r.tets.kinds.reserve(r.tets.kinds.size() + tet_count);
+    r.tets.slabs.reserve(r.tets.slabs.size() + tet_count);
     for (std::size_t i = 0; i < slab_count; ++i) {
       for (std::size_t k = 0; k < slabs[i]->tets.size(); ++k) {
         const auto& t = slabs[i]->tets[k];
