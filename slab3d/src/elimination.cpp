@@ -52,21 +52,6 @@ inline bool touches_facet_tet(const SlabTets& g, const KindRanges& r, const std:
 
 }  // namespace
 
-TetCounts count_kept(const SlabTets& g, const std::vector<std::uint8_t>& keep) {
-  // The kinds are in ranges (t1, then t2, then t12: SlabTets), so this sums keep over
-  // each range instead of reading the kind of every tet.
-  auto kept_in = [&](std::size_t from, std::size_t to) {
-    std::size_t c = 0;
-    for (std::size_t t = from; t < to; ++t) c += keep[t] != 0;
-    return c;
-  };
-  TetCounts c;
-  c.t1 = kept_in(0, g.t1_count);
-  c.t2 = kept_in(g.t1_count, g.first_t12());
-  c.t12 = kept_in(g.first_t12(), g.size());
-  return c;
-}
-
 TetCounts remove_outside(const PlaneMesh& lower, const PlaneMesh& upper, const SlabTets& g,
                          std::vector<std::uint8_t>& keep) {
   keep.resize(g.size());  // every entry is written below

@@ -16,9 +16,6 @@
 
 namespace strata::slab3d {
 
-/// Counts the kept tets (keep[t] != 0) by kind.
-TetCounts count_kept(const SlabTets& g, const std::vector<std::uint8_t>& keep);
-
 /// Step (b): keep is resized to g.size(), keep[t] = 0 for every tet with an outside facet,
 /// edge or apex in either plane, 1 for the others. Returns the kept counts by kind.
 TetCounts remove_outside(const PlaneMesh& lower, const PlaneMesh& upper, const SlabTets& g,
@@ -27,7 +24,7 @@ TetCounts remove_outside(const PlaneMesh& lower, const PlaneMesh& upper, const S
 /// Step (c), to the fixed point. Each pass decides every tet against the kept set of the
 /// previous pass (so the result does not depend on visiting order); returns the kept
 /// counts after each pass (the last pass removes nothing). Preconditions: every keep[t]
-/// is 0 or 1 (as remove_outside leaves it), `counts` is count_kept(g, keep), and every
+/// is 0 or 1 (as remove_outside leaves it), `counts` holds the numbers of kept tets (keep[t] != 0) of each kind, and every
 /// vertex id of g is below vertex_count (lower plus upper plane vertices).
 std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::size_t vertex_count, std::vector<std::uint8_t>& keep,
                                         TetCounts counts);

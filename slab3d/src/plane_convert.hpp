@@ -39,7 +39,8 @@ PlaneMesh convert(const delaunay2d::Triangulation& tri, double z, geom::Rank ran
   m.twin.resize(3 * std::size_t{finite});
   m.inside.assign(finite, 0);
   m.contour.assign(3 * std::size_t{finite}, 0);
-  // out_edge as set_out_edges makes it, in the same pass (half-edges in increasing order).
+  // out_edge[v]: the first half-edge out of v in increasing order, or the last one out of
+  // v that is on the hull (a hull vertex's outgoing hull half-edge), in the same pass.
   m.out_edge.assign(m.points.size(), kNone);
   std::uint32_t* const corner = m.corner.data();
   std::int32_t* const twin = m.twin.data();

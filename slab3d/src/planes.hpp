@@ -47,14 +47,12 @@ struct PlaneMeshes {
 PlaneMeshes refine_plane_meshes(const geom::ContourStack& stack, const ReconstructOptions& options,
                                 ProgressMeter* meter = nullptr);
 
-/// The flat meshes of refined planes (in parallel on `threads`).
+/// The flat meshes of refined planes (in parallel on `threads`); the plain path that
+/// refine_plane_meshes replaces, kept as the tests' reference for it.
 std::vector<PlaneMesh> plane_meshes(const RefinedPlanes& planes, unsigned threads);
 
 /// Adds the point counters of one plane (contours, points, added points) to stats.
 void add_plane_statistics(const delaunay2d::PlaneStats& plane, Statistics& stats);
-
-/// The same for every plane.
-void add_plane_statistics(const RefinedPlanes& planes, Statistics& stats);
 
 /// Runs delaunay2d on every section (in parallel): (a)-(c), then, if
 /// options.skeleton_points, (d) with the external skeletons of both neighbours taken
@@ -64,8 +62,5 @@ void add_plane_statistics(const RefinedPlanes& planes, Statistics& stats);
 std::vector<PlaneMesh> triangulate_planes(const geom::ContourStack& stack,
                                           const ReconstructOptions& options, Statistics& stats,
                                           ProgressMeter* meter = nullptr);
-
-/// Sets m.out_edge from corner/twin (hull vertices get their outgoing hull half-edge).
-void set_out_edges(PlaneMesh& m);
 
 }  // namespace strata::slab3d

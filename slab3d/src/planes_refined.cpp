@@ -117,9 +117,7 @@ struct PlaneWindow {
 
 // The first failure of a run in steps (a)-(c) and in the rest (lowest section first).
 struct RunErrors {
-  std::size_t refine_index = 0;
   std::exception_ptr refine;
-  std::size_t skeleton_index = 0;
   std::exception_ptr skeleton;
 };
 
@@ -192,10 +190,11 @@ PlaneMeshes refine_plane_meshes(const geom::ContourStack& stack, const Reconstru
             try {
               skeleton_step(i, [&] { p.add_skeleton_points(s); });
             } catch (...) {
-              if (!err.skeleton) {
-                err.skeleton_index = i;
-                err.skeleton = std::current_exception();
-              }
+              if (!err.skeleton) err.skeleton = std::current_exception();
+              // A plane whose (d) failed is half refined (its classification no longer
+              // matches its triangles): it is not converted (the call throws).
+              if (meter) meter->step("skeleton");
+              return;
             }
           }
         }
@@ -214,10 +213,7 @@ PlaneMeshes refine_plane_meshes(const geom::ContourStack& stack, const Reconstru
           const geom::Section& section = stack.sections[j];
           refine_step(j, [&] { plane(j).assign(section.contours, section.z); });
         } catch (...) {
-          if (own(j)) {  // (else its own run reports it)
-            err.refine_index = j;
-            err.refine = std::current_exception();
-          }
+          if (own(j)) err.refine = std::current_exception();  // (else its own run reports it)
           return;
         }
         win.box[j - first] = plane(j).bounding_box();
@@ -232,10 +228,7 @@ PlaneMeshes refine_plane_meshes(const geom::ContourStack& stack, const Reconstru
         if (j >= first + 1 && j - 1 < last) segments_of(j - 1);
         if (j >= first + 2 && own(j - 2)) finish(j - 2);
       } catch (...) {
-        if (!err.skeleton) {
-          err.skeleton_index = j;
-          err.skeleton = std::current_exception();
-        }
+        if (!err.skeleton) err.skeleton = std::current_exception();
       }
     }
   });
@@ -263,10 +256,6 @@ void add_plane_statistics(const delaunay2d::PlaneStats& s, Statistics& stats) {
   stats.added_obtuse += s.added_obtuse;
   stats.added_skeleton += s.added_skeleton;
   stats.added_steiner += s.added_steiner;
-}
-
-void add_plane_statistics(const RefinedPlanes& planes, Statistics& stats) {
-  for (const auto& p : planes) add_plane_statistics(p->stats(), stats);
 }
 
 std::vector<PlaneMesh> triangulate_planes(const geom::ContourStack& stack,
