@@ -42,6 +42,31 @@ void skeleton_step(std::size_t i, F&& f) {
   }
 }
 
+// Step (d)'s inputs, the same rule for refine_planes and refine_plane_meshes (their
+// outputs must agree). Plane p's external-skeleton segments for its neighbours, each
+// clipped to that neighbour's box: into to_prev for the plane below (given prev_box),
+// into to_next for the plane above (given next_box); one pass when both are asked for.
+void neighbour_segments(const delaunay2d::PlaneTriangulation& p, const delaunay2d::Box* prev_box,
+                        const delaunay2d::Box* next_box, std::vector<delaunay2d::Segment2>& to_prev,
+                        std::vector<delaunay2d::Segment2>& to_next) {
+  if (prev_box && next_box) {
+    p.external_skeleton_segments(*prev_box, *next_box, to_prev, to_next);
+  } else if (prev_box) {
+    to_prev = p.external_skeleton_segments(*prev_box);
+  } else if (next_box) {
+    to_next = p.external_skeleton_segments(*next_box);
+  }
+}
+
+// Plane i's step (d) input: the segments of the plane below (its to_next), then those of
+// the plane above (its to_prev); either may be absent (first or last plane).
+void skeleton_input(const std::vector<delaunay2d::Segment2>* below,
+                    const std::vector<delaunay2d::Segment2>* above, std::vector<delaunay2d::Segment2>& out) {
+  out.clear();
+  if (below) out.insert(out.end(), below->begin(), below->end());
+  if (above) out.insert(out.end(), above->begin(), above->end());
+}
+
 }  // namespace
 
 PlaneMesh plane_mesh_from(const delaunay2d::PlaneTriangulation& plane, geom::Rank rank_base) {
@@ -77,20 +102,13 @@ RefinedPlanes refine_planes(const geom::ContourStack& stack, const ReconstructOp
       if (flat(j)) return;
       const bool prev = j > 0 && !flat(j - 1);
       const bool next = j + 1 < n && !flat(j + 1);
-      if (prev && next) {
-        planes[j]->external_skeleton_segments(boxes[j - 1], boxes[j + 1], to_prev[j], to_next[j]);
-      } else if (prev) {
-        to_prev[j] = planes[j]->external_skeleton_segments(boxes[j - 1]);
-      } else if (next) {
-        to_next[j] = planes[j]->external_skeleton_segments(boxes[j + 1]);
-      }
+      neighbour_segments(*planes[j], prev ? &boxes[j - 1] : nullptr, next ? &boxes[j + 1] : nullptr, to_prev[j],
+                         to_next[j]);
     });
     std::vector<std::vector<delaunay2d::Segment2>> segments(n);
     parallel_for(n, threads, [&](std::size_t i) {
       if (flat(i)) return;
-      std::vector<delaunay2d::Segment2>& s = segments[i];
-      if (i > 0) s = std::move(to_next[i - 1]);
-      if (i + 1 < n) s.insert(s.end(), to_prev[i + 1].begin(), to_prev[i + 1].end());
+      skeleton_input(i > 0 ? &to_next[i - 1] : nullptr, i + 1 < n ? &to_prev[i + 1] : nullptr, segments[i]);
     });
     parallel_for(n, threads, [&](std::size_t i) {
       if (meter && meter->stopped()) return;
@@ -167,15 +185,12 @@ PlaneMeshes refine_plane_meshes(const geom::ContourStack& stack, const Reconstru
       prev.clear();
       next.clear();
       if (flat(k)) return;
+      // (Only for the planes of this run: the others are finished by their own run.)
       const bool want_prev = k > 0 && own(k - 1) && !flat(k - 1);
       const bool want_next = k + 1 < n && own(k + 1) && !flat(k + 1);
-      if (want_prev && want_next) {
-        plane(k).external_skeleton_segments(box(k - 1), box(k + 1), prev, next);
-      } else if (want_prev) {
-        prev = plane(k).external_skeleton_segments(box(k - 1));
-      } else if (want_next) {
-        next = plane(k).external_skeleton_segments(box(k + 1));
-      }
+      const delaunay2d::Box prev_box = want_prev ? box(k - 1) : delaunay2d::Box{};
+      const delaunay2d::Box next_box = want_next ? box(k + 1) : delaunay2d::Box{};
+      neighbour_segments(plane(k), want_prev ? &prev_box : nullptr, want_next ? &next_box : nullptr, prev, next);
     };
     // Plane i's (d) (if asked for), then its mesh and stats.
     const auto finish = [&](std::size_t i) {
@@ -183,9 +198,8 @@ PlaneMeshes refine_plane_meshes(const geom::ContourStack& stack, const Reconstru
       if (skeleton) {
         if (!flat(i)) {
           std::vector<delaunay2d::Segment2>& s = win.segments;
-          s.clear();
-          if (i > 0) s.insert(s.end(), win.to_next[(i - 1) % 3].begin(), win.to_next[(i - 1) % 3].end());
-          if (i + 1 < n) s.insert(s.end(), win.to_prev[(i + 1) % 3].begin(), win.to_prev[(i + 1) % 3].end());
+          skeleton_input(i > 0 ? &win.to_next[(i - 1) % 3] : nullptr, i + 1 < n ? &win.to_prev[(i + 1) % 3] : nullptr,
+                         s);
           if (!s.empty()) {
             try {
               skeleton_step(i, [&] { p.add_skeleton_points(s); });
