@@ -153,4 +153,14 @@ STRATA_TEST(hilbert_order_sorts_by_key_then_index) {  // and hilbert_order_coars
   CHECK(hilbert_order_coarse({}).empty());
 }
 
+STRATA_TEST(hilbert_order_of_a_subnormal_span_is_the_index_order) {
+  // cells / span overflows to infinity: every point falls in cell 0 (no NaN cell index,
+  // which would be undefined behaviour: UBSan's float-cast-overflow), in index order.
+  const std::vector<strata::geom::Point2> points{{1e-320, 0}, {0, 0}, {5e-321, 1e-321}};
+  for (const auto& order : {hilbert_order(points), strata::delaunay2d::hilbert_order_coarse(points)}) {
+    REQUIRE(order.size() == points.size());
+    for (std::uint32_t i = 0; i < order.size(); ++i) CHECK_EQ(order[i], i);
+  }
+}
+
 STRATA_TEST_MAIN()

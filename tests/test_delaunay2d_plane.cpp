@@ -397,15 +397,23 @@ STRATA_TEST(skeleton_points_do_not_depend_on_where_the_walks_start) {
   Rng rng(77);
   int compared = 0;
   for (int round = 0; round < 24; ++round) {
-    const std::vector<Contour> cs =
-        round % 2 == 0 ? traced_annulus(7 + int(rng.below(5)), 2 + int(rng.below(3)))
-                       : std::vector<Contour>{circle(0, 0, 8, 16 + int(rng.below(40)))};
+    // (Each draw in its own statement: the order of evaluation of arguments is unspecified.)
+    std::vector<Contour> cs;
+    if (round % 2 == 0) {
+      const int outer = 7 + int(rng.below(5));
+      const int inner = 2 + int(rng.below(3));
+      cs = traced_annulus(outer, inner);
+    } else {
+      cs = {circle(0, 0, 8, 16 + int(rng.below(40)))};
+    }
     PlaneTriangulation plain(cs, 0.0);
     PlaneTriangulation decoyed(cs, 0.0);
     const Box box = plain.bounding_box();
     std::vector<Segment2> segments;
     const auto grid = [&](double lo, double hi) {
-      return std::floor(lo) + std::floor((hi - lo + 1) * rng.unit()) * (rng.below(2) ? 1.0 : 0.5);
+      const double u = rng.unit();
+      const double step = rng.below(2) ? 1.0 : 0.5;
+      return std::floor(lo) + std::floor((hi - lo + 1) * u) * step;
     };
     for (int k = 0; k < 12; ++k) {
       const double x0 = grid(box.lo.x, box.hi.x), y0 = grid(box.lo.y, box.hi.y);

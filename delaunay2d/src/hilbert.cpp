@@ -1,6 +1,7 @@
 #include "hilbert.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace strata::delaunay2d {
@@ -81,7 +82,7 @@ constexpr HilbertTables3 make_hilbert_tables3() {
 constexpr HilbertTables3 kHilbert3 = make_hilbert_tables3();
 
 // Sorts (key, index) pairs by key, keeping the given order among equal keys (LSD radix
-// sort, 11 bits a pass; passes whose digit is the same for every key are skipped). The
+// sort, kDigitBits bits a pass; passes whose digit is the same for every key are skipped). The
 // pairs come in index order, so the result is the lexicographic order of the pairs.
 template <int kKeyBits, int kDigitBits>
 void radix_sort(std::vector<std::pair<std::uint64_t, std::uint32_t>>& keyed) {
@@ -147,7 +148,10 @@ std::vector<std::uint32_t> hilbert_order_levels(const std::vector<geom::Point2>&
   // huge coordinates, so scale each bound first.
   const double span = std::max(hi_x * 0.5 - lo_x * 0.5, hi_y * 0.5 - lo_y * 0.5);
   const double cells = static_cast<double>((1u << kLevels) - 1);
-  const double scale = span > 0 ? cells / span * 0.5 : 0.0;
+  // (A subnormal span makes cells / span infinite: then every point is in cell 0, ordered
+  // by index, instead of a NaN cell.)
+  const double inverse = span > 0 ? cells / span * 0.5 : 0.0;
+  const double scale = std::isfinite(inverse) ? inverse : 0.0;
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double fx = (points[i].x * 0.5 - lo_x * 0.5) * scale;

@@ -1068,9 +1068,6 @@ STRATA_ALWAYS_INLINE inline Location locate_along(const Triangulation& t, const 
   return t.locate(x, hint);
 }
 
-bool finite_triangle(const Triangle& tr) {
-  return std::max(tr.v[0], std::max(tr.v[1], tr.v[2])) != kInfiniteVertex;
-}
 
 // x in the relative interior of edge loc.index of finite triangle loc.triangle: the
 // triangle of the two on that edge that the walk x -> far goes into (ends of the edge
@@ -1081,7 +1078,7 @@ Location canonical_edge(const Triangulation& t, const Location& loc, const geom:
   const Triangle& tr = t.triangle(loc.triangle);
   const TriangleId n = tr.n[loc.index];
   const Triangle& nt = t.triangle(n);
-  if (!finite_triangle(nt)) return loc;
+  if (infinite_index(nt) >= 0) return loc;
   // The edge p -> q has loc.triangle on its left: the walk goes into it when p is left
   // of x -> far and q right of it.
   const int sp = geom::fast::orient2d(x, far, t.point(tr.v[kNext[loc.index]]));
@@ -1108,7 +1105,7 @@ Location canonical_vertex(const Triangulation& t, const Location& loc, const geo
   do {
     const Triangle& tr = t.triangle(tri);
     const int i = tr.v[0] == v ? 0 : tr.v[1] == v ? 1 : 2;
-    if (finite_triangle(tr)) {
+    if (infinite_index(tr) < 0) {
       lowest = std::min(lowest, tri);
       const int s1 = geom::fast::orient2d(x, far, t.point(tr.v[kNext[i]]));
       const int s2 = geom::fast::orient2d(x, far, t.point(tr.v[kPrev[i]]));
@@ -1239,8 +1236,8 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
   // candidate (see find_crossings): phase 1 skips them.
   std::vector<std::uint8_t> repeated(segments.size(), 0);
   std::uint32_t walk = 0;  // tag of the walk in progress
-  // Location of a sample (= tri_.locate(x, hint)); a walk's first sample is an end of its
-  // segment, looked up among the ends located before.
+  // Location of a sample (locate_walk: the same from any hint); a walk's first sample is
+  // an end of its segment, looked up among the ends located before.
   // (At most one end per walk: two walks per separating segment, one per other segment.)
   std::size_t walks = 0;
   for (std::size_t k = 0; k < segments.size(); ++k) {

@@ -234,7 +234,8 @@ class Parser {
       geom::Contour contour;
       std::vector<std::uint32_t> lines;
       for (;;) {
-        // Fast path: both coordinates short decimals (what number() would read them as).
+        // Fast path: x a short decimal (what number() would read it as); y too when it
+        // is one, else number() reads it.
         double px = 0.0, py = 0.0;
         std::size_t x_line = 0, y_line = 0;
         if (lex_.next_short_decimal(px, x_line)) {

@@ -148,7 +148,8 @@ inline const char* read_short_decimal_prefix(const char* first, const char* last
 /// of it). Returns false, leaving `value` alone, for any other text.
 inline bool read_short_decimal(const char* first, const char* last, double& value) {
   double v = 0.0;
-  if (read_short_decimal_prefix(first, last, v) != last) return false;
+  const char* const end = read_short_decimal_prefix(first, last, v);
+  if (end == nullptr || end != last) return false;  // (nullptr: not a short decimal, even for an empty null range)
   value = v;
   return true;
 }

@@ -618,7 +618,7 @@ void build_graph(const PlaneMesh& lower, const PlaneMesh& upper, SlabTets& g) {
   // own four entries (indexing one std::array past its end would be undefined).
   int unlinked = 0;
   for (const std::array<std::int32_t, 4>& nb : g.n)
-    unlinked |= (nb[0] == kUnlinked) | (nb[1] == kUnlinked) | (nb[2] == kUnlinked) | (nb[3] == kUnlinked);
+    unlinked |= int{nb[0] == kUnlinked} | int{nb[1] == kUnlinked} | int{nb[2] == kUnlinked} | int{nb[3] == kUnlinked};
   if (unlinked) inconsistent("a face has no neighbour");
 }
 
