@@ -156,6 +156,16 @@ void check_plane(const std::vector<Contour>& contours, const char* what, double 
   }
 }
 
+// The external skeleton of a neighbour with two circles of `points` vertices side by side
+// in box (two branches: its segments separate them), clipped to box.
+std::vector<Segment2> two_branch_skeleton(const Box& box, int points) {
+  const double r = (box.hi.x - box.lo.x) / 5;
+  const double cy = (box.lo.y + box.hi.y) / 2;
+  const PlaneTriangulation other(
+      {circle(box.lo.x + 1.2 * r, cy, r, points), circle(box.hi.x - 1.2 * r, cy, r, points)}, 1.0);
+  return other.external_skeleton_segments(box);
+}
+
 }  // namespace
 
 STRATA_TEST(square_and_triangle) {
@@ -362,11 +372,7 @@ STRATA_TEST(skeleton_points_on_random_planes) {
                     box.lo.y + (box.hi.y - box.lo.y) * (1.4 * rng.unit() - 0.2)};
     };
     for (int k = 0; k < 6; ++k) segments.push_back({random_point(), random_point()});
-    const double r = (box.hi.x - box.lo.x) / 5;
-    const double cy = (box.lo.y + box.hi.y) / 2;
-    const PlaneTriangulation other(
-        {circle(box.lo.x + 1.2 * r, cy, r, 30), circle(box.hi.x - 1.2 * r, cy, r, 30)}, 1.0);
-    const auto evs = other.external_skeleton_segments(box);
+    const auto evs = two_branch_skeleton(box, 30);
     segments.insert(segments.end(), evs.begin(), evs.end());
     const std::size_t added = p.add_skeleton_points(segments);
     require_valid(p, "after (d)");
@@ -424,11 +430,7 @@ STRATA_TEST(skeleton_points_do_not_depend_on_where_the_walks_start) {
         default: segments.push_back({{x0, y0}, {x0 + (y1 - y0), y1}, true}); break;  // diagonal
       }
     }
-    const double r = (box.hi.x - box.lo.x) / 5;
-    const double cy = (box.lo.y + box.hi.y) / 2;
-    const PlaneTriangulation other(
-        {circle(box.lo.x + 1.2 * r, cy, r, 24), circle(box.hi.x - 1.2 * r, cy, r, 24)}, 1.0);
-    const auto evs = other.external_skeleton_segments(box);
+    const auto evs = two_branch_skeleton(box, 24);
     segments.insert(segments.end(), evs.begin(), evs.end());
     // Decoys: tiny segments at the box's corners (beyond the hull of these shapes).
     std::vector<Segment2> with_decoys;
