@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "check.hpp"
+#include "splitmix.hpp"
 #include "strata/io/cnt.hpp"
 #include "strata/io/validate.hpp"
 
@@ -39,16 +40,7 @@ std::string expect_error(const std::string& text) {
   return "(no error)";
 }
 
-struct Rng {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  double unit() { return static_cast<double>(next() >> 11) * 0x1p-53; }
-};
+using Rng = strata::test::SplitMix64;
 
 // Random nested star polygons with full-precision coordinates, random orientations.
 ContourStack random_stack(Rng& r) {

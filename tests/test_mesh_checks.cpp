@@ -10,6 +10,7 @@
 
 #include "check.hpp"
 #include "mesh_builders.hpp"
+#include "splitmix.hpp"
 #include "strata/geom/mesh_checks.hpp"
 
 using strata::geom::Point3;
@@ -19,17 +20,7 @@ namespace t = strata::test;
 
 namespace {
 
-struct Rng {
-  std::uint64_t s;
-  std::uint64_t next() {
-    std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  int below(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
-  double unit() { return static_cast<double>(next() >> 11) * 0x1p-53; }
-};
+using Rng = strata::test::SplitMix64;
 
 }  // namespace
 

@@ -12,6 +12,7 @@
 
 #include "check.hpp"
 #include "mesh_builders.hpp"
+#include "splitmix.hpp"
 #include "strata/geom/mesh_checks.hpp"
 
 using strata::geom::SurfaceMesh;
@@ -20,16 +21,7 @@ namespace t = strata::test;
 
 namespace {
 
-struct Rng {
-  std::uint64_t s;
-  std::uint64_t next() {
-    std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  std::uint32_t below(std::size_t n) { return static_cast<std::uint32_t>(next() % n); }
-};
+using Rng = strata::test::SplitMix64;
 
 bool proper(const std::array<std::uint32_t, 3>& f) {
   return f[0] != f[1] && f[1] != f[2] && f[0] != f[2];
@@ -178,11 +170,11 @@ STRATA_TEST(topology_matches_oracle_on_random_soups) {
   std::size_t with_bad_vertex = 0, with_good_component = 0;
   for (int round = 0; round < 2000; ++round) {
     SurfaceMesh m;
-    const std::size_t nv = 3 + rng.below(10);
+    const std::size_t nv = 3 + rng.index(10);
     m.vertices.assign(nv, {0, 0, 0});
-    const std::size_t nt = 1 + rng.below(14);
+    const std::size_t nt = 1 + rng.index(14);
     for (std::size_t i = 0; i < nt; ++i)
-      m.triangles.push_back({rng.below(nv), rng.below(nv), rng.below(nv)});
+      m.triangles.push_back({rng.index(nv), rng.index(nv), rng.index(nv)});
     check_against_oracle(m);
     const g::MeshTopology topo = g::analyze_topology(m);
     with_bad_vertex += topo.nonmanifold_vertices > 0;
@@ -196,20 +188,20 @@ STRATA_TEST(topology_matches_oracle_on_damaged_closed_surfaces) {
   Rng rng{2027};
   std::size_t closed = 0, open = 0;
   for (int round = 0; round < 400; ++round) {
-    SurfaceMesh m = t::torus(3, 1, 4 + static_cast<int>(rng.below(5)), 3 + static_cast<int>(rng.below(4)));
-    if (rng.below(2)) t::append(m, t::cube(10, 0, 0));
-    if (rng.below(3) == 0) t::flip_all(m);
-    const std::size_t damage = rng.below(4);
+    SurfaceMesh m = t::torus(3, 1, 4 + static_cast<int>(rng.index(5)), 3 + static_cast<int>(rng.index(4)));
+    if (rng.index(2)) t::append(m, t::cube(10, 0, 0));
+    if (rng.index(3) == 0) t::flip_all(m);
+    const std::size_t damage = rng.index(4);
     for (std::size_t d = 0; d < damage; ++d) {
-      const std::size_t i = rng.below(m.triangles.size());
-      switch (rng.below(5)) {
+      const std::size_t i = rng.index(m.triangles.size());
+      switch (rng.index(5)) {
         case 0: m.triangles.erase(m.triangles.begin() + static_cast<std::ptrdiff_t>(i)); break;
         case 1: m.triangles.push_back(m.triangles[i]); break;
         case 2: std::swap(m.triangles[i][1], m.triangles[i][2]); break;
-        case 3: m.triangles[i][rng.below(3)] = rng.below(m.vertices.size()); break;  // glue
+        case 3: m.triangles[i][rng.index(3)] = rng.index(m.vertices.size()); break;  // glue
         default: {  // a vertex of one triangle replaced by one far away: pinches
           const std::uint32_t from = m.triangles[i][0];
-          const std::uint32_t to = m.triangles[rng.below(m.triangles.size())][1];
+          const std::uint32_t to = m.triangles[rng.index(m.triangles.size())][1];
           for (auto& f : m.triangles)
             for (auto& v : f)
               if (v == from) v = to;

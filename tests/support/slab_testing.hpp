@@ -9,24 +9,10 @@
 #include "delaunay3_bruteforce.hpp"
 #include "plane_mesh.hpp"
 #include "slab_graph.hpp"
+#include "splitmix.hpp"
 #include "strata/geom/predicates.hpp"
 
 namespace strata::test {
-
-/// Deterministic generator (splitmix64), identical on every platform. (Not named Rng:
-/// d2d_brute.hpp has a different strata::test::Rng, and two inline classes of one name
-/// would break the one-definition rule.)
-struct SplitMix64 {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  int below(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
-  double unit() { return static_cast<double>(next() >> 11) * 0x1p-53; }
-};
 
 inline bool all_collinear(const std::vector<geom::Point2>& p) {
   for (std::size_t k = 2; k < p.size(); ++k)
