@@ -108,14 +108,13 @@ void rebase_slab(SlabOutput& out, std::uint32_t lower_from, std::uint32_t upper_
 SlabOutput process_slab(const PlaneMesh& lower, const PlaneMesh& upper, std::uint32_t lower_offset,
                         std::uint32_t upper_offset, bool keep_tets, bool verify);
 
+/// Slots of the outward face opposite slot k of a positively oriented tet.
+inline constexpr int kOutwardFace[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
+
 /// The outward face opposite slot k of a positively oriented tet v.
 inline std::array<std::uint32_t, 3> outward_face(const std::array<std::uint32_t, 4>& v, int k) {
-  switch (k) {
-    case 0: return {v[1], v[3], v[2]};
-    case 1: return {v[0], v[2], v[3]};
-    case 2: return {v[0], v[3], v[1]};
-    default: return {v[0], v[1], v[2]};
-  }
+  const int* f = kOutwardFace[k];
+  return {v[f[0]], v[f[1]], v[f[2]]};
 }
 
 /// Calls face(f) for every face of a kept tet t of g (keep[t] != 0, from <= t < to) that
@@ -140,11 +139,16 @@ std::size_t for_each_surface_face(const SlabTets& g, const std::vector<std::uint
     ++kept;
     const std::array<std::uint32_t, 4>& tv = g.v[t];
     const std::array<std::int32_t, 4>& tn = g.n[t];
-    // outward_face(tv, k) for k = 0..3, written out
-    if (open(tn[0])) face(std::array<std::uint32_t, 3>{global(tv[1]), global(tv[3]), global(tv[2])});
-    if (open(tn[1])) face(std::array<std::uint32_t, 3>{global(tv[0]), global(tv[2]), global(tv[3])});
-    if (open(tn[2])) face(std::array<std::uint32_t, 3>{global(tv[0]), global(tv[3]), global(tv[1])});
-    if (open(tn[3])) face(std::array<std::uint32_t, 3>{global(tv[0]), global(tv[1]), global(tv[2])});
+    // outward_face(tv, k) for k = 0..3, unrolled (constant slots: no loop, no switch)
+    const auto emit = [&](int k) {
+      if (!open(tn[k])) return;
+      const int* f = kOutwardFace[k];
+      face(std::array<std::uint32_t, 3>{global(tv[f[0]]), global(tv[f[1]]), global(tv[f[2]])});
+    };
+    emit(0);
+    emit(1);
+    emit(2);
+    emit(3);
   }
   return kept;
 }
