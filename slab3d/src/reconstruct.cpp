@@ -134,11 +134,12 @@ Reconstruction solve(PlaneSet& set, const ReconstructOptions& options, ProgressM
                      RepairProposals* proposals, double& planes_seconds) {
   const std::size_t n = set.size();
   const unsigned threads = resolve_threads(options.threads);
-  std::vector<PlaneMesh> planes;
-  if (set.refined.empty()) {  // the meshes and stats came with the set (input_planes)
-    planes = std::move(set.meshes);
-    set.meshes.clear();
-  } else {
+  // The meshes (and stats) that came with the set (input_planes), taken once; else made
+  // from the refined planes (rebuilt if they were released).
+  std::vector<PlaneMesh> planes = std::move(set.meshes);
+  set.meshes.clear();
+  if (planes.size() != n) {
+    ensure_refined(set, options);
     planes.resize(n);
     parallel_for(n, threads, [&](std::size_t i) { planes[i] = mesh_of(set, i); });
     set.stats.resize(n);
