@@ -25,4 +25,8 @@ std::vector<CommandEntry>& commands();
 /// A one-line description of this machine and build, for every report.
 std::string machine_json();
 
+/// Minor page faults of this process so far (first touches of fresh memory), or -1 where
+/// the system does not say (getrusage is POSIX).
+double minor_page_faults();
+
 }  // namespace strata::bench

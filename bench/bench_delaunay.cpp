@@ -32,10 +32,6 @@
 #include <string>
 #include <vector>
 
-#if defined(__unix__) || defined(__APPLE__)
-#include <sys/resource.h>
-#endif
-
 #include "bench.hpp"
 #include "strata/delaunay2d/plane.hpp"
 #include "strata/delaunay2d/triangulation.hpp"
@@ -47,6 +43,7 @@ using strata::delaunay2d::PlaneTriangulation;
 using strata::delaunay2d::Triangulation;
 using strata::geom::Contour;
 using strata::geom::Point2;
+using strata::bench::minor_page_faults;
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -85,15 +82,6 @@ std::vector<Contour> make_contours(std::size_t n) {
 // Processor time, not wall time: the machine is shared, and the work is single-threaded.
 double seconds_since(std::clock_t t0) { return double(std::clock() - t0) / CLOCKS_PER_SEC; }
 
-// Minor page faults of this process so far, or -1 where unknown.
-double page_faults() {
-#if defined(__unix__) || defined(__APPLE__)
-  rusage u{};
-  if (getrusage(RUSAGE_SELF, &u) == 0) return double(u.ru_minflt);
-#endif
-  return -1;
-}
-
 struct Run {
   std::size_t n = 0;
   const char* order = "";
@@ -118,21 +106,21 @@ Run run_plane(const std::vector<Contour>& contours, std::size_t n, bool spatial,
   a_only.containment = false;
   a_only.obtuse = false;
   a_only.spatial_order = spatial;
-  double faults0 = page_faults();
+  double faults0 = minor_page_faults();
   auto t0 = std::clock();
   {
     const PlaneTriangulation p(contours, 0.0, a_only);
     r.us_a = seconds_since(t0) * 1e6 / double(n);
-    const double faults1 = page_faults();
+    const double faults1 = minor_page_faults();
     if (faults0 >= 0 && faults1 >= 0) r.faults_a = (faults1 - faults0) * 1e3 / double(n);
     r.walk = double(p.stats().walk_steps) / double(std::max<std::uint64_t>(1, p.stats().insertions));
   }
   if (reused.vertex_count() == 0) reused.assign(contours, 0.0, a_only);
-  faults0 = page_faults();
+  faults0 = minor_page_faults();
   t0 = std::clock();
   reused.assign(contours, 0.0, a_only);
   r.us_a_reused = seconds_since(t0) * 1e6 / double(n);
-  const double faults1 = page_faults();
+  const double faults1 = minor_page_faults();
   if (faults0 >= 0 && faults1 >= 0) r.faults_a_reused = (faults1 - faults0) * 1e3 / double(n);
   if (a_only_run) return r;
   PlaneOptions all;
@@ -159,13 +147,13 @@ Run run_random(const std::vector<Contour>& contours, std::size_t n) {
   Run r;
   r.n = n;
   r.order = "random";
-  const double faults0 = page_faults();
+  const double faults0 = minor_page_faults();
   const auto t0 = std::clock();
   Triangulation t;
   t.reserve(n);
   for (const Point2& p : pts) t.insert(p);
   r.us_a = seconds_since(t0) * 1e6 / double(n);
-  const double faults1 = page_faults();
+  const double faults1 = minor_page_faults();
   if (faults0 >= 0 && faults1 >= 0) r.faults_a = (faults1 - faults0) * 1e3 / double(n);
   r.walk = double(t.stats().walk_steps) / double(n);
   return r;

@@ -5,7 +5,9 @@
 // strata-bench scale: the whole reconstruction on phantoms::scale(N) stacks, N = 10^3 ..
 // --max (default 10^6), one thread: microseconds per input vertex per stage, and the peak
 // resident memory per vertex (the process peak after each size; sizes run in increasing
-// order, so each peak is that size's own).
+// order, so each peak is that size's own), and the minor page faults per vertex of one
+// timed run (their mean: first touches of fresh memory, which cost this kind of machine
+// several microseconds each).
 //
 // Both: a warm-up run, then the median of --repeat runs (default 5 for table, 3 for
 // scale); --threads N (default 1: CPU time comparable with the paper's); --json.
@@ -61,14 +63,18 @@ Options parse(const std::vector<std::string>& args, int default_repeat) {
   return o;
 }
 
-// The reconstruction whose total time is the median of `repeat` runs after a warm-up.
-slab3d::Reconstruction median_reconstruction(const geom::ContourStack& stack, const Options& o) {
+// The reconstruction whose total time is the median of `repeat` runs after a warm-up;
+// `faults_per_run` (if given) receives the mean minor page faults of the timed runs.
+slab3d::Reconstruction median_reconstruction(const geom::ContourStack& stack, const Options& o,
+                                             double* faults_per_run = nullptr) {
   slab3d::ReconstructOptions ro;
   ro.threads = o.threads;
   ro.keep_tets = false;
   (void)slab3d::reconstruct(stack, ro);  // warm-up
   std::vector<slab3d::Reconstruction> runs;
+  const double faults0 = minor_page_faults();
   for (int k = 0; k < o.repeat; ++k) runs.push_back(slab3d::reconstruct(stack, ro));
+  if (faults_per_run) *faults_per_run = faults0 < 0 ? -1 : (minor_page_faults() - faults0) / o.repeat;
   std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) {
     return a.stats.seconds.total < b.stats.seconds.total;
   });
@@ -141,25 +147,29 @@ int run_scale(const std::vector<std::string>& args) {
   }
   if (o.json) std::printf("{\"machine\": %s, \"threads\": %u, \"runs\": [", machine_json().c_str(), o.threads);
   else
-    std::printf("%10s %9s %9s %9s %9s %9s %10s\n", "vertices", "planes", "graph", "elim",
-                "surface", "total", "peak B/v");
+    std::printf("%10s %9s %9s %9s %9s %9s %10s %9s\n", "vertices", "planes", "graph", "elim",
+                "surface", "total", "peak B/v", "faults/v");
   bool first = true;
   for (std::uint64_t n = 1000; n <= o.max_vertices; n *= 10) {
     const geom::ContourStack stack = phantoms::scale(n).stack;
-    const slab3d::Reconstruction r = median_reconstruction(stack, o);
+    double faults = 0;
+    const slab3d::Reconstruction r = median_reconstruction(stack, o, &faults);
     const auto& s = r.stats;
     const double per = 1e6 / static_cast<double>(s.points);
     const double peak = peak_rss_bytes() / static_cast<double>(s.points);
+    const double faults_per_vertex = faults < 0 ? -1 : faults / static_cast<double>(s.points);
     if (o.json) {
       std::printf("%s\n  {\"vertices\": %zu, \"us_per_vertex\": {\"planes\": %.4g, \"graph\": %.4g, "
                   "\"elimination\": %.4g, \"surface\": %.4g, \"total\": %.4g}, "
-                  "\"peak_bytes_per_vertex\": %.0f}",
+                  "\"peak_bytes_per_vertex\": %.0f, \"page_faults_per_vertex\": %.4g}",
                   first ? "" : ",", s.points, s.seconds.planes * per, s.seconds.graph * per,
-                  s.seconds.elimination * per, s.seconds.surface * per, s.seconds.total * per, peak);
+                  s.seconds.elimination * per, s.seconds.surface * per, s.seconds.total * per, peak,
+                  faults_per_vertex);
     } else {
-      std::printf("%10zu %9.3f %9.3f %9.3f %9.3f %9.3f %10.0f   (us per vertex)\n", s.points,
-                  s.seconds.planes * per, s.seconds.graph * per, s.seconds.elimination * per,
-                  s.seconds.surface * per, s.seconds.total * per, peak);
+      std::printf("%10zu %9.3f %9.3f %9.3f %9.3f %9.3f %10.0f %9.4f   (us per vertex)\n",
+                  s.points, s.seconds.planes * per, s.seconds.graph * per,
+                  s.seconds.elimination * per, s.seconds.surface * per, s.seconds.total * per, peak,
+                  faults_per_vertex);
     }
     std::fflush(stdout);
     first = false;

@@ -5,6 +5,10 @@
 #include <thread>
 #include <vector>
 
+#if defined(__unix__) || defined(__APPLE__)
+#include <sys/resource.h>
+#endif
+
 #include "bench.hpp"
 
 namespace strata::bench {
@@ -34,6 +38,14 @@ std::string machine_json() {
 #endif
   return std::string("{\"cores\": ") + std::to_string(std::thread::hardware_concurrency()) +
          ", \"compiler\": \"" + compiler + "\", \"build\": \"" + build + "\"}";
+}
+
+double minor_page_faults() {
+#if defined(__unix__) || defined(__APPLE__)
+  rusage u{};
+  if (getrusage(RUSAGE_SELF, &u) == 0) return double(u.ru_minflt);
+#endif
+  return -1;
 }
 
 }  // namespace strata::bench
