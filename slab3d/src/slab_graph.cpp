@@ -123,6 +123,27 @@ class CellRings {
   std::vector<std::uint8_t> hull_;
 };
 
+/// cross_of_differences(a, b, s, w) = sign of (b - a) x (w - s) for every crossing the
+/// walks below find (the Voronoi edge of lower edge ab leaving the cell of upper site s
+/// across the Voronoi edge of sw), so it is never computed. Why: all the predicates the
+/// walks ask are exact signs in one perturbed configuration (power distances
+/// |X - p|^2 + eps^(r(p)+1), eps small enough for every question asked), where the
+/// overlay is a true overlay of two power diagrams. There the line of ab's Voronoi edge
+/// runs in direction d = (b - a) turned clockwise, and the exit rule (the cell edge whose
+/// earlier vertex is nearer to a and later one nearer to b, see EdgeWalker) finds where it
+/// leaves the cell of s forwards: across the bisector of s and w, from the side nearer
+/// to s to the side nearer to w. Along d, pd(X, s) - pd(X, w) changes at the rate
+/// 2 d . (w - s) (the eps terms are constants), so that rate is > 0: the line cannot
+/// cross a parallel bisector (the perturbation moves bisectors, never turns them; both
+/// ends of such a cell edge, or the far end of such a hull ray, which ray_side puts on
+/// the side of its origin, lie on one side of the line), and it crosses from s's side
+/// to w's. d . (w - s) = -(b - a) x (w - s), unperturbed and exact. Hence the sign is
+/// -1: every t12 is (b, a, s, w) to be positive (orient3d has the sign of
+/// (b - a) x (w - s) when a, b lie below s, w), and crossing_excludes_sos gets -1 as its
+/// direction. (check_slab_tiling, run by the tests against the brute force, checks the
+/// orientation of every tet.)
+constexpr int kExitDirection = -1;
+
 /// Walks the Voronoi edge of one lower edge ab across the upper Voronoi cells.
 ///
 /// The cell of upper site s is bounded by the Voronoi vertices of the triangles around s
@@ -204,8 +225,6 @@ class EdgeWalker {
     return true;
   }
 
-  /// After exit() returned true: cross_of_differences(a, b, s, w), nonzero.
-  int direction() const { return direction_; }
   std::uint32_t a() const { return ia_; }
   std::uint32_t b() const { return ib_; }
   /// +1 if a is nearer than b to the circumcentre of upper triangle t (cached).
@@ -324,19 +343,18 @@ class EdgeWalker {
   }
   // The crossing of the bisectors of ab and sw, which lies ahead of the start (see the
   // class comment), is before the end of ab's Voronoi edge: nearer to a and b than to o2.
-  // Parallel bisectors do not cross.
+  //
+  // The exit edge gives cross_of_differences(a, b, s, w) without computing it: -1 (see
+  // kExitDirection), so the crossing test takes that factor as given.
   bool ends_later(std::uint32_t w) {
-    const geom::Point2 &ps = upper_.points[s_], &pw = upper_.points[w];
-    const int direction = geom::fast::cross_of_differences(a_, b_, ps, pw);
-    direction_ = direction;
-    if (direction == 0) return false;
     if (io2_ == kNone || target_ != kNone) return true;
+    const geom::Point2 &ps = upper_.points[s_], &pw = upper_.points[w];
     const geom::Point2& o2 = lower_.points[io2_];
     if (!crossing_ready_) {  // the part of the filter fixed by a, b, o2: once per walk
       crossing_ = geom::detail::CrossingFilter(a_, b_, o2);
       crossing_ready_ = true;
     }
-    return geom::fast::crossing_excludes_sos(crossing_, direction, a_, ra_, b_, rb_, ps, upper_.rank(s_),
+    return geom::fast::crossing_excludes_sos(crossing_, kExitDirection, a_, ra_, b_, rb_, ps, upper_.rank(s_),
                                              pw, upper_.rank(w), o2, lower_.rank(io2_)) > 0;
   }
 
@@ -358,7 +376,6 @@ class EdgeWalker {
   geom::Point2 a_, b_;
   geom::Rank ra_ = 0, rb_ = 0;
   double abx_ = 0, aby_ = 0;  // a - b
-  int direction_ = 0;
   geom::detail::CrossingFilter crossing_;  // for a, b, o2 when crossing_ready_
   bool crossing_ready_ = false;
 };
@@ -383,12 +400,8 @@ void walk_lower_edge(SlabTets& g, const PlaneMesh& lower, const PlaneMesh& upper
   for (std::size_t steps = 0; walker.exit(s, first, w, h); ++steps) {
     if (steps > upper.vertex_count()) inconsistent("a Voronoi edge walk does not end");
     const std::uint32_t t = static_cast<std::uint32_t>(g.v.size());
-    // orient3d(a, b, s, w) has the sign of (b - a) x (w - s) when a, b lie below s, w.
-    if (walker.direction() > 0) {
-      g.v.push_back({ia, ib, nl + s, nl + w});
-    } else {
-      g.v.push_back({ib, ia, nl + s, nl + w});
-    }
+    // Positive: orient3d(b, a, s, w) has the sign of (a - b) x (w - s) = -kExitDirection.
+    g.v.push_back({ib, ia, nl + s, nl + w});
     g.n.push_back({kUnlinked, kUnlinked, kUnlinked, kUnlinked});
     const std::int32_t th = upper.twin[h];
     const std::uint32_t f = th >= 0 ? std::min(h, static_cast<std::uint32_t>(th)) : h;
