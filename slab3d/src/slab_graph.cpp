@@ -206,7 +206,8 @@ class EdgeWalker {
     slot_ = rings_.slots(s);
     m_ = rings_.size(s);
     s_ = s;
-    const std::size_t k = rings_.hull(s) ? exit_hull_cell(first) : exit_cell(first);
+    const bool hull = rings_.hull(s);
+    const std::size_t k = hull ? exit_hull_cell(first) : exit_cell(first);
     if (k == kNoEdge) return false;
     const std::uint32_t next = neighbour(k);
     if (!ends_later(next)) return false;
@@ -222,9 +223,16 @@ class EdgeWalker {
       h = prev_he(out_[m_ - 1]);
       entry_ = rings_.position(h);
     }
+    h_side_ = hull ? 0 : -1;
     return true;
   }
 
+  /// After exit() returned true: the side (tri_side) of the triangle of h, when the
+  /// exit rule fixed it, else 0. An exit edge joins a cell vertex nearer to a (earlier,
+  /// counter-clockwise around s) and one nearer to b (later): so the exit rules find it,
+  /// and at an inner cell (exit_cell) they ask both. The triangle of h = s -> w (the
+  /// ring edge k) is the later vertex, -1; its twin's, the earlier one, +1.
+  int h_side() const { return h_side_; }
   std::uint32_t a() const { return ia_; }
   std::uint32_t b() const { return ib_; }
   /// +1 if a is nearer than b to the circumcentre of upper triangle t (cached).
@@ -263,8 +271,10 @@ class EdgeWalker {
     const std::size_t j = entry_;
     if (j >= m_) inconsistent("a walk entered an inner cell across a hull edge");
     // Entered across edge j (vertex j-1 nearer to b, vertex j nearer to a): the exit is
-    // where the run nearer to a that starts at vertex j ends.
-    const int entry = vertex_side(j);
+    // where the run nearer to a that starts at vertex j ends. (Vertex j is the earlier
+    // vertex of the exit edge of the previous cell, asked there: every exit rule finds
+    // an a-to-b change, see h_side(), so its side is +1 and need not be looked up.)
+    constexpr int entry = 1;
     // The vertices change side twice around the cell (at the entry and at the exit), so
     // the test can start halfway round, where a line through the cell tends to leave it:
     // if that vertex p is still in the run, the exit is the first change after p, else
@@ -370,6 +380,7 @@ class EdgeWalker {
   const std::uint32_t* out_ = nullptr;
   const CellRings::Slot* slot_ = nullptr;
   std::uint32_t entry_ = 0;  // after exit() returned true: the ring position the walk enters w at
+  int h_side_ = 0;           // after exit() returned true: see h_side()
   std::uint32_t s_ = 0;
   std::size_t m_ = 0;
   std::uint32_t ia_ = 0, ib_ = 0, io2_ = 0;
@@ -409,7 +420,9 @@ void walk_lower_edge(SlabTets& g, const PlaneMesh& lower, const PlaneMesh& upper
     g.t12_upper_edge.push_back(f);
     // Which of a, b is nearer the circumcentre of the triangle of f: the end of the chain
     // around the upper edge that lies towards that triangle (gives the t2 apexes).
-    near_left.push_back(walker.side_of(f / 3) > 0 ? ia : ib);
+    const int hs = walker.h_side();
+    const int side = hs == 0 ? walker.side_of(f / 3) : f == h ? hs : -hs;
+    near_left.push_back(side > 0 ? ia : ib);
     link(g, t, 3, prev_tet, prev_slot);  // face a b s, opposite w
     prev_tet = t;
     prev_slot = 2;  // face a b w, opposite s
