@@ -81,18 +81,19 @@ class CellRings {
     std::uint32_t neighbour;  // end of the ring half-edge (the cell edge's other site)
   };
   explicit CellRings(const PlaneMesh& m)
-      : begin_(m.vertex_count() + 1, 0), edges_(m.corner.size()), slots_(m.corner.size()), pos_(m.corner.size()) {
-    for (std::uint32_t e = 0; e < m.corner.size(); ++e) ++begin_[m.corner[e] + 1];
-    for (std::size_t v = 1; v < begin_.size(); ++v) begin_[v] += begin_[v - 1];
-    hull_.assign(m.vertex_count(), 0);
+      : begin_(m.vertex_count() + 1), edges_(m.corner.size()), slots_(m.corner.size()), pos_(m.corner.size()),
+        hull_(m.vertex_count(), 0) {
+    // The rings one after the other, each from out_edge[s]: every half-edge must turn up
+    // exactly once, in the ring of its start (it does for a valid PlaneMesh).
+    const std::uint32_t total = static_cast<std::uint32_t>(m.corner.size());
+    std::uint32_t k = 0;
     for (std::uint32_t s = 0; s < m.vertex_count(); ++s) {
-      const std::uint32_t first = begin_[s];
-      std::uint32_t k = first;
-      const std::uint32_t last = begin_[s + 1];
+      const std::uint32_t first = k;
+      begin_[s] = first;
       const std::uint32_t start = m.out_edge[s];
       std::uint32_t e = start;
       for (;;) {
-        if (k == last) inconsistent("a vertex ring is longer than its degree");
+        if (k == total || m.corner[e] != s) inconsistent("a vertex ring is longer than its degree");
         edges_[k] = e;
         slots_[k] = {e / 3, m.corner[next_he(e)]};
         pos_[e] = k - first;
@@ -105,8 +106,9 @@ class CellRings {
         e = static_cast<std::uint32_t>(t);
         if (e == start) break;
       }
-      if (k != last) inconsistent("a vertex ring is shorter than its degree");
     }
+    if (k != total) inconsistent("a vertex ring is shorter than its degree");
+    begin_[m.vertex_count()] = k;
   }
   const std::uint32_t* ring(std::uint32_t s) const { return &edges_[begin_[s]]; }
   const Slot* slots(std::uint32_t s) const { return &slots_[begin_[s]]; }
