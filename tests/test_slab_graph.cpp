@@ -151,6 +151,38 @@ STRATA_TEST(high_degree_cells_match_brute_force) {
   }
 }
 
+// Long chains of t12 around one upper edge (its Voronoi edge crossing many lower cells,
+// and the other way round, one lower edge's Voronoi edge crossing many upper cells): a
+// few far upper points over a dense lower grid (build_graph links short chains pair by
+// pair and long ones through a table per lower vertex: both are compared here).
+STRATA_TEST(long_chains_around_upper_edges_match_brute_force) {
+  Rng rng{8};
+  int longest = 0;
+  for (int round = 0; round < 8; ++round) {
+    std::vector<geom::Point2> a;
+    const int n = 5;
+    for (int x = 0; x < n; ++x)
+      for (int y = 0; y < n; ++y)
+        if (round < 2 || rng.below(6) != 0) a.push_back({double(x), double(y)});
+    std::vector<geom::Point2> b;
+    const int nb = 3 + rng.below(2);
+    while (static_cast<int>(b.size()) < nb) {
+      const geom::Point2 p{static_cast<double>(rng.below(15)) - 5, static_cast<double>(rng.below(15)) - 5};
+      if (std::find(b.begin(), b.end(), p) == b.end()) b.push_back(p);
+    }
+    if (test::all_collinear(a) || test::all_collinear(b)) continue;
+    matches_brute_force(a, b, 0.0, 1.0, 2);
+    matches_brute_force(b, a, 0.0, 1.0, 2);
+    // The property that makes this test: some upper edge has a long chain.
+    const slab3d::PlaneMesh lo = test::brute_plane(a, 0.0, 2);
+    const slab3d::PlaneMesh up = test::brute_plane(b, 1.0, 3);
+    const slab3d::SlabTets g = slab3d::build_graph(lo, up);
+    std::vector<int> per_edge(up.corner.size(), 0);
+    for (std::uint32_t f : g.t12_upper_edge) longest = std::max(longest, ++per_edge[f]);
+  }
+  CHECK(longest >= 8);  // longer than the chains build_graph matches pair by pair
+}
+
 STRATA_TEST(larger_slabs_tile_the_hull) {
   Rng rng{5};
   for (int round = 0; round < 6; ++round) {

@@ -20,6 +20,8 @@ namespace {
 
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 constexpr std::int32_t kUnlinked = -3;
+// The t12 around an upper edge are matched pair by pair up to this many (build_graph).
+constexpr std::size_t kShortChain = 6;
 
 // t1 of lower triangle (c0, c1, c2) is (c0, c2, c1, apex); t2 of upper triangle is
 // (c0, c1, c2, apex). The face holding edge k of the triangle (edge k goes from corner k
@@ -540,7 +542,7 @@ void build_graph(const PlaneMesh& lower, const PlaneMesh& upper, SlabTets& g) {
   // u0 and uk (a vertex held by one t12 only) are the apexes of the two t2 across cd, and
   // near_left tells which is which: that t2 shares the face c d u with the chain's end.
   // Without t12, cd lies in one lower cell and its two t2 share their apex and the face.
-  std::vector<PendingFace> pending(nl);
+  std::vector<PendingFace> pending(nl);  // per lower vertex, for the long chains
   std::vector<std::uint32_t> flat;  // the inner upper edges without t12 (their half-edge f)
   std::vector<std::uint32_t> chain_ends;  // the lower vertices of the current chain's faces
   auto set_apex = [&](std::uint32_t t, std::uint32_t x) {
@@ -563,41 +565,70 @@ void build_graph(const PlaneMesh& lower, const PlaneMesh& upper, SlabTets& g) {
       continue;
     }
     // Faces c d u of the chain: a vertex u held by two t12 links them; one held by a
-    // single t12 is an end of the chain.
-    chain_ends.clear();
-    // (The order along the list does not matter: links are symmetric, and each end is
-    // told apart by near_left.)
-    for (std::uint32_t t = chains.head[f]; t != kNone; t = chains.next[t - first_t12]) {
-      for (int i = 0; i < 2; ++i) {
-        const std::uint32_t u = g.v[t][i];
-        const int slot = 1 - i;  // face c d v_i, opposite v_{1-i}
-        PendingFace& pf = pending[u];
-        if (pf.edge != f) {
-          pf = {f, t, slot, false};
-          chain_ends.push_back(u);
-        } else if (!pf.linked) {
-          link(g, pf.tet, pf.slot, t, slot);
-          pf.linked = true;
-        } else {
-          inconsistent("three tets share a face");
-        }
-      }
-    }
+    // single t12 is an end of the chain. (The order along the list does not matter:
+    // links are symmetric, and each end is told apart by near_left.)
     bool end_found[2] = {false, false};
-    for (std::uint32_t u : chain_ends) {
-      const PendingFace& x = pending[u];
-      if (x.linked) continue;
-      const int side = near_left[x.tet - first_t12] == u ? 0 : 1;
+    auto chain_end = [&](std::uint32_t tet, int slot, std::uint32_t u) {
+      const int side = near_left[tet - first_t12] == u ? 0 : 1;
       if (end_found[side]) inconsistent("a chain around an edge has two ends on one side");
       end_found[side] = true;
       if (side == 0) {
         set_apex(f / 3, u);
-        link(g, x.tet, x.slot, t2_tet(f), kT2Slot[f % 3]);
+        link(g, tet, slot, t2_tet(f), kT2Slot[f % 3]);
       } else if (tf >= 0) {
         set_apex(ft / 3, u);
-        link(g, x.tet, x.slot, t2_tet(ft), kT2Slot[ft % 3]);
+        link(g, tet, slot, t2_tet(ft), kT2Slot[ft % 3]);
       } else {
-        g.n[x.tet][x.slot] = kHullFace;
+        g.n[tet][slot] = kHullFace;
+      }
+    };
+    // A short chain (the usual case: two or three t12) is matched pair by pair, its
+    // lower vertices in local arrays; a longer one through `pending` (linear).
+    std::uint32_t tets[kShortChain];
+    std::uint32_t verts[kShortChain][2];
+    std::size_t count = 0;
+    std::uint32_t t = chains.head[f];
+    for (; t != kNone && count < kShortChain; t = chains.next[t - first_t12], ++count) {
+      tets[count] = t;
+      verts[count][0] = g.v[t][0];
+      verts[count][1] = g.v[t][1];
+    }
+    if (t == kNone) {
+      unsigned matched[kShortChain] = {};  // bit i: vertex i of the tet is linked
+      for (std::size_t i = 1; i < count; ++i)
+        for (std::size_t j = 0; j < i; ++j)
+          for (int x = 0; x < 2; ++x)
+            for (int y = 0; y < 2; ++y)
+              if (verts[i][x] == verts[j][y]) {
+                if ((matched[i] >> x & 1u) || (matched[j] >> y & 1u)) inconsistent("three tets share a face");
+                matched[i] |= 1u << x;
+                matched[j] |= 1u << y;
+                link(g, tets[j], 1 - y, tets[i], 1 - x);  // face c d v_y, opposite v_{1-y}
+              }
+      for (std::size_t i = 0; i < count; ++i)
+        for (int x = 0; x < 2; ++x)
+          if (!(matched[i] >> x & 1u)) chain_end(tets[i], 1 - x, verts[i][x]);
+    } else {
+      chain_ends.clear();
+      for (t = chains.head[f]; t != kNone; t = chains.next[t - first_t12]) {
+        for (int i = 0; i < 2; ++i) {
+          const std::uint32_t u = g.v[t][i];
+          const int slot = 1 - i;  // face c d v_i, opposite v_{1-i}
+          PendingFace& pf = pending[u];
+          if (pf.edge != f) {
+            pf = {f, t, slot, false};
+            chain_ends.push_back(u);
+          } else if (!pf.linked) {
+            link(g, pf.tet, pf.slot, t, slot);
+            pf.linked = true;
+          } else {
+            inconsistent("three tets share a face");
+          }
+        }
+      }
+      for (std::uint32_t u : chain_ends) {
+        const PendingFace& x = pending[u];
+        if (!x.linked) chain_end(x.tet, x.slot, u);
       }
     }
     if (!end_found[0] || !end_found[1]) inconsistent("a chain around an edge is not closed");
