@@ -368,8 +368,15 @@ class EdgeWalker {
       crossing_ = geom::detail::CrossingFilter(a_, b_, o2);
       crossing_ready_ = true;
     }
-    return geom::fast::crossing_excludes_sos(crossing_, kExitDirection, a_, ra_, b_, rb_, ps, upper_.rank(s_),
-                                             pw, upper_.rank(w), o2, lower_.rank(io2_)) > 0;
+    // = geom::fast::crossing_excludes_sos(crossing_, kExitDirection, ...) without its
+    // first test (o2 has the rank of a or b): o2, the vertex across ab, is neither.
+    const int sd = crossing_.sign(ps, pw);
+    if (sd != 0) return sd * kExitDirection > 0;
+    return exact_ends_later(ps, pw, w) > 0;
+  }
+  STRATA_NO_INLINE int exact_ends_later(const geom::Point2& ps, const geom::Point2& pw, std::uint32_t w) const {
+    return geom::detail::crossing_sos_exact(a_, ra_, b_, rb_, ps, upper_.rank(s_), pw, upper_.rank(w),
+                                            lower_.points[io2_], lower_.rank(io2_), kExitDirection);
   }
 
   const PlaneMesh& lower_;
