@@ -20,6 +20,8 @@ namespace {
 
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 constexpr std::int32_t kUnlinked = -3;
+// The t12 around an upper edge are matched pair by pair up to this many (build_graph).
+constexpr std::size_t kShortChain = 6;
 
 // t1 of lower triangle (c0, c1, c2) is (c0, c2, c1, apex); t2 of upper triangle is
 // (c0, c1, c2, apex). The face holding edge k of the triangle (edge k goes from corner k
@@ -81,18 +83,19 @@ class CellRings {
     std::uint32_t neighbour;  // end of the ring half-edge (the cell edge's other site)
   };
   explicit CellRings(const PlaneMesh& m)
-      : begin_(m.vertex_count() + 1, 0), edges_(m.corner.size()), slots_(m.corner.size()), pos_(m.corner.size()) {
-    for (std::uint32_t e = 0; e < m.corner.size(); ++e) ++begin_[m.corner[e] + 1];
-    for (std::size_t v = 1; v < begin_.size(); ++v) begin_[v] += begin_[v - 1];
-    hull_.assign(m.vertex_count(), 0);
+      : begin_(m.vertex_count() + 1), edges_(m.corner.size()), slots_(m.corner.size()), pos_(m.corner.size()),
+        hull_(m.vertex_count(), 0) {
+    // The rings one after the other, each from out_edge[s]: every half-edge must turn up
+    // exactly once, in the ring of its start (it does for a valid PlaneMesh).
+    const std::uint32_t total = static_cast<std::uint32_t>(m.corner.size());
+    std::uint32_t k = 0;
     for (std::uint32_t s = 0; s < m.vertex_count(); ++s) {
-      const std::uint32_t first = begin_[s];
-      std::uint32_t k = first;
-      const std::uint32_t last = begin_[s + 1];
+      const std::uint32_t first = k;
+      begin_[s] = first;
       const std::uint32_t start = m.out_edge[s];
       std::uint32_t e = start;
       for (;;) {
-        if (k == last) inconsistent("a vertex ring is longer than its degree");
+        if (k == total || m.corner[e] != s) inconsistent("a vertex ring is longer than its degree");
         edges_[k] = e;
         slots_[k] = {e / 3, m.corner[next_he(e)]};
         pos_[e] = k - first;
@@ -105,8 +108,9 @@ class CellRings {
         e = static_cast<std::uint32_t>(t);
         if (e == start) break;
       }
-      if (k != last) inconsistent("a vertex ring is shorter than its degree");
     }
+    if (k != total) inconsistent("a vertex ring is shorter than its degree");
+    begin_[m.vertex_count()] = k;
   }
   const std::uint32_t* ring(std::uint32_t s) const { return &edges_[begin_[s]]; }
   const Slot* slots(std::uint32_t s) const { return &slots_[begin_[s]]; }
@@ -122,6 +126,27 @@ class CellRings {
   std::vector<std::uint32_t> pos_;
   std::vector<std::uint8_t> hull_;
 };
+
+/// cross_of_differences(a, b, s, w) = sign of (b - a) x (w - s) for every crossing the
+/// walks below find (the Voronoi edge of lower edge ab leaving the cell of upper site s
+/// across the Voronoi edge of sw), so it is never computed. Why: all the predicates the
+/// walks ask are exact signs in one perturbed configuration (power distances
+/// |X - p|^2 + eps^(r(p)+1), eps small enough for every question asked), where the
+/// overlay is a true overlay of two power diagrams. There the line of ab's Voronoi edge
+/// runs in direction d = (b - a) turned clockwise, and the exit rule (the cell edge whose
+/// earlier vertex is nearer to a and later one nearer to b, see EdgeWalker) finds where it
+/// leaves the cell of s forwards: across the bisector of s and w, from the side nearer
+/// to s to the side nearer to w. Along d, pd(X, s) - pd(X, w) changes at the rate
+/// 2 d . (w - s) (the eps terms are constants), so that rate is > 0: the line cannot
+/// cross a parallel bisector (the perturbation moves bisectors, never turns them; both
+/// ends of such a cell edge, or the far end of such a hull ray, which ray_side puts on
+/// the side of its origin, lie on one side of the line), and it crosses from s's side
+/// to w's. d . (w - s) = -(b - a) x (w - s), unperturbed and exact. Hence the sign is
+/// -1: every t12 is (b, a, s, w) to be positive (orient3d has the sign of
+/// (b - a) x (w - s) when a, b lie below s, w), and crossing_excludes_sos gets -1 as its
+/// direction. (check_slab_tiling, run by the tests against the brute force, checks the
+/// orientation of every tet.)
+constexpr int kExitDirection = -1;
 
 /// Walks the Voronoi edge of one lower edge ab across the upper Voronoi cells.
 ///
@@ -185,7 +210,8 @@ class EdgeWalker {
     slot_ = rings_.slots(s);
     m_ = rings_.size(s);
     s_ = s;
-    const std::size_t k = rings_.hull(s) ? exit_hull_cell(first) : exit_cell(first);
+    const bool hull = rings_.hull(s);
+    const std::size_t k = hull ? exit_hull_cell(first) : exit_cell(first);
     if (k == kNoEdge) return false;
     const std::uint32_t next = neighbour(k);
     if (!ends_later(next)) return false;
@@ -201,11 +227,16 @@ class EdgeWalker {
       h = prev_he(out_[m_ - 1]);
       entry_ = rings_.position(h);
     }
+    h_side_ = hull ? 0 : -1;
     return true;
   }
 
-  /// After exit() returned true: cross_of_differences(a, b, s, w), nonzero.
-  int direction() const { return direction_; }
+  /// After exit() returned true: the side (tri_side) of the triangle of h, when the
+  /// exit rule fixed it, else 0. An exit edge joins a cell vertex nearer to a (earlier,
+  /// counter-clockwise around s) and one nearer to b (later): so the exit rules find it,
+  /// and at an inner cell (exit_cell) they ask both. The triangle of h = s -> w (the
+  /// ring edge k) is the later vertex, -1; its twin's, the earlier one, +1.
+  int h_side() const { return h_side_; }
   std::uint32_t a() const { return ia_; }
   std::uint32_t b() const { return ib_; }
   /// +1 if a is nearer than b to the circumcentre of upper triangle t (cached).
@@ -244,8 +275,10 @@ class EdgeWalker {
     const std::size_t j = entry_;
     if (j >= m_) inconsistent("a walk entered an inner cell across a hull edge");
     // Entered across edge j (vertex j-1 nearer to b, vertex j nearer to a): the exit is
-    // where the run nearer to a that starts at vertex j ends.
-    const int entry = vertex_side(j);
+    // where the run nearer to a that starts at vertex j ends. (Vertex j is the earlier
+    // vertex of the exit edge of the previous cell, asked there: every exit rule finds
+    // an a-to-b change, see h_side(), so its side is +1 and need not be looked up.)
+    constexpr int entry = 1;
     // The vertices change side twice around the cell (at the entry and at the exit), so
     // the test can start halfway round, where a line through the cell tends to leave it:
     // if that vertex p is still in the run, the exit is the first change after p, else
@@ -324,20 +357,26 @@ class EdgeWalker {
   }
   // The crossing of the bisectors of ab and sw, which lies ahead of the start (see the
   // class comment), is before the end of ab's Voronoi edge: nearer to a and b than to o2.
-  // Parallel bisectors do not cross.
+  //
+  // The exit edge gives cross_of_differences(a, b, s, w) without computing it: -1 (see
+  // kExitDirection), so the crossing test takes that factor as given.
   bool ends_later(std::uint32_t w) {
-    const geom::Point2 &ps = upper_.points[s_], &pw = upper_.points[w];
-    const int direction = geom::fast::cross_of_differences(a_, b_, ps, pw);
-    direction_ = direction;
-    if (direction == 0) return false;
     if (io2_ == kNone || target_ != kNone) return true;
+    const geom::Point2 &ps = upper_.points[s_], &pw = upper_.points[w];
     const geom::Point2& o2 = lower_.points[io2_];
     if (!crossing_ready_) {  // the part of the filter fixed by a, b, o2: once per walk
       crossing_ = geom::detail::CrossingFilter(a_, b_, o2);
       crossing_ready_ = true;
     }
-    return geom::fast::crossing_excludes_sos(crossing_, direction, a_, ra_, b_, rb_, ps, upper_.rank(s_),
-                                             pw, upper_.rank(w), o2, lower_.rank(io2_)) > 0;
+    // = geom::fast::crossing_excludes_sos(crossing_, kExitDirection, ...) without its
+    // first test (o2 has the rank of a or b): o2, the vertex across ab, is neither.
+    const int sd = crossing_.sign(ps, pw);
+    if (sd != 0) return sd * kExitDirection > 0;
+    return exact_ends_later(ps, pw, w) > 0;
+  }
+  STRATA_NO_INLINE int exact_ends_later(const geom::Point2& ps, const geom::Point2& pw, std::uint32_t w) const {
+    return geom::detail::crossing_sos_exact(a_, ra_, b_, rb_, ps, upper_.rank(s_), pw, upper_.rank(w),
+                                            lower_.points[io2_], lower_.rank(io2_), kExitDirection);
   }
 
   const PlaneMesh& lower_;
@@ -352,13 +391,13 @@ class EdgeWalker {
   const std::uint32_t* out_ = nullptr;
   const CellRings::Slot* slot_ = nullptr;
   std::uint32_t entry_ = 0;  // after exit() returned true: the ring position the walk enters w at
+  int h_side_ = 0;           // after exit() returned true: see h_side()
   std::uint32_t s_ = 0;
   std::size_t m_ = 0;
   std::uint32_t ia_ = 0, ib_ = 0, io2_ = 0;
   geom::Point2 a_, b_;
   geom::Rank ra_ = 0, rb_ = 0;
   double abx_ = 0, aby_ = 0;  // a - b
-  int direction_ = 0;
   geom::detail::CrossingFilter crossing_;  // for a, b, o2 when crossing_ready_
   bool crossing_ready_ = false;
 };
@@ -383,12 +422,8 @@ void walk_lower_edge(SlabTets& g, const PlaneMesh& lower, const PlaneMesh& upper
   for (std::size_t steps = 0; walker.exit(s, first, w, h); ++steps) {
     if (steps > upper.vertex_count()) inconsistent("a Voronoi edge walk does not end");
     const std::uint32_t t = static_cast<std::uint32_t>(g.v.size());
-    // orient3d(a, b, s, w) has the sign of (b - a) x (w - s) when a, b lie below s, w.
-    if (walker.direction() > 0) {
-      g.v.push_back({ia, ib, nl + s, nl + w});
-    } else {
-      g.v.push_back({ib, ia, nl + s, nl + w});
-    }
+    // Positive: orient3d(b, a, s, w) has the sign of (a - b) x (w - s) = -kExitDirection.
+    g.v.push_back({ib, ia, nl + s, nl + w});
     g.n.push_back({kUnlinked, kUnlinked, kUnlinked, kUnlinked});
     const std::int32_t th = upper.twin[h];
     const std::uint32_t f = th >= 0 ? std::min(h, static_cast<std::uint32_t>(th)) : h;
@@ -396,7 +431,9 @@ void walk_lower_edge(SlabTets& g, const PlaneMesh& lower, const PlaneMesh& upper
     g.t12_upper_edge.push_back(f);
     // Which of a, b is nearer the circumcentre of the triangle of f: the end of the chain
     // around the upper edge that lies towards that triangle (gives the t2 apexes).
-    near_left.push_back(walker.side_of(f / 3) > 0 ? ia : ib);
+    const int hs = walker.h_side();
+    const int side = hs == 0 ? walker.side_of(f / 3) : f == h ? hs : -hs;
+    near_left.push_back(side > 0 ? ia : ib);
     link(g, t, 3, prev_tet, prev_slot);  // face a b s, opposite w
     prev_tet = t;
     prev_slot = 2;  // face a b w, opposite s
@@ -512,7 +549,7 @@ void build_graph(const PlaneMesh& lower, const PlaneMesh& upper, SlabTets& g) {
   // u0 and uk (a vertex held by one t12 only) are the apexes of the two t2 across cd, and
   // near_left tells which is which: that t2 shares the face c d u with the chain's end.
   // Without t12, cd lies in one lower cell and its two t2 share their apex and the face.
-  std::vector<PendingFace> pending(nl);
+  std::vector<PendingFace> pending(nl);  // per lower vertex, for the long chains
   std::vector<std::uint32_t> flat;  // the inner upper edges without t12 (their half-edge f)
   std::vector<std::uint32_t> chain_ends;  // the lower vertices of the current chain's faces
   auto set_apex = [&](std::uint32_t t, std::uint32_t x) {
@@ -535,41 +572,70 @@ void build_graph(const PlaneMesh& lower, const PlaneMesh& upper, SlabTets& g) {
       continue;
     }
     // Faces c d u of the chain: a vertex u held by two t12 links them; one held by a
-    // single t12 is an end of the chain.
-    chain_ends.clear();
-    // (The order along the list does not matter: links are symmetric, and each end is
-    // told apart by near_left.)
-    for (std::uint32_t t = chains.head[f]; t != kNone; t = chains.next[t - first_t12]) {
-      for (int i = 0; i < 2; ++i) {
-        const std::uint32_t u = g.v[t][i];
-        const int slot = 1 - i;  // face c d v_i, opposite v_{1-i}
-        PendingFace& pf = pending[u];
-        if (pf.edge != f) {
-          pf = {f, t, slot, false};
-          chain_ends.push_back(u);
-        } else if (!pf.linked) {
-          link(g, pf.tet, pf.slot, t, slot);
-          pf.linked = true;
-        } else {
-          inconsistent("three tets share a face");
-        }
-      }
-    }
+    // single t12 is an end of the chain. (The order along the list does not matter:
+    // links are symmetric, and each end is told apart by near_left.)
     bool end_found[2] = {false, false};
-    for (std::uint32_t u : chain_ends) {
-      const PendingFace& x = pending[u];
-      if (x.linked) continue;
-      const int side = near_left[x.tet - first_t12] == u ? 0 : 1;
+    auto chain_end = [&](std::uint32_t tet, int slot, std::uint32_t u) {
+      const int side = near_left[tet - first_t12] == u ? 0 : 1;
       if (end_found[side]) inconsistent("a chain around an edge has two ends on one side");
       end_found[side] = true;
       if (side == 0) {
         set_apex(f / 3, u);
-        link(g, x.tet, x.slot, t2_tet(f), kT2Slot[f % 3]);
+        link(g, tet, slot, t2_tet(f), kT2Slot[f % 3]);
       } else if (tf >= 0) {
         set_apex(ft / 3, u);
-        link(g, x.tet, x.slot, t2_tet(ft), kT2Slot[ft % 3]);
+        link(g, tet, slot, t2_tet(ft), kT2Slot[ft % 3]);
       } else {
-        g.n[x.tet][x.slot] = kHullFace;
+        g.n[tet][slot] = kHullFace;
+      }
+    };
+    // A short chain (the usual case: two or three t12) is matched pair by pair, its
+    // lower vertices in local arrays; a longer one through `pending` (linear).
+    std::uint32_t tets[kShortChain];
+    std::uint32_t verts[kShortChain][2];
+    std::size_t count = 0;
+    std::uint32_t t = chains.head[f];
+    for (; t != kNone && count < kShortChain; t = chains.next[t - first_t12], ++count) {
+      tets[count] = t;
+      verts[count][0] = g.v[t][0];
+      verts[count][1] = g.v[t][1];
+    }
+    if (t == kNone) {
+      unsigned matched[kShortChain] = {};  // bit i: vertex i of the tet is linked
+      for (std::size_t i = 1; i < count; ++i)
+        for (std::size_t j = 0; j < i; ++j)
+          for (int x = 0; x < 2; ++x)
+            for (int y = 0; y < 2; ++y)
+              if (verts[i][x] == verts[j][y]) {
+                if ((matched[i] >> x & 1u) || (matched[j] >> y & 1u)) inconsistent("three tets share a face");
+                matched[i] |= 1u << x;
+                matched[j] |= 1u << y;
+                link(g, tets[j], 1 - y, tets[i], 1 - x);  // face c d v_y, opposite v_{1-y}
+              }
+      for (std::size_t i = 0; i < count; ++i)
+        for (int x = 0; x < 2; ++x)
+          if (!(matched[i] >> x & 1u)) chain_end(tets[i], 1 - x, verts[i][x]);
+    } else {
+      chain_ends.clear();
+      for (t = chains.head[f]; t != kNone; t = chains.next[t - first_t12]) {
+        for (int i = 0; i < 2; ++i) {
+          const std::uint32_t u = g.v[t][i];
+          const int slot = 1 - i;  // face c d v_i, opposite v_{1-i}
+          PendingFace& pf = pending[u];
+          if (pf.edge != f) {
+            pf = {f, t, slot, false};
+            chain_ends.push_back(u);
+          } else if (!pf.linked) {
+            link(g, pf.tet, pf.slot, t, slot);
+            pf.linked = true;
+          } else {
+            inconsistent("three tets share a face");
+          }
+        }
+      }
+      for (std::uint32_t u : chain_ends) {
+        const PendingFace& x = pending[u];
+        if (!x.linked) chain_end(x.tet, x.slot, u);
       }
     }
     if (!end_found[0] || !end_found[1]) inconsistent("a chain around an edge is not closed");
