@@ -827,7 +827,16 @@ inline void clip_voronoi_edge(const Box& box, const geom::Point2& c0, const geom
                               bool ray, bool separates, std::vector<Segment2>& out) {
   double t0 = 0.0;
   double t1 = ray ? INFINITY : 1.0;
-  if (!clip(box, c0, d, t0, t1)) return;
+  // A finite edge well inside the box: clip() would leave t0 = 0 and t1 = 1. (Its terms
+  // q_i, the same differences, all >= 0: each q_i / p_i with p_i < 0 is <= 0 (or NaN),
+  // and max(0, r) keeps 0; each with p_i > 0 has q_i >= p_i, so a quotient >= 1 (or NaN),
+  // and min(1, r) keeps 1; p_i == 0 with q_i >= 0 is skipped.)
+  const double q0 = c0.x - box.lo.x, q1 = box.hi.x - c0.x;
+  const double q2 = c0.y - box.lo.y, q3 = box.hi.y - c0.y;
+  const bool inside = !ray && q0 >= 0 && q1 >= 0 && q2 >= 0 && q3 >= 0 &&
+                      !(-d.x > 0 && !(q0 >= -d.x)) && !(d.x > 0 && !(q1 >= d.x)) &&
+                      !(-d.y > 0 && !(q2 >= -d.y)) && !(d.y > 0 && !(q3 >= d.y));
+  if (!inside && !clip(box, c0, d, t0, t1)) return;
   const geom::Point2 p{c0.x + d.x * t0, c0.y + d.y * t0};
   const geom::Point2 q{c0.x + d.x * t1, c0.y + d.y * t1};
   if (finite_point(p) && finite_point(q)) out.push_back({p, q, separates});
@@ -920,6 +929,24 @@ namespace {
 // from parameter u inside or on it: the least crossing ahead of u of an edge line the
 // line goes out by. Placement only (the next triangle is located again exactly).
 // For an infinite triangle only its finite edge is a wall: the hull is beyond it.
+// One edge, i, of exit_parameter's loop: the edge pp -> pq (the triangle on its left).
+STRATA_ALWAYS_INLINE inline void exit_by_edge(const geom::Point2& pp, const geom::Point2& pq, int i,
+                                             const geom::Point2& a, const geom::Point2& d, double len,
+                                             double u, bool& leaves, double& best, int* edge) {
+  const double ex = pq.x - pp.x;
+  const double ey = pq.y - pp.y;
+  // side(s) = e x (a + d s - pp), s = u / len; positive on the left (inside, ccw).
+  const double slope = ex * d.y - ey * d.x;
+  if (!(slope < 0)) return;  // not going out by this edge
+  const double at0 = ex * (a.y - pp.y) - ey * (a.x - pp.x);
+  const double s = -at0 / slope;
+  const double cross_u = s * len;
+  leaves = true;
+  const double at = std::max(cross_u, u);
+  if (at < best && edge != nullptr) *edge = i;
+  best = std::min(best, at);
+}
+
 STRATA_ALWAYS_INLINE inline double exit_parameter(const Triangulation& t, const Triangle& tr,
                                                  const geom::Point2& a, const geom::Point2& d,
                                                  double len, double u, bool& leaves,
@@ -933,21 +960,22 @@ STRATA_ALWAYS_INLINE inline double exit_parameter(const Triangulation& t, const 
   for (int i = 0; i < 3; ++i) {
     // The finite edges: all three, or the one opposite the infinite vertex.
     if (skip >= 0 && i != skip) continue;
-    const geom::Point2& pp = t.point(tr.v[kNext[i]]);
-    const geom::Point2& pq = t.point(tr.v[kPrev[i]]);
-    const double ex = pq.x - pp.x;
-    const double ey = pq.y - pp.y;
-    // side(s) = e x (a + d s - pp), s = u / len; positive on the left (inside, ccw).
-    const double slope = ex * d.y - ey * d.x;
-    if (!(slope < 0)) continue;  // not going out by this edge
-    const double at0 = ex * (a.y - pp.y) - ey * (a.x - pp.x);
-    const double s = -at0 / slope;
-    const double cross_u = s * len;
-    leaves = true;
-    const double at = std::max(cross_u, u);
-    if (at < best && edge != nullptr) *edge = i;
-    best = std::min(best, at);
+    exit_by_edge(t.point(tr.v[kNext[i]]), t.point(tr.v[kPrev[i]]), i, a, d, len, u, leaves, best, edge);
   }
+  return best;
+}
+
+// exit_parameter for a finite triangle whose corners v[0], v[1], v[2] are p0, p1, p2 (the
+// same operations in the same order: the same result).
+STRATA_ALWAYS_INLINE inline double exit_parameter_finite(const geom::Point2& p0, const geom::Point2& p1,
+                                                        const geom::Point2& p2, const geom::Point2& a,
+                                                        const geom::Point2& d, double len, double u,
+                                                        bool& leaves, int* edge) {
+  double best = INFINITY;
+  leaves = false;
+  exit_by_edge(p1, p2, 0, a, d, len, u, leaves, best, edge);
+  exit_by_edge(p2, p0, 1, a, d, len, u, leaves, best, edge);
+  exit_by_edge(p0, p1, 2, a, d, len, u, leaves, best, edge);
   return best;
 }
 
@@ -1039,6 +1067,22 @@ Location face_location(TriangleId t) {
   return loc;
 }
 
+// x strictly inside the triangle p0 p1 p2 (ccw): geom::fast::orient2d(pi, pj, x) > 0 for
+// the three edges, the filters on the differences pi - x computed once (the same
+// subtractions: the same results). Exact.
+STRATA_ALWAYS_INLINE inline bool strictly_inside(const geom::Point2& p0, const geom::Point2& p1,
+                                                const geom::Point2& p2, const geom::Point2& x) {
+  const double x0 = p0.x - x.x, y0 = p0.y - x.y;
+  const double x1 = p1.x - x.x, y1 = p1.y - x.y;
+  const double x2 = p2.x - x.x, y2 = p2.y - x.y;
+  const auto positive = [&x](int s, const geom::Point2& a, const geom::Point2& b) {
+    return (s != 0 ? s : geom::detail::orient2d_exact(a, b, x)) > 0;
+  };
+  return positive(geom::detail::orient2d_filter_diff(x0, y0, x1, y1), p0, p1) &&
+         positive(geom::detail::orient2d_filter_diff(x1, y1, x2, y2), p1, p2) &&
+         positive(geom::detail::orient2d_filter_diff(x2, y2, x0, y0), p2, p0);
+}
+
 // t.locate(x, hint), faster when x is strictly inside the finite triangle `guess` (the
 // neighbour across the edge the walk left by, exactly: three orientation predicates):
 // locate finds that triangle too, from any start (a point strictly inside one triangle is
@@ -1047,23 +1091,9 @@ STRATA_ALWAYS_INLINE inline Location locate_along(const Triangulation& t, const 
                                                  TriangleId hint, TriangleId guess) {
   if (guess != kNoTriangle) {
     const Triangle& tr = t.triangle(guess);
-    if (std::max(tr.v[0], std::max(tr.v[1], tr.v[2])) != kInfiniteVertex) {
-      const geom::Point2& p0 = t.point(tr.v[0]);
-      const geom::Point2& p1 = t.point(tr.v[1]);
-      const geom::Point2& p2 = t.point(tr.v[2]);
-      // geom::fast::orient2d(pi, pj, x) > 0 for the three edges, the filters on the
-      // differences pi - x computed once (the same subtractions: the same results).
-      const double x0 = p0.x - x.x, y0 = p0.y - x.y;
-      const double x1 = p1.x - x.x, y1 = p1.y - x.y;
-      const double x2 = p2.x - x.x, y2 = p2.y - x.y;
-      const auto positive = [&x](int s, const geom::Point2& a, const geom::Point2& b) {
-        return (s != 0 ? s : geom::detail::orient2d_exact(a, b, x)) > 0;
-      };
-      if (positive(geom::detail::orient2d_filter_diff(x0, y0, x1, y1), p0, p1) &&
-          positive(geom::detail::orient2d_filter_diff(x1, y1, x2, y2), p1, p2) &&
-          positive(geom::detail::orient2d_filter_diff(x2, y2, x0, y0), p2, p0))
-        return face_location(guess);
-    }
+    if (std::max(tr.v[0], std::max(tr.v[1], tr.v[2])) != kInfiniteVertex &&
+        strictly_inside(t.point(tr.v[0]), t.point(tr.v[1]), t.point(tr.v[2]), x))
+      return face_location(guess);
   }
   return t.locate(x, hint);
 }
@@ -1238,10 +1268,14 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
   std::uint32_t walk = 0;  // tag of the walk in progress
   // Location of a sample (locate_walk: the same from any hint); a walk's first sample is
   // an end of its segment, looked up among the ends located before.
-  // (At most one end per walk: two walks per separating segment, one per other segment.)
+  // (At most one end per walk that locates its first sample: two walks per separating
+  // segment, one per other segment. Phase 1 locates no first sample of a separating
+  // segment: it is phase 0's forward walk's first sample, kept, or that walk kept none:
+  // the segment has no length, its start is out of range, or it was located as None,
+  // which is not recorded.)
   std::size_t walks = 0;
   for (std::size_t k = 0; k < segments.size(); ++k) {
-    walks += clipped[k].walked ? (segments[k].separates ? 3 : 1) : 0;
+    walks += clipped[k].walked ? (segments[k].separates ? 2 : 1) : 0;
   }
   FaceCache<LocatedEnd> ends(walks, located_ends_.slots);
   // A sample phase 1 takes as a candidate's place (inside the region, see its loop).
@@ -1263,24 +1297,49 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
   // Returns (for a kept walk) whether phase 1 would only repeat it and find no candidate:
   // no sample in the region and every step past the exit (then phase 1 takes the same
   // samples, at the same u: see its loop).
-  const auto find_crossings = [&](const geom::Point2& a, const geom::Point2& b, bool keep) {
+  // `start`: a guess for the triangle holding a (see locate_along: only the cost depends
+  // on it), or kNoTriangle.
+  const auto find_crossings = [&](const geom::Point2& a, const geom::Point2& b, bool keep,
+                                  TriangleId start) {
     const geom::Point2 ab{b.x - a.x, b.y - a.y};
     const double len = std::sqrt(dist2(a, b));
     if (!(len > 0)) return true;
     const double nudge = std::max(len * 1e-9, diag * 1e-12);
     const double min_step = std::max(len / 1024, diag * 1e-6);  // along an edge, say
-    TriangleId guess = kNoTriangle;
+    TriangleId guess = start;
     bool repeated = true;
     for (double u = 0; u <= len;) {
       const geom::Point2 x = lerp(a, b, u / len);
       if (!snapped_in_range(x)) break;
-      const Location loc = locate_sample(x, b, guess, u == 0);
-      if (loc.kind == Location::Kind::None) break;
-      hint = loc.triangle;
-      const Triangle& tr = tri_.triangle(loc.triangle);
+      // The common step, x strictly inside the finite triangle entered (what locate_sample
+      // finds first then, see locate_along), with that triangle's corners read once; else
+      // locate_sample (its guess, known to fail, left out: the same location).
+      Location loc;
       bool leaves = false;
       int edge = -1;
-      const double out = exit_parameter(tri_, tr, a, ab, len, u, leaves, &edge);
+      double out;
+      const Triangle* ptr = nullptr;
+      if (u != 0 && guess != kNoTriangle) {
+        const Triangle& g = tri_.triangle(guess);
+        if (std::max(g.v[0], std::max(g.v[1], g.v[2])) != kInfiniteVertex) {
+          const geom::Point2& p0 = tri_.point(g.v[0]);
+          const geom::Point2& p1 = tri_.point(g.v[1]);
+          const geom::Point2& p2 = tri_.point(g.v[2]);
+          if (strictly_inside(p0, p1, p2, x)) {
+            loc = face_location(guess);
+            ptr = &g;
+            out = exit_parameter_finite(p0, p1, p2, a, ab, len, u, leaves, &edge);
+          }
+        }
+      }
+      if (ptr == nullptr) {
+        loc = locate_sample(x, b, u == 0 ? guess : kNoTriangle, u == 0);
+        if (loc.kind == Location::Kind::None) break;
+        ptr = &tri_.triangle(loc.triangle);
+        out = exit_parameter(tri_, *ptr, a, ab, len, u, leaves, &edge);
+      }
+      hint = loc.triangle;
+      const Triangle& tr = *ptr;
       if (keep) {
         samples.push_back({u, loc, out, edge, leaves});
         if (in_region(loc)) repeated = false;
@@ -1309,9 +1368,10 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
     return repeated;
   };
   // The two walks of a segment start with the one from the end nearer to where the last
-  // walk ended (the other then starts where that one ends). The order of the walks changes
-  // only the cost: locations are canonical, crossings are sorted by walk afterwards, and
-  // the forward walk's samples are kept per segment.
+  // walk ended (the other then starts where that one ends: the triangle of the first walk's
+  // last sample, where the first walk's far end usually is, is the guess for its start).
+  // The order of the walks changes only the cost: locations are canonical, crossings are
+  // sorted by walk afterwards, and the forward walk's samples are kept per segment.
   geom::Point2 last_end{0, 0};
   for (const std::uint32_t k : walk_order) {
     const ClippedSegment& c = clipped[k];
@@ -1319,15 +1379,15 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
     const bool back_first = dist2(last_end, c.b) < dist2(last_end, c.a);
     if (back_first) {
       walk = 2 * k + 1;
-      find_crossings(c.b, c.a, false);
+      find_crossings(c.b, c.a, false, kNoTriangle);
     }
     samples_from[k] = static_cast<std::uint32_t>(samples.size());
     walk = 2 * k;
-    repeated[k] = find_crossings(c.a, c.b, true);
+    repeated[k] = find_crossings(c.a, c.b, true, back_first ? hint : kNoTriangle);
     samples_to[k] = static_cast<std::uint32_t>(samples.size());
     if (!back_first) {
       walk = 2 * k + 1;
-      find_crossings(c.b, c.a, false);
+      find_crossings(c.b, c.a, false, hint);
     }
     last_end = back_first ? c.b : c.a;
   }
