@@ -165,8 +165,8 @@ std::vector<std::uint32_t> hilbert_order_levels(const std::vector<geom::Point2>&
   if (n < 256) {
     std::sort(keyed.begin(), keyed.end());
   } else {
-    // (11-bit digits: 4 passes for 42-bit keys; 12-bit: 2 passes for the coarse 24-bit ones.)
-    radix_sort<2 * kLevels, kLevels == kBits ? 11 : 12>(keyed);
+    // (11-bit digits: 4 passes for 42-bit keys; kLevels-bit: 2 passes for coarser ones.)
+    radix_sort<2 * kLevels, kLevels == kBits ? 11 : kLevels>(keyed);
   }
   for (std::size_t i = 0; i < n; ++i) order[i] = keyed[i].second;
   return order;

@@ -22,11 +22,13 @@ std::uint64_t hilbert_key(std::uint32_t x, std::uint32_t y);
 std::vector<std::uint32_t> hilbert_order(const std::vector<geom::Point2>& points);
 
 /// Bits per coordinate of hilbert_order_coarse's grid.
-inline constexpr int kHilbertCoarseBits = 12;
+inline constexpr int kHilbertCoarseBits = 9;
 
 /// hilbert_order on a grid of 2^kHilbertCoarseBits cells a side over the same bounding
-/// box (the curve at that depth; points of one cell in index order). Cheaper (24-bit keys:
-/// two sort passes instead of four), for orders that only keep walks short.
+/// box (the curve at that depth; points of one cell in index order). Cheaper (18-bit keys:
+/// two sort passes of 512 buckets instead of four of 2048), for orders that only keep walks
+/// short (step (d)'s walks: 9 bits cost fewer instructions there, sort and walks together,
+/// than 12 or 6).
 std::vector<std::uint32_t> hilbert_order_coarse(const std::vector<geom::Point2>& points);
 
 }  // namespace strata::delaunay2d

@@ -1257,14 +1257,10 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
     }
     walk_order = hilbert_order_coarse(middles);
   }
-  // The forward walks of phase 0, sample by sample, for phase 1 (see WalkSample).
+  // The forward walk of phase 0 of the segment in progress, sample by sample, for its
+  // phase 1 (see WalkSample). Phase 1 skips a separating segment whose phase-1 walk would
+  // repeat phase 0's forward walk without a candidate (see find_crossings).
   std::vector<WalkSample> samples;
-  samples.reserve(4 * segments.size());
-  std::vector<std::uint32_t> samples_from(segments.size(), 0);
-  std::vector<std::uint32_t> samples_to(segments.size(), 0);
-  // Separating segments whose phase-1 walk would repeat phase 0's forward walk without a
-  // candidate (see find_crossings): phase 1 skips them.
-  std::vector<std::uint8_t> repeated(segments.size(), 0);
   std::uint32_t walk = 0;  // tag of the walk in progress
   // Location of a sample (locate_walk: the same from any hint); a walk's first sample is
   // an end of its segment, looked up among the ends located before.
@@ -1367,47 +1363,18 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
     }
     return repeated;
   };
-  // The two walks of a segment start with the one from the end nearer to where the last
-  // walk ended (the other then starts where that one ends: the triangle of the first walk's
-  // last sample, where the first walk's far end usually is, is the guess for its start).
-  // The order of the walks changes only the cost: locations are canonical, crossings are
-  // sorted by walk afterwards, and the forward walk's samples are kept per segment.
-  geom::Point2 last_end{0, 0};
-  for (const std::uint32_t k : walk_order) {
+  // Phase 1 for segment k; [kept, kept_end): phase 0's samples of it (forward walk), used
+  // while this walk repeats them.
+  const auto sample_segment = [&](std::uint32_t k, const WalkSample* kept,
+                                  const WalkSample* kept_end) {
     const ClippedSegment& c = clipped[k];
-    if (!segments[k].separates || !c.walked) continue;
-    const bool back_first = dist2(last_end, c.b) < dist2(last_end, c.a);
-    if (back_first) {
-      walk = 2 * k + 1;
-      find_crossings(c.b, c.a, false, kNoTriangle);
-    }
-    samples_from[k] = static_cast<std::uint32_t>(samples.size());
-    walk = 2 * k;
-    repeated[k] = find_crossings(c.a, c.b, true, back_first ? hint : kNoTriangle);
-    samples_to[k] = static_cast<std::uint32_t>(samples.size());
-    if (!back_first) {
-      walk = 2 * k + 1;
-      find_crossings(c.b, c.a, false, hint);
-    }
-    last_end = back_first ? c.b : c.a;
-  }
-  for (const std::uint32_t k : walk_order) {
-    const ClippedSegment& c = clipped[k];
-    if (!c.walked || repeated[k]) continue;
     const geom::Point2& a = c.a;
     const geom::Point2& b = c.b;
     const geom::Point2 ab{b.x - a.x, b.y - a.y};
     const double len = std::sqrt(dist2(a, b));
-    if (!(len > 0)) continue;
+    if (!(len > 0)) return;
     const double min_step = std::max(len / 1024, diag * 1e-6);
     const double nudge = std::max(len * 1e-9, diag * 1e-12);  // progress past an edge
-    // Phase 0's samples of this segment (forward walk), while this walk repeats them.
-    const WalkSample* kept = nullptr;
-    const WalkSample* kept_end = nullptr;
-    if (segments[k].separates) {
-      kept = samples.data() + samples_from[k];
-      kept_end = samples.data() + samples_to[k];
-    }
     TriangleId guess = kNoTriangle;
     for (double u = 0; u <= len;) {
       const geom::Point2 x = lerp(a, b, u / len);
@@ -1459,6 +1426,40 @@ std::size_t PlaneTriangulation::add_skeleton_points(const std::vector<Segment2>&
       const double spacing = 0.5 * circumradius(tri_, loc.triangle);
       if (contour_distance >= spacing) candidates.push_back({x, spacing, near, k});
       u += std::max({min_step, contour_distance * 0.5, spacing * 0.5});
+    }
+  };
+  // Phases 0 and 1 segment by segment: phase 1 right after phase 0's walks of the same
+  // segment, near them (its samples are the last kept). The two walks of phase 0 start
+  // with the one from the end nearer to where the last walk ended (the other then starts
+  // where that one ends: the triangle of the first walk's last sample, where the first
+  // walk's far end usually is, is the guess for its start). The order of the walks
+  // changes only the cost: locations are canonical, and crossings and candidates are
+  // sorted by walk and by segment afterwards (each walk's own in its order).
+  geom::Point2 last_end{0, 0};
+  for (const std::uint32_t k : walk_order) {
+    const ClippedSegment& c = clipped[k];
+    if (!c.walked) continue;
+    if (!segments[k].separates) {
+      sample_segment(k, nullptr, nullptr);
+      last_end = c.b;
+      continue;
+    }
+    const bool back_first = dist2(last_end, c.b) < dist2(last_end, c.a);
+    if (back_first) {
+      walk = 2 * k + 1;
+      find_crossings(c.b, c.a, false, kNoTriangle);
+    }
+    samples.clear();
+    walk = 2 * k;
+    const bool repeated = find_crossings(c.a, c.b, true, back_first ? hint : kNoTriangle);
+    if (!back_first) {
+      walk = 2 * k + 1;
+      find_crossings(c.b, c.a, false, hint);
+    }
+    last_end = back_first ? c.b : c.a;
+    if (!repeated) {
+      sample_segment(k, samples.data(), samples.data() + samples.size());
+      last_end = c.b;
     }
   }
   // Back to the segments' order (each walk's own points stay in walk order).
