@@ -312,6 +312,39 @@ STRATA_TEST(separating_skeleton_splits_the_contour_pieces_it_crosses) {
   check_classification(b);
 }
 
+STRATA_TEST(separating_segment_from_a_hull_piece_splits_it_walked_either_way) {
+  // B: the 30 x 10 rectangle above; its piece (10,0)-(20,0) is on the hull and on the
+  // bounding box (where clipped segments end). A separating segment from the middle of
+  // that piece into B crosses no piece on the way from it (a walk finds a crossing when it
+  // leaves a triangle by a piece): only the walk from its other end reaches the piece. So
+  // either orientation of the segment splits the piece at (15, 0), and nothing else.
+  Contour rect;
+  for (double x = 0; x < 30; x += 10) rect.points.push_back({x, 0});
+  for (double x = 30; x > 0; x -= 10) rect.points.push_back({x, 10});
+  for (int reversed = 0; reversed < 2; ++reversed) {
+    PlaneTriangulation b({rect}, 1.0);
+    require_valid(b, "plane B");
+    const std::size_t before = b.vertex_count();
+    Segment2 s{{15, 0}, {15, 5}, true};
+    if (reversed) std::swap(s.a, s.b);
+    b.add_skeleton_points({s});
+    require_valid(b, "plane B after (d)");
+    int at_crossing = 0, other = 0;
+    for (VertexId v = 0; v < b.vertex_count(); ++v) {
+      if (b.kind(v) != VertexKind::Containment) continue;
+      const Point2& p = b.point(v);
+      if (p.x == 15 && p.y == 0) {
+        ++at_crossing;
+      } else if (v >= before) {
+        ++other;
+      }
+    }
+    CHECK_EQ(at_crossing, 1);
+    CHECK_EQ(other, 0);
+    check_classification(b);
+  }
+}
+
 STRATA_TEST(skeleton_points_follow_the_neighbours_evs) {
   // Plane A: two disks side by side; plane B: one blob covering both. The EVS of A,
   // projected on B, separates the two lobes; (d) puts points along it inside B.
