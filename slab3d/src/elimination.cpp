@@ -1,6 +1,8 @@
 #include "elimination.hpp"
 
 #include <algorithm>
+#include <array>
+#include <memory>
 
 namespace strata::slab3d {
 namespace {
@@ -20,34 +22,27 @@ struct KindRanges {
 };
 
 // While remove_non_solid runs, keep[t] holds flags besides kKept (all cleared before it
-// returns): kVisited for the tets of the current search, kDecided0 / kDecided1 for a tet
-// whose verdict in a plane the current pass already has (kDecided0: a t1 / t2 in the one
-// plane it meets in a vertex, or a t12 in the lower plane; kDecided1: a t12 in the upper
-// plane). Keeping them in keep's bytes costs no per-tet array of stamps.
-constexpr std::uint8_t kKept = 1, kVisited = 2, kDecided0 = 4, kDecided1 = 8;
+// returns): kVisited for the tets of the current search; kDecided0 / kDecided1 for a tet
+// whose verdict in a plane the current pass already has, kSolid0 / kSolid1 when that
+// verdict is solid (the 0 bits: a t1 / t2 in the one plane it meets in a vertex, or a
+// t12 in the lower plane; the 1 bits: a t12 in the upper plane). Keeping them in keep's
+// bytes costs no per-tet array of stamps.
+constexpr std::uint8_t kKept = 1, kVisited = 2, kDecided0 = 4, kDecided1 = 8, kSolid0 = 16, kSolid1 = 32;
 
-/// A quick sufficient test: a kept tet with a facet in plane p is reachable from t
-/// across faces containing sigma = t's vertices in p in at most two steps (one for a t12:
-/// its neighbours across the faces holding its edge; two for a t1 / t2 at its apex,
-/// through a t12 holding the apex). When it fails, the full search decides.
-inline bool touches_facet_tet(const SlabTets& g, const KindRanges& r, const std::uint8_t* keep, std::uint32_t t,
-                              int p, bool edge) {
-  auto kept_facet = [&](std::int32_t nb) {
-    return nb >= 0 && (keep[static_cast<std::uint32_t>(nb)] & kKept) && r.facet(static_cast<std::uint32_t>(nb), p);
-  };
-  // Slots of a t12 whose faces hold its edge in plane p: the faces opposite its two
-  // vertices in the other plane (lower vertices are slots 0, 1; upper 2, 3).
-  const int other0 = p == 0 ? 2 : 0;
-  if (edge) return kept_facet(g.n[t][other0]) || kept_facet(g.n[t][other0 + 1]);
-  // A t1 (apex in the upper plane) or a t2 (apex in the lower plane): slot 3 is the apex.
-  for (int k = 0; k < 3; ++k) {
-    const std::int32_t u = g.n[t][k];
-    if (u < 0) continue;
-    const std::uint32_t w = static_cast<std::uint32_t>(u);
-    if (!r.t12(w) || !(keep[w] & kKept)) continue;
-    if (kept_facet(g.n[w][other0]) || kept_facet(g.n[w][other0 + 1])) return true;
-  }
-  return false;
+/// The decided / solid bit of tet u in plane p (u meets p in a vertex or an edge).
+inline std::uint8_t decided_bit(const KindRanges& r, std::uint32_t u, int p) {
+  return p == 1 && r.t12(u) ? kDecided1 : kDecided0;
+}
+inline std::uint8_t solid_bit(const KindRanges& r, std::uint32_t u, int p) {
+  return p == 1 && r.t12(u) ? kSolid1 : kSolid0;
+}
+
+/// Kept tet u (flags ku), reached from a tet meeting plane p in sigma across faces
+/// containing sigma, is known to be connected to a kept tet with a facet in p across
+/// faces containing sigma: it has such a facet, or this pass found it solid in p (its
+/// own sigma in p then contains sigma: its component for it lies in sigma's).
+inline bool known_solid(const KindRanges& r, std::uint32_t u, std::uint8_t ku, int p) {
+  return r.facet(u, p) || (ku & solid_bit(r, u, p));
 }
 
 }  // namespace
@@ -84,28 +79,50 @@ std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::size_t vertex_co
   const std::uint32_t n = static_cast<std::uint32_t>(g.size());
   const KindRanges r(g);
   std::uint8_t* const kp = keep.data();
+  const std::array<std::uint32_t, 4>* const tv = g.v.data();
+  const std::array<std::int32_t, 4>* const tn = g.n.data();
   // After the first pass only a tet whose sigma lies in a removed tet can change its
   // verdict: else no tet holding sigma was removed and its component is the same.
   // dirty[x]: slab vertex x belongs to a tet removed by the previous pass (sized at the
   // second pass; dirty_list: the vertices marked).
   std::vector<std::uint8_t> dirty;
-  std::vector<std::uint32_t> dirty_list, component, removed, decided_list;
+  std::vector<std::uint32_t> dirty_list, removed;
+  // The search queue: a component holds distinct tets, so n entries suffice (not
+  // initialised: only the entries a search writes are read).
+  const std::unique_ptr<std::uint32_t[]> component(new std::uint32_t[n > 0 ? n : 1]);
+  // A kept neighbour across face slot k of t, known solid in p.
+  auto known_across = [&](std::uint32_t t, int k, int p) {
+    const std::int32_t nb = tn[t][k];
+    if (nb < 0) return false;
+    const std::uint32_t w = static_cast<std::uint32_t>(nb);
+    const std::uint8_t kw = kp[w];
+    return (kw & kKept) && known_solid(r, w, kw, p);
+  };
   // Decides t in plane p, where it meets the plane in sigma = {s0, s1} (an edge) or s0 == s1
   // (a vertex). Precondition: t kept, not yet decided in p this pass.
   auto decide = [&](std::uint32_t t, int p, std::uint32_t s0, std::uint32_t s1) {
     const bool edge = s0 != s1;
-    if (touches_facet_tet(g, r, kp, t, p, edge)) return;  // the common case
+    // The common case: a neighbour across a face containing sigma is known solid (the
+    // faces holding a t12's edge in p are those opposite its two vertices in the other
+    // plane, slots 2, 3 for p = 0 and 0, 1 for p = 1; a t1 / t2 has its apex in slot 3).
+    const int o = p == 0 ? 2 : 0;
+    if (edge ? known_across(t, o, p) || known_across(t, o + 1, p)
+             : known_across(t, 0, p) || known_across(t, 1, p) || known_across(t, 2, p)) {
+      kp[t] = static_cast<std::uint8_t>(kp[t] | decided_bit(r, t, p) | solid_bit(r, t, p));
+      return;
+    }
     // The kept tets around sigma reachable across faces containing sigma.
-    component.clear();
-    component.push_back(t);
+    std::uint32_t* const q = component.get();
+    std::size_t size = 0;
+    q[size++] = t;
     kp[t] |= kVisited;
-    // It stops at the first tet with a facet in plane p: the tets found so far are
-    // connected to it, hence solid; the others are decided by their own test.
+    // It stops at the first tet known solid: the tets found so far are connected to it,
+    // hence solid; the others are decided by their own test.
     bool solid = false;
-    for (std::size_t head = 0; head < component.size() && !solid; ++head) {
-      const std::uint32_t u = component[head];
-      const std::array<std::uint32_t, 4>& vu = g.v[u];
-      const std::array<std::int32_t, 4>& nu = g.n[u];
+    for (std::size_t head = 0; head < size && !solid; ++head) {
+      const std::uint32_t u = q[head];
+      const std::array<std::uint32_t, 4>& vu = tv[u];
+      const std::array<std::int32_t, 4>& nu = tn[u];
       for (int k = 0; k < 4; ++k) {
         const std::uint32_t x = vu[k];
         if (x == s0 || x == s1) continue;  // face lacks sigma
@@ -114,56 +131,55 @@ std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::size_t vertex_co
         const std::uint32_t w = static_cast<std::uint32_t>(nb);
         const std::uint8_t kw = kp[w];
         if ((kw & (kKept | kVisited)) != kKept) continue;  // removed, or found already
-        if (r.facet(w, p)) {
+        if (known_solid(r, w, kw, p)) {
           solid = true;
           break;
         }
         kp[w] = static_cast<std::uint8_t>(kw | kVisited);
-        component.push_back(w);
+        q[size++] = w;
       }
     }
     // Every tet of the component (found) meeting plane p exactly in sigma gets the same verdict.
-    for (std::uint32_t u : component) {
-      kp[u] = static_cast<std::uint8_t>(kp[u] & ~kVisited);
-      if (edge ? !r.t12(u) : !r.vertex(u, p)) continue;
-      const std::uint8_t bit = p == 1 && r.t12(u) ? kDecided1 : kDecided0;
-      if (!(kp[u] & bit)) {
-        kp[u] = static_cast<std::uint8_t>(kp[u] | bit);
-        decided_list.push_back(u);
+    for (std::size_t i = 0; i < size; ++i) {
+      const std::uint32_t u = q[i];
+      std::uint8_t ku = static_cast<std::uint8_t>(kp[u] & ~kVisited);
+      if (edge ? r.t12(u) : r.vertex(u, p)) {
+        ku = static_cast<std::uint8_t>(ku | decided_bit(r, u, p) | (solid ? solid_bit(r, u, p) : 0));
+        if (!solid) removed.push_back(u);
       }
-      if (!solid) removed.push_back(u);
+      kp[u] = ku;
     }
   };
   for (std::uint32_t pass = 1;; ++pass) {
     removed.clear();
-    // t1: the apex in the upper plane; t2: the apex in the lower plane; t12: both edges.
-    // A t1 / t2 is kept and undecided when its flags are exactly kKept.
+    // The t12 first (both edges), then the t1 (apex in the upper plane) and t2 (apex in
+    // the lower plane): a t1 / t2 then finds its t12 neighbours decided (the verdicts do
+    // not depend on the order). A t1 / t2 is kept and undecided when its flags are kKept.
     if (pass == 1) {
-      for (std::uint32_t t = 0; t < r.n1; ++t)
-        if (kp[t] == kKept) decide(t, 1, g.v[t][3], g.v[t][3]);
-      for (std::uint32_t t = r.n1; t < r.n12; ++t)
-        if (kp[t] == kKept) decide(t, 0, g.v[t][3], g.v[t][3]);
       for (std::uint32_t t = r.n12; t < n; ++t) {
         if (!(kp[t] & kKept)) continue;
-        if (!(kp[t] & kDecided0)) decide(t, 0, g.v[t][0], g.v[t][1]);
-        if (!(kp[t] & kDecided1)) decide(t, 1, g.v[t][2], g.v[t][3]);
+        if (!(kp[t] & kDecided0)) decide(t, 0, tv[t][0], tv[t][1]);
+        if (!(kp[t] & kDecided1)) decide(t, 1, tv[t][2], tv[t][3]);
       }
+      for (std::uint32_t t = 0; t < r.n1; ++t)
+        if (kp[t] == kKept) decide(t, 1, tv[t][3], tv[t][3]);
+      for (std::uint32_t t = r.n1; t < r.n12; ++t)
+        if (kp[t] == kKept) decide(t, 0, tv[t][3], tv[t][3]);
     } else {  // only where every vertex of sigma is dirty
       const std::uint8_t* d = dirty.data();
+      for (std::uint32_t t = r.n12; t < n; ++t) {
+        const std::array<std::uint32_t, 4>& v = tv[t];
+        const bool lower = d[v[0]] && d[v[1]], upper = d[v[2]] && d[v[3]];
+        if (!(lower || upper) || !(kp[t] & kKept)) continue;
+        if (lower && !(kp[t] & kDecided0)) decide(t, 0, v[0], v[1]);
+        if (upper && !(kp[t] & kDecided1)) decide(t, 1, v[2], v[3]);
+      }
       for (std::uint32_t t = 0; t < r.n12; ++t) {
-        const std::uint32_t x = g.v[t][3];
+        const std::uint32_t x = tv[t][3];
         if (d[x] && kp[t] == kKept) decide(t, t < r.n1 ? 1 : 0, x, x);
       }
-      for (std::uint32_t t = r.n12; t < n; ++t) {
-        const std::array<std::uint32_t, 4>& tv = g.v[t];
-        const bool lower = d[tv[0]] && d[tv[1]], upper = d[tv[2]] && d[tv[3]];
-        if (!(lower || upper) || !(kp[t] & kKept)) continue;
-        if (lower && !(kp[t] & kDecided0)) decide(t, 0, tv[0], tv[1]);
-        if (upper && !(kp[t] & kDecided1)) decide(t, 1, tv[2], tv[3]);
-      }
     }
-    for (std::uint32_t u : decided_list) kp[u] = static_cast<std::uint8_t>(kp[u] & kKept);
-    decided_list.clear();
+    for (std::uint32_t t = 0; t < n; ++t) kp[t] &= kKept;  // the pass's flags
     // The counts follow the removals (a t12 may be listed twice: once per plane).
     for (std::uint32_t u : removed) {
       if (!kp[u]) continue;
@@ -176,7 +192,7 @@ std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::size_t vertex_co
     for (std::uint32_t x : dirty_list) dirty[x] = 0;
     dirty_list.clear();
     for (std::uint32_t u : removed) {
-      for (std::uint32_t x : g.v[u]) {
+      for (std::uint32_t x : tv[u]) {
         if (dirty[x]) continue;
         dirty[x] = 1;
         dirty_list.push_back(x);
