@@ -4,6 +4,7 @@
 // both slabs around its plane (see assemble in reconstruct.cpp).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -121,34 +122,44 @@ inline std::array<std::uint32_t, 3> outward_face(const std::array<std::uint32_t,
 /// no other kept tet shares and that does not lie in a plane, in tet order (and slot order
 /// within a tet): f outward, in global vertex ids (slab vertex x plus lower_offset below,
 /// or upper_offset - g.lower_vertices above). Returns the number of kept tets in
-/// [from, to). Precondition: from <= to <= g.size().
+/// [from, to). Preconditions: from <= to <= g.size(); g as build_graph makes it: the faces
+/// in a plane are exactly the face opposite slot 3 (the apex) of every t1 and t2.
 template <class Face>
 std::size_t for_each_surface_face(const SlabTets& g, const std::vector<std::uint8_t>& keep,
                                   std::uint32_t lower_offset, std::uint32_t upper_offset, std::uint32_t from,
                                   std::uint32_t to, Face&& face) {
   const std::uint32_t lv = g.lower_vertices, upper_shift = upper_offset - lv;  // mod 2^32
   const std::uint8_t* kp = keep.data();
-  // No kept tet across the face (a hull face, or a removed neighbour), and not in a plane.
-  auto open = [kp](std::int32_t nb) {
-    return nb != kPlaneFace && (nb < 0 || !kp[static_cast<std::uint32_t>(nb)]);
-  };
+  // No kept tet across the face: a hull face, or a removed neighbour (the plane faces,
+  // slot 3 of a t1 / t2, are not tested).
+  auto open = [kp](std::int32_t nb) { return nb < 0 || !kp[static_cast<std::uint32_t>(nb)]; };
   auto global = [&](std::uint32_t x) { return x + (x < lv ? lower_offset : upper_shift); };
   std::size_t kept = 0;
-  for (std::uint32_t t = from; t < to; ++t) {
+  // outward_face(tv, k), unrolled (constant slots: no loop, no switch)
+  auto emit = [&](const std::array<std::uint32_t, 4>& tv, const std::array<std::int32_t, 4>& tn, int k) {
+    if (!open(tn[k])) return;
+    const int* f = kOutwardFace[k];
+    face(std::array<std::uint32_t, 3>{global(tv[f[0]]), global(tv[f[1]]), global(tv[f[2]])});
+  };
+  const std::uint32_t first_t12 = std::min(std::max(g.first_t12(), from), to);
+  for (std::uint32_t t = from; t < first_t12; ++t) {  // t1, t2: slots 0..2
     if (!kp[t]) continue;
     ++kept;
     const std::array<std::uint32_t, 4>& tv = g.v[t];
     const std::array<std::int32_t, 4>& tn = g.n[t];
-    // outward_face(tv, k) for k = 0..3, unrolled (constant slots: no loop, no switch)
-    const auto emit = [&](int k) {
-      if (!open(tn[k])) return;
-      const int* f = kOutwardFace[k];
-      face(std::array<std::uint32_t, 3>{global(tv[f[0]]), global(tv[f[1]]), global(tv[f[2]])});
-    };
-    emit(0);
-    emit(1);
-    emit(2);
-    emit(3);
+    emit(tv, tn, 0);
+    emit(tv, tn, 1);
+    emit(tv, tn, 2);
+  }
+  for (std::uint32_t t = first_t12; t < to; ++t) {  // t12: every slot
+    if (!kp[t]) continue;
+    ++kept;
+    const std::array<std::uint32_t, 4>& tv = g.v[t];
+    const std::array<std::int32_t, 4>& tn = g.n[t];
+    emit(tv, tn, 0);
+    emit(tv, tn, 1);
+    emit(tv, tn, 2);
+    emit(tv, tn, 3);
   }
   return kept;
 }
