@@ -45,6 +45,11 @@ inline bool known_solid(const KindRanges& r, std::uint32_t u, std::uint8_t ku, i
   return r.facet(u, p) || (ku & solid_bit(r, u, p));
 }
 
+/// keep[t] &= kKept for t < n (one scan: the compiler vectorises it).
+void clear_flags(std::uint8_t* keep, std::uint32_t n) {
+  for (std::uint32_t t = 0; t < n; ++t) keep[t] &= kKept;
+}
+
 }  // namespace
 
 TetCounts remove_outside(const PlaneMesh& lower, const PlaneMesh& upper, const SlabTets& g,
@@ -98,48 +103,24 @@ std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::size_t vertex_co
     const std::uint8_t kw = kp[w];
     return (kw & kKept) && known_solid(r, w, kw, p);
   };
-  // Decides t in plane p, where it meets the plane in sigma = {s0, s1} (an edge) or s0 == s1
-  // (a vertex). Precondition: t kept, not yet decided in p this pass.
-  auto decide = [&](std::uint32_t t, int p, std::uint32_t s0, std::uint32_t s1) {
-    const bool edge = s0 != s1;
-    // The common case: a neighbour across a face containing sigma is known solid (the
-    // faces holding a t12's edge in p are those opposite its two vertices in the other
-    // plane, slots 2, 3 for p = 0 and 0, 1 for p = 1; a t1 / t2 has its apex in slot 3).
-    const int o = p == 0 ? 2 : 0;
-    if (edge ? known_across(t, o, p) || known_across(t, o + 1, p)
-             : known_across(t, 0, p) || known_across(t, 1, p) || known_across(t, 2, p)) {
-      kp[t] = static_cast<std::uint8_t>(kp[t] | decided_bit(r, t, p) | solid_bit(r, t, p));
-      return;
-    }
-    // The kept tets around sigma reachable across faces containing sigma.
-    std::uint32_t* const q = component.get();
-    std::size_t size = 0;
-    q[size++] = t;
-    kp[t] |= kVisited;
-    // It stops at the first tet known solid: the tets found so far are connected to it,
-    // hence solid; the others are decided by their own test.
-    bool solid = false;
-    for (std::size_t head = 0; head < size && !solid; ++head) {
-      const std::uint32_t u = q[head];
-      const std::array<std::uint32_t, 4>& vu = tv[u];
-      const std::array<std::int32_t, 4>& nu = tn[u];
-      for (int k = 0; k < 4; ++k) {
-        const std::uint32_t x = vu[k];
-        if (x == s0 || x == s1) continue;  // face lacks sigma
-        const std::int32_t nb = nu[k];
-        if (nb < 0) continue;
-        const std::uint32_t w = static_cast<std::uint32_t>(nb);
-        const std::uint8_t kw = kp[w];
-        if ((kw & (kKept | kVisited)) != kKept) continue;  // removed, or found already
-        if (known_solid(r, w, kw, p)) {
-          solid = true;
-          break;
-        }
-        kp[w] = static_cast<std::uint8_t>(kw | kVisited);
-        q[size++] = w;
-      }
-    }
-    // Every tet of the component (found) meeting plane p exactly in sigma gets the same verdict.
+  std::uint32_t* const q = component.get();
+  std::size_t size = 0;  // of the current search
+  // Neighbour nb of a found tet across a face containing sigma (in plane p): known solid
+  // (true: the search stops), or found (queued).
+  auto reach = [&](std::int32_t nb, int p) {
+    if (nb < 0) return false;
+    const std::uint32_t w = static_cast<std::uint32_t>(nb);
+    const std::uint8_t kw = kp[w];
+    if ((kw & (kKept | kVisited)) != kKept) return false;  // removed, or found already
+    if (known_solid(r, w, kw, p)) return true;
+    kp[w] = static_cast<std::uint8_t>(kw | kVisited);
+    q[size++] = w;
+    return false;
+  };
+  // After a search in plane p: every tet found meeting p exactly in sigma (an edge: the
+  // t12 found; a vertex: the t1 / t2 found) gets the verdict. The search stops at the
+  // first tet known solid: the tets found so far are connected to it, hence solid.
+  auto settle = [&](int p, bool edge, bool solid) {
     for (std::size_t i = 0; i < size; ++i) {
       const std::uint32_t u = q[i];
       std::uint8_t ku = static_cast<std::uint8_t>(kp[u] & ~kVisited);
@@ -150,6 +131,51 @@ std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::size_t vertex_co
       kp[u] = ku;
     }
   };
+  // Decides t12 t in plane p, where it meets the plane in its edge (slots 2p, 2p + 1).
+  // Precondition: t kept, not yet decided in p this pass. Across a face holding the edge
+  // (slots o, o + 1: opposite its two vertices in the other plane) lies a tet with a
+  // facet in p (known solid) or a t12 with the same edge in p, in the same slots.
+  auto search_edge = [&](std::uint32_t t, int p) {  // decide_edge's search
+    const int o = p == 0 ? 2 : 0;
+    size = 0;
+    q[size++] = t;
+    kp[t] |= kVisited;
+    bool solid = false;
+    for (std::size_t head = 0; head < size && !solid; ++head) {
+      const std::array<std::int32_t, 4>& nu = tn[q[head]];
+      solid = reach(nu[o], p) || reach(nu[o + 1], p);
+    }
+    settle(p, true, solid);
+  };
+  auto decide_edge = [&](std::uint32_t t, int p) {
+    const int o = p == 0 ? 2 : 0;
+    if (known_across(t, o, p) || known_across(t, o + 1, p))  // the common case
+      kp[t] = static_cast<std::uint8_t>(kp[t] | (p == 0 ? kDecided0 | kSolid0 : kDecided1 | kSolid1));
+    else
+      search_edge(t, p);
+  };
+  // Decides t1 / t2 t in plane p, where it meets the plane in its apex x (slot 3: the
+  // faces containing it are slots 0..2). Precondition: t kept, not yet decided this pass.
+  auto search_vertex = [&](std::uint32_t t, int p, std::uint32_t x) {  // decide_vertex's search
+    size = 0;
+    q[size++] = t;
+    kp[t] |= kVisited;
+    bool solid = false;
+    for (std::size_t head = 0; head < size && !solid; ++head) {
+      const std::uint32_t u = q[head];
+      const std::array<std::uint32_t, 4>& vu = tv[u];
+      const std::array<std::int32_t, 4>& nu = tn[u];
+      for (int k = 0; k < 4 && !solid; ++k)
+        if (vu[k] != x) solid = reach(nu[k], p);  // (else the face lacks x)
+    }
+    settle(p, false, solid);
+  };
+  auto decide_vertex = [&](std::uint32_t t, int p, std::uint32_t x) {
+    if (known_across(t, 0, p) || known_across(t, 1, p) || known_across(t, 2, p))  // the common case
+      kp[t] = static_cast<std::uint8_t>(kp[t] | kDecided0 | kSolid0);
+    else
+      search_vertex(t, p, x);
+  };
   for (std::uint32_t pass = 1;; ++pass) {
     removed.clear();
     // The t12 first (both edges), then the t1 (apex in the upper plane) and t2 (apex in
@@ -158,28 +184,28 @@ std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::size_t vertex_co
     if (pass == 1) {
       for (std::uint32_t t = r.n12; t < n; ++t) {
         if (!(kp[t] & kKept)) continue;
-        if (!(kp[t] & kDecided0)) decide(t, 0, tv[t][0], tv[t][1]);
-        if (!(kp[t] & kDecided1)) decide(t, 1, tv[t][2], tv[t][3]);
+        if (!(kp[t] & kDecided0)) decide_edge(t, 0);
+        if (!(kp[t] & kDecided1)) decide_edge(t, 1);
       }
       for (std::uint32_t t = 0; t < r.n1; ++t)
-        if (kp[t] == kKept) decide(t, 1, tv[t][3], tv[t][3]);
+        if (kp[t] == kKept) decide_vertex(t, 1, tv[t][3]);
       for (std::uint32_t t = r.n1; t < r.n12; ++t)
-        if (kp[t] == kKept) decide(t, 0, tv[t][3], tv[t][3]);
+        if (kp[t] == kKept) decide_vertex(t, 0, tv[t][3]);
     } else {  // only where every vertex of sigma is dirty
       const std::uint8_t* d = dirty.data();
       for (std::uint32_t t = r.n12; t < n; ++t) {
         const std::array<std::uint32_t, 4>& v = tv[t];
         const bool lower = d[v[0]] && d[v[1]], upper = d[v[2]] && d[v[3]];
         if (!(lower || upper) || !(kp[t] & kKept)) continue;
-        if (lower && !(kp[t] & kDecided0)) decide(t, 0, v[0], v[1]);
-        if (upper && !(kp[t] & kDecided1)) decide(t, 1, v[2], v[3]);
+        if (lower && !(kp[t] & kDecided0)) decide_edge(t, 0);
+        if (upper && !(kp[t] & kDecided1)) decide_edge(t, 1);
       }
       for (std::uint32_t t = 0; t < r.n12; ++t) {
         const std::uint32_t x = tv[t][3];
-        if (d[x] && kp[t] == kKept) decide(t, t < r.n1 ? 1 : 0, x, x);
+        if (d[x] && kp[t] == kKept) decide_vertex(t, t < r.n1 ? 1 : 0, x);
       }
     }
-    for (std::uint32_t t = 0; t < n; ++t) kp[t] &= kKept;  // the pass's flags
+    clear_flags(kp, n);  // the pass's flags
     // The counts follow the removals (a t12 may be listed twice: once per plane).
     for (std::uint32_t u : removed) {
       if (!kp[u]) continue;
