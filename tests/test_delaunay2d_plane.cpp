@@ -104,6 +104,22 @@ std::size_t real_edge_count(const Triangulation& t) {
   return e;
 }
 
+// The contour pieces whose inside triangle has an obtuse angle opposite them (exact:
+// (a - c) . (b - c) < 0 as a cross product with b, c turned by 90 degrees).
+std::size_t obtuse_pieces_left(const PlaneTriangulation& p) {
+  std::size_t count = 0;
+  for (const ContourEdge& e : p.contour_edges()) {
+    const Triangle& t = p.triangulation().triangle(e.inside);
+    VertexId c = kInfiniteVertex;
+    for (const VertexId v : t.v) {
+      if (v != e.a && v != e.b) c = v;
+    }
+    const Point2 pa = p.point(e.a), pb = p.point(e.b), pc = p.point(c);
+    count += strata::geom::cross_of_differences(pc, pa, {-pc.y, pc.x}, {-pb.y, pb.x}) < 0;
+  }
+  return count;
+}
+
 void check_plane(const std::vector<Contour>& contours, const char* what, double scale) {
   for (const bool coarse : {true, false}) {
     PlaneOptions only_a;
@@ -123,6 +139,7 @@ void check_plane(const std::vector<Contour>& contours, const char* what, double 
     require_valid(abc, what);
     CHECK(check_classification(abc) > 0);
     CHECK_EQ(abc.stats().unresolved_obtuse, 0u);
+    CHECK_EQ(abc.stats().unresolved_obtuse, obtuse_pieces_left(abc));
     check_ivs_inside(abc, scale);
     // Every real edge is exactly one of contour / inside (IVS) / outside (EVS).
     CHECK_EQ(abc.internal_skeleton().size() + abc.external_skeleton().size() +

@@ -17,6 +17,7 @@
 #include "hilbert.hpp"
 #include "strata/delaunay2d/plane.hpp"
 #include "strata/geom/predicates.hpp"
+#include "predicates_cross_inline.hpp"  // geom::fast::cross_of_differences
 #include "predicates_inline.hpp"  // geom::fast
 
 #if defined(__GNUC__)
@@ -384,7 +385,7 @@ bool PlaneTriangulation::obtuse_opposite(VertexId a, VertexId b, VertexId c) con
   const geom::Point2& pa = tri_.point(a);
   const geom::Point2& pb = tri_.point(b);
   const geom::Point2& pc = tri_.point(c);
-  return geom::cross_of_differences(pc, pa, {-pc.y, pc.x}, {-pb.y, pb.x}) < 0;
+  return geom::fast::cross_of_differences(pc, pa, {-pc.y, pc.x}, {-pb.y, pb.x}) < 0;
 }
 
 // ---- refinement ---------------------------------------------------------------------------
@@ -423,6 +424,8 @@ void PlaneTriangulation::refine() {
     return;
   }
   std::vector<VertexId> touched;
+  constexpr std::size_t kUncounted = ~std::size_t{0};
+  std::size_t unresolved = kUncounted;  // known without a pass over the pieces
   tri_.touched_ = &touched;
   try {
     ++stats_.refinement_passes;
@@ -441,7 +444,14 @@ void PlaneTriangulation::refine() {
         inside_left[e.contour] = next_[e.a] == e.b ? 1 : 0;
       }
       work = obtuse_pieces(inside_left);
-      if (fix_obtuse_angles(work, touched, inside_left)) classify();
+      // With nothing inserted, work held no missing piece (the first would have been
+      // split) and every obtuse piece stayed so: they are the unresolved ones.
+      const std::size_t obtuse_found = work.size();
+      if (fix_obtuse_angles(work, touched, inside_left)) {
+        classify();
+      } else {
+        unresolved = obtuse_found;
+      }
     }
   } catch (...) {
     tri_.touched_ = nullptr;
@@ -450,7 +460,9 @@ void PlaneTriangulation::refine() {
   tri_.touched_ = nullptr;
   piece_at_.clear();  // (only needed during the passes; copies of the plane skip it)
   stats_.unresolved_obtuse = 0;
-  if (options_.obtuse) {
+  if (unresolved != kUncounted) {
+    stats_.unresolved_obtuse = unresolved;
+  } else if (options_.obtuse) {
     for (const ContourEdge& e : contour_edges_) {
       const Triangle& t = tri_.triangle(e.inside);
       const VertexId c = t.v[0] != e.a && t.v[0] != e.b ? t.v[0]
