@@ -33,6 +33,11 @@ namespace {
 constexpr int kNext[3] = {1, 2, 0};
 constexpr int kPrev[3] = {2, 0, 1};
 
+// Index of neighbour u in tr.n (precondition: u is a neighbour of tr), without branches.
+inline int neighbour_index(const Triangle& tr, TriangleId u) {
+  return static_cast<int>(tr.n[1] == u) | (static_cast<int>(tr.n[2] == u) << 1);
+}
+
 // Index of the infinite vertex of tr, or -1 if tr is finite.
 inline int infinite_index(const Triangle& tr) {
   if (std::max(tr.v[0], std::max(tr.v[1], tr.v[2])) != kInfiniteVertex) return -1;
@@ -652,29 +657,28 @@ void PlaneTriangulation::mark_pieces() {
   const VertexId* const next = next_.data();
   const Triangle* const tris = tri_.triangles().data();
   std::uint8_t* const bits = contour_edge_bits_.data();
+  // Edge i of t, directed x -> y as in t, is the piece x -> next(x) if next(x) = y: then
+  // it is marked in t and in the neighbour across. Each piece is found once so, in the
+  // triangle that has it in its direction (the test of next(y) = x is not needed).
   const auto mark = [&](TriangleId t, const Triangle& tr, int i) {
     const VertexId x = tr.v[kNext[i]];
-    const VertexId y = tr.v[kPrev[i]];
-    if (next[x] == y) {
-      piece_at[x] = t * 3 + static_cast<std::uint32_t>(i);
-    } else if (next[y] != x) {
-      return 0u;
-    }
-    return 1u << i;
+    if (next[x] != tr.v[kPrev[i]]) return;
+    piece_at[x] = t * 3 + static_cast<std::uint32_t>(i);
+    bits[t] = static_cast<std::uint8_t>(bits[t] | (1u << i));
+    const TriangleId u = tr.n[i];
+    bits[u] = static_cast<std::uint8_t>(bits[u] | (1u << neighbour_index(tris[u], t)));
   };
   for (TriangleId t = 0; t < f; ++t) {
     const Triangle& tr = tris[t];
     const int inf = infinite_index(tr);
     // The edges with two finite ends: all three, or the one opposite the infinite vertex.
-    unsigned b = 0;
     if (inf >= 0) {
-      b = mark(t, tr, inf);
+      mark(t, tr, inf);
     } else {
-      b = mark(t, tr, 0);
-      b |= mark(t, tr, 1);
-      b |= mark(t, tr, 2);
+      mark(t, tr, 0);
+      mark(t, tr, 1);
+      mark(t, tr, 2);
     }
-    bits[t] = static_cast<std::uint8_t>(b);
   }
 }
 
