@@ -386,7 +386,9 @@ bool PlaneTriangulation::has_edge(VertexId a, VertexId b) const {
 
 // Angle at c in triangle (a, b, c) exceeds 90 degrees: (a - c) . (b - c) < 0, evaluated
 // exactly as the cross product (a - c) x (rot(b) - rot(c)) with rot(x, y) = (-y, x).
-bool PlaneTriangulation::obtuse_opposite(VertexId a, VertexId b, VertexId c) const {
+// Inlined where the passes over every piece ask it (only this file calls it).
+STRATA_ALWAYS_INLINE inline bool PlaneTriangulation::obtuse_opposite(VertexId a, VertexId b,
+                                                                     VertexId c) const {
   const geom::Point2& pa = tri_.point(a);
   const geom::Point2& pb = tri_.point(b);
   const geom::Point2& pc = tri_.point(c);

@@ -440,7 +440,6 @@ STRATA_NO_SLP void Triangulation::legalize(VertexId p) {
   if (top == 0) return;
   const geom::Point2* const pts = points_.data();
   std::uint64_t* stack = flip_stack_.data();
-  std::size_t room = flip_stack_.size();
   Triangle* const tris = triangles_.data();
   TriangleId* const vt = vertex_triangle_.data();
   std::uint64_t flips = 0;
@@ -476,10 +475,9 @@ STRATA_NO_SLP void Triangulation::legalize(VertexId p) {
       const unsigned c = conflicts2(tris, pts, un_b, d, a, xb, un_a, b, d, xa, p);
       if (c & 2u) {  // next: u = (p, d, b) across db, neighbour ka of un_a
         if (c & 1u) {  // and later t = (p, a, d) across ad
-          if (top == room) {
+          if (top == flip_stack_.size()) {
             flip_stack_.resize(2 * top + 2);
             stack = flip_stack_.data();
-            room = flip_stack_.size();
           }
           stack[top++] = entry(t, 0, kb);
         }
