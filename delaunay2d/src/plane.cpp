@@ -17,6 +17,7 @@
 #include "hilbert.hpp"
 #include "strata/delaunay2d/plane.hpp"
 #include "strata/geom/predicates.hpp"
+#include "predicates_cross_inline.hpp"  // geom::fast::cross_of_differences
 #include "predicates_inline.hpp"  // geom::fast
 
 #if defined(__GNUC__)
@@ -31,6 +32,11 @@ namespace {
 
 constexpr int kNext[3] = {1, 2, 0};
 constexpr int kPrev[3] = {2, 0, 1};
+
+// Index of neighbour u in tr.n (precondition: u is a neighbour of tr), without branches.
+inline int neighbour_index(const Triangle& tr, TriangleId u) {
+  return static_cast<int>(tr.n[1] == u) | (static_cast<int>(tr.n[2] == u) << 1);
+}
 
 // Index of the infinite vertex of tr, or -1 if tr is finite.
 inline int infinite_index(const Triangle& tr) {
@@ -380,11 +386,13 @@ bool PlaneTriangulation::has_edge(VertexId a, VertexId b) const {
 
 // Angle at c in triangle (a, b, c) exceeds 90 degrees: (a - c) . (b - c) < 0, evaluated
 // exactly as the cross product (a - c) x (rot(b) - rot(c)) with rot(x, y) = (-y, x).
-bool PlaneTriangulation::obtuse_opposite(VertexId a, VertexId b, VertexId c) const {
+// Inlined where the passes over every piece ask it (only this file calls it).
+STRATA_ALWAYS_INLINE inline bool PlaneTriangulation::obtuse_opposite(VertexId a, VertexId b,
+                                                                     VertexId c) const {
   const geom::Point2& pa = tri_.point(a);
   const geom::Point2& pb = tri_.point(b);
   const geom::Point2& pc = tri_.point(c);
-  return geom::cross_of_differences(pc, pa, {-pc.y, pc.x}, {-pb.y, pb.x}) < 0;
+  return geom::fast::cross_of_differences(pc, pa, {-pc.y, pc.x}, {-pb.y, pb.x}) < 0;
 }
 
 // ---- refinement ---------------------------------------------------------------------------
@@ -423,6 +431,8 @@ void PlaneTriangulation::refine() {
     return;
   }
   std::vector<VertexId> touched;
+  constexpr std::size_t kUncounted = ~std::size_t{0};
+  std::size_t unresolved = kUncounted;  // known without a pass over the pieces
   tri_.touched_ = &touched;
   try {
     ++stats_.refinement_passes;
@@ -441,7 +451,14 @@ void PlaneTriangulation::refine() {
         inside_left[e.contour] = next_[e.a] == e.b ? 1 : 0;
       }
       work = obtuse_pieces(inside_left);
-      if (fix_obtuse_angles(work, touched, inside_left)) classify();
+      // With nothing inserted, work held no missing piece (the first would have been
+      // split) and every obtuse piece stayed so: they are the unresolved ones.
+      const std::size_t obtuse_found = work.size();
+      if (fix_obtuse_angles(work, touched, inside_left)) {
+        classify();
+      } else {
+        unresolved = obtuse_found;
+      }
     }
   } catch (...) {
     tri_.touched_ = nullptr;
@@ -450,7 +467,9 @@ void PlaneTriangulation::refine() {
   tri_.touched_ = nullptr;
   piece_at_.clear();  // (only needed during the passes; copies of the plane skip it)
   stats_.unresolved_obtuse = 0;
-  if (options_.obtuse) {
+  if (unresolved != kUncounted) {
+    stats_.unresolved_obtuse = unresolved;
+  } else if (options_.obtuse) {
     for (const ContourEdge& e : contour_edges_) {
       const Triangle& t = tri_.triangle(e.inside);
       const VertexId c = t.v[0] != e.a && t.v[0] != e.b ? t.v[0]
@@ -640,29 +659,28 @@ void PlaneTriangulation::mark_pieces() {
   const VertexId* const next = next_.data();
   const Triangle* const tris = tri_.triangles().data();
   std::uint8_t* const bits = contour_edge_bits_.data();
+  // Edge i of t, directed x -> y as in t, is the piece x -> next(x) if next(x) = y: then
+  // it is marked in t and in the neighbour across. Each piece is found once so, in the
+  // triangle that has it in its direction (the test of next(y) = x is not needed).
   const auto mark = [&](TriangleId t, const Triangle& tr, int i) {
     const VertexId x = tr.v[kNext[i]];
-    const VertexId y = tr.v[kPrev[i]];
-    if (next[x] == y) {
-      piece_at[x] = t * 3 + static_cast<std::uint32_t>(i);
-    } else if (next[y] != x) {
-      return 0u;
-    }
-    return 1u << i;
+    if (next[x] != tr.v[kPrev[i]]) return;
+    piece_at[x] = t * 3 + static_cast<std::uint32_t>(i);
+    bits[t] = static_cast<std::uint8_t>(bits[t] | (1u << i));
+    const TriangleId u = tr.n[i];
+    bits[u] = static_cast<std::uint8_t>(bits[u] | (1u << neighbour_index(tris[u], t)));
   };
   for (TriangleId t = 0; t < f; ++t) {
     const Triangle& tr = tris[t];
     const int inf = infinite_index(tr);
     // The edges with two finite ends: all three, or the one opposite the infinite vertex.
-    unsigned b = 0;
     if (inf >= 0) {
-      b = mark(t, tr, inf);
+      mark(t, tr, inf);
     } else {
-      b = mark(t, tr, 0);
-      b |= mark(t, tr, 1);
-      b |= mark(t, tr, 2);
+      mark(t, tr, 0);
+      mark(t, tr, 1);
+      mark(t, tr, 2);
     }
-    bits[t] = static_cast<std::uint8_t>(b);
   }
 }
 
