@@ -186,8 +186,7 @@ class Repairer {
   // Computed once per vertex and side; the audit checks it against a full incidence.
   std::pair<const std::uint32_t*, const std::uint32_t*> star(std::uint32_t v, int side, std::uint32_t s,
                                                               std::uint32_t y) {
-    if (star_.empty()) star_.assign(2 * std::size_t{offset_.back()}, {kNone, 0});
-    std::array<std::uint32_t, 2>& r = star_[2 * std::size_t{v} + static_cast<std::size_t>(side)];
+    std::array<std::uint32_t, 2>& r = star_range(2 * std::uint64_t{v} + static_cast<std::uint64_t>(side));
     if (r[0] == kNone) {
       prepare(s);
       const SlabTets& g = tets(s);
@@ -212,6 +211,36 @@ class Repairer {
       if (audit_) audit_star(s, y, r);
     }
     return {star_pool_.data() + r[0], star_pool_.data() + r[1]};
+  }
+
+  static constexpr std::uint64_t kNoKey = ~std::uint64_t{0};
+  struct StarSlot {
+    std::uint64_t key;                   // 2 * vertex + side, or kNoKey
+    std::array<std::uint32_t, 2> range;  // star() range in star_pool_
+  };
+  // star()'s range of (vertex v, side) under key 2v + side, {kNone, 0} when new. Open
+  // addressing, kept at most half full: the repair looks at the stars of the few vertices
+  // the fast test does not clear, so a table over every vertex would be mostly untouched
+  // (fresh memory: 16 bytes per vertex). The reference stays valid until the next call.
+  std::array<std::uint32_t, 2>& star_range(std::uint64_t key) {
+    if (2 * (star_used_ + 1) > star_slots_.size()) {
+      std::vector<StarSlot> old = std::move(star_slots_);
+      star_slots_.assign(old.empty() ? 64 : 2 * old.size(), StarSlot{kNoKey, {kNone, 0}});
+      for (const StarSlot& slot : old)
+        if (slot.key != kNoKey) star_slot(slot.key) = slot;
+    }
+    StarSlot& slot = star_slot(key);
+    if (slot.key == kNoKey) {
+      slot.key = key;
+      ++star_used_;
+    }
+    return slot.range;
+  }
+  StarSlot& star_slot(std::uint64_t key) {
+    const std::size_t mask = star_slots_.size() - 1;
+    std::size_t i = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 32) & mask;
+    while (star_slots_[i].key != kNoKey && star_slots_[i].key != key) i = (i + 1) & mask;
+    return star_slots_[i];
   }
 
   // The audit of star(): the tets of slab s holding y, from the slab's vertex-to-tets
@@ -1380,7 +1409,8 @@ class Repairer {
   // With audit_, per slab: its vertex-to-tets incidence (CSR), for audit_star().
   std::vector<std::vector<std::uint32_t>> audit_start_, audit_tets_;
   std::uint32_t stamp_ = 0;
-  std::vector<std::array<std::uint32_t, 2>> star_;  // per vertex and side: star() range in star_pool_
+  std::vector<StarSlot> star_slots_;  // see star_range
+  std::size_t star_used_ = 0;
   std::vector<std::uint32_t> star_pool_;
   std::vector<std::vector<std::int32_t>> slot_of_;
   std::vector<Node> nodes_;
