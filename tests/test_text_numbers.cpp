@@ -89,6 +89,26 @@ STRATA_TEST(shortest_chars_matches_to_chars_on_random_bits) {
   CHECK_EQ(mismatches, 0);
 }
 
+STRATA_TEST(shortest_chars_matches_to_chars_on_six_decimal_values) {
+  // The first fast path of shortest_chars (|v| = m / 10^6 below 10^9): every multiple of
+  // 10^-6 below 0.3 and around the powers of ten, integers across the 10^5 limit, and
+  // random W.F with W < 10^9 and up to six decimals, with their neighbours.
+  mismatches = 0;
+  for (std::int64_t i = 1; i < 300000; ++i) compare(static_cast<double>(i) / 1e6);
+  for (double p10 : {1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1.0, 10.0, 1e5, 1e8, 1e9})
+    for (std::int64_t i = -2000; i <= 2000; ++i) compare(p10 + static_cast<double>(i) / 1e6);
+  for (std::int64_t i = 99000; i <= 101000; ++i) compare(static_cast<double>(i));
+  std::mt19937_64 rng(99);
+  for (int i = 0; i < 300000; ++i) {
+    const std::uint64_t w = (rng() % 1000000000ULL) >> (rng() % 30);
+    const int k = 1 + static_cast<int>(rng() % 6);
+    const double scale = std::pow(10.0, k);
+    const std::uint64_t f = rng() % static_cast<std::uint64_t>(scale);
+    compare((static_cast<double>(w) * scale + static_cast<double>(f)) / scale);
+  }
+  CHECK_EQ(mismatches, 0);
+}
+
 STRATA_TEST(decimal_chars_matches_to_chars) {
   std::mt19937_64 rng(3);
   int wrong = 0;

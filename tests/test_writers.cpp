@@ -1,5 +1,7 @@
-// Writers: every format read back by a minimal reader written here (not the library's),
-// compared exactly; golden files checked by hand once; errors; deterministic bytes.
+// Writers: every format read back by a minimal reader written here (not the
+// library's), compared exactly; golden files checked by hand once; errors;
+// deterministic bytes.
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -318,6 +320,67 @@ STRATA_TEST(medit_round_trip) {
 // Golden files: a tetrahedron and two tetrahedra, written once and checked by hand
 // (coordinates, 1-based OBJ / Medit indices, little-endian doubles and floats, unit
 // normals of the STL, VTK counts and cell types).
+// The texts of vertex numbers past several powers of ten (the writers make them once by
+// counting up) and of coordinates whose z repeats (its text is reused), against a writer
+// written here with std::to_chars.
+std::string chars(double v) {
+  char b[64];
+  return std::string(b, std::to_chars(b, b + sizeof b, v).ptr);
+}
+std::string chars(std::uint64_t v) {
+  char b[32];
+  return std::string(b, std::to_chars(b, b + sizeof b, v).ptr);
+}
+
+STRATA_TEST(text_of_many_vertex_numbers_and_repeated_z) {
+  const std::uint32_t n = 100001;  // OBJ numbers 1..100001, OFF and VTK 0..100000
+  g::SurfaceMesh m;
+  g::TetMesh t;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const double z = i < 16 ? (i % 3 == 0 ? -0.0 : 0.0) : static_cast<double>(i / 997) * 0.25 + (i % 5000 == 0 ? 1e-9 : 0.0);
+    m.vertices.push_back({static_cast<double>(i) / 1000.0, i * 0.1 + 1.0 / 3.0, z});
+  }
+  for (std::uint32_t i = 0; i < n; ++i)
+    m.triangles.push_back({i, static_cast<std::uint32_t>((std::uint64_t{i} * 7919 + 1) % n), n - 1 - i});
+  t.vertices = m.vertices;
+  for (std::uint32_t i = 0; i < n; i += 3) {
+    t.tets.push_back({i, (i + 1) % n, static_cast<std::uint32_t>((std::uint64_t{i} * 104729) % n), n - 1 - i});
+    t.kinds.push_back(g::TetKind::T12);
+    t.slabs.push_back(i % 7);
+  }
+  auto point = [](const g::Point3& p) { return chars(p.x) + " " + chars(p.y) + " " + chars(p.z); };
+  std::string obj = "# strata surface: " + chars(std::uint64_t{n}) + " vertices, " +
+                    chars(std::uint64_t{m.triangles.size()}) + " triangles\n";
+  std::string off = "OFF\n" + chars(std::uint64_t{n}) + " " + chars(std::uint64_t{m.triangles.size()}) + " 0\n";
+  for (const auto& p : m.vertices) {
+    obj += "v " + point(p) + "\n";
+    off += point(p) + "\n";
+  }
+  for (const auto& f : m.triangles) {
+    obj += "f " + chars(f[0] + std::uint64_t{1}) + " " + chars(f[1] + std::uint64_t{1}) + " " +
+           chars(f[2] + std::uint64_t{1}) + "\n";
+    off += "3 " + chars(std::uint64_t{f[0]}) + " " + chars(std::uint64_t{f[1]}) + " " +
+           chars(std::uint64_t{f[2]}) + "\n";
+  }
+  CHECK(surface_bytes(m, io::SurfaceFormat::Obj) == obj);
+  CHECK(surface_bytes(m, io::SurfaceFormat::Off) == off);
+  std::string medit = "MeshVersionFormatted 2\n\nDimension 3\n\nVertices\n" + chars(std::uint64_t{n}) + "\n";
+  for (const auto& p : t.vertices) medit += point(p) + " 0\n";
+  medit += "\nTetrahedra\n" + chars(std::uint64_t{t.tets.size()}) + "\n";
+  for (const auto& c : t.tets) {
+    for (const auto v : c) medit += chars(v + std::uint64_t{1}) + " ";
+    medit += "3\n";
+  }
+  medit += "\nEnd\n";
+  CHECK(tet_bytes(t, io::TetFormat::Medit) == medit);
+  const std::string vtk = tet_bytes(t, io::TetFormat::Vtk);
+  std::string cells = "\nCELLS " + chars(std::uint64_t{t.tets.size()}) + " " + chars(5 * std::uint64_t{t.tets.size()}) + "\n";
+  for (const auto& c : t.tets)
+    cells += "4 " + chars(std::uint64_t{c[0]}) + " " + chars(std::uint64_t{c[1]}) + " " +
+             chars(std::uint64_t{c[2]}) + " " + chars(std::uint64_t{c[3]}) + "\n";
+  CHECK(vtk.find(cells) != std::string::npos);
+}
+
 STRATA_TEST(golden_files) {
   g::SurfaceMesh s;
   s.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0.5}};

@@ -12,6 +12,7 @@
 #include <ostream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "number_text.hpp"
 #include "strata/io/mesh_io.hpp"
@@ -22,6 +23,46 @@ namespace {
 using geom::Point3;
 using geom::SurfaceMesh;
 using geom::TetMesh;
+
+// The decimal text of the vertex numbers base, base + 1, ..., base + n - 1, made once by
+// counting up, for the face and cell lines that name each vertex several times. Each text
+// is kept in 8 bytes with its length; with more than 8 digits (a last number above
+// 99999999) nothing is kept and put() formats the number (the same text).
+class IndexText {
+ public:
+  IndexText(std::size_t n, std::uint64_t base) : base_(base) {
+    if (n == 0 || base + n - 1 > 99999999) return;
+    text_.resize(n);
+    len_.resize(n);
+    char cur[detail::kShortestRoom] = {};
+    int len = static_cast<int>(detail::decimal_chars(cur, base) - cur);
+    for (std::size_t i = 0;; ++i) {
+      std::memcpy(&text_[i], cur, 8);
+      len_[i] = static_cast<std::uint8_t>(len);
+      if (i + 1 == n) break;
+      int j = len - 1;  // add one: trailing nines become zeros, the digit before goes up
+      while (j >= 0 && cur[j] == '9') cur[j--] = '0';
+      if (j >= 0) {
+        ++cur[j];
+      } else {  // 99..9 + 1 = 100..0 (at most 8 digits: the last number has at most 8)
+        cur[0] = '1';
+        cur[len++] = '0';
+      }
+    }
+  }
+  // Writes the text of vertex number v + base at q and returns its end. Precondition: v < n,
+  // and room for 20 characters at q.
+  char* put(char* q, std::uint32_t v) const {
+    if (text_.empty()) return detail::decimal_chars(q, v + base_);
+    std::memcpy(q, &text_[v], 8);
+    return q + len_[v];
+  }
+
+ private:
+  std::uint64_t base_;
+  std::vector<std::uint64_t> text_;  // the digits, left-aligned, zero bytes after them
+  std::vector<std::uint8_t> len_;
+};
 
 // Text buffer with the number formats every text writer shares. It writes into a
 // string it grows in large steps (the unused tail is cut off by data()), so that a
@@ -40,7 +81,8 @@ class Text {
     used_ += static_cast<std::size_t>(detail::decimal_chars(p, v) - p);
     return *this;
   }
-  // "x y z" (the coordinates as num(double) writes them).
+  // "x y z" (the coordinates as num(double) writes them). The text of z is kept and
+  // copied while z stays the same (the vertices of one section come one after another).
   Text& point(const Point3& p) {
     char* q = room(3 * kNumberRoom + 2);
     char* const begin = q;
@@ -48,22 +90,29 @@ class Text {
     *q++ = ' ';
     q = detail::shortest_chars(q, p.y);
     *q++ = ' ';
-    q = detail::shortest_chars(q, p.z);
+    std::uint64_t z_bits;
+    std::memcpy(&z_bits, &p.z, sizeof z_bits);
+    if (z_len_ == 0 || z_bits != z_bits_) {
+      z_bits_ = z_bits;
+      z_len_ = static_cast<std::size_t>(detail::shortest_chars(z_text_, p.z) - z_text_);
+    }
+    std::memcpy(q, z_text_, kLongestShortest);
+    q += z_len_;
     used_ += static_cast<std::size_t>(q - begin);
     return *this;
   }
-  // One face line: the two characters of `lead` ("f " or "3 "), the three vertex indices
-  // plus `base`, separated by spaces, and a newline.
-  Text& face(const char* lead, const std::array<std::uint32_t, 3>& f, std::uint64_t base) {
+  // One face line: the two characters of `lead` ("f " or "3 "), the texts of the three
+  // vertex numbers (with the base of `index`), separated by spaces, and a newline.
+  Text& face(const char* lead, const std::array<std::uint32_t, 3>& f, const IndexText& index) {
     char* q = room(3 * kNumberRoom + 6);
     char* const begin = q;
     *q++ = lead[0];
     *q++ = lead[1];
-    q = detail::decimal_chars(q, f[0] + base);
+    q = index.put(q, f[0]);
     *q++ = ' ';
-    q = detail::decimal_chars(q, f[1] + base);
+    q = index.put(q, f[1]);
     *q++ = ' ';
-    q = detail::decimal_chars(q, f[2] + base);
+    q = index.put(q, f[2]);
     *q++ = '\n';
     used_ += static_cast<std::size_t>(q - begin);
     return *this;
@@ -77,9 +126,9 @@ class Text {
     used_ += static_cast<std::size_t>(q - begin);
     return *this;
   }
-  // One tetrahedron line, its vertex indices plus `base`: the VTK cell "4 a b c d"
+  // One tetrahedron line, its vertex numbers as `index` writes them: the VTK cell "4 a b c d"
   // (vtk), or the Medit line "a b c d tail".
-  Text& tet_line(const std::array<std::uint32_t, 4>& c, std::uint64_t base, bool vtk,
+  Text& tet_line(const std::array<std::uint32_t, 4>& c, const IndexText& index, bool vtk,
                  std::uint64_t tail) {
     char* q = room(5 * kNumberRoom + 8);
     char* const begin = q;
@@ -87,11 +136,11 @@ class Text {
       *q++ = '4';
       for (const auto v : c) {
         *q++ = ' ';
-        q = detail::decimal_chars(q, v + base);
+        q = index.put(q, v);
       }
     } else {
       for (const auto v : c) {
-        q = detail::decimal_chars(q, v + base);
+        q = index.put(q, v);
         *q++ = ' ';
       }
       q = detail::decimal_chars(q, tail);
@@ -117,6 +166,7 @@ class Text {
  private:
   // Enough for any double in shortest form (at most 24 characters) or any uint64 (20).
   static constexpr std::size_t kNumberRoom = detail::kShortestRoom;
+  static constexpr std::size_t kLongestShortest = 24;  // "-2.2250738585072014e-308"
   Text& put(char c) {
     *room(1) = c;
     ++used_;
@@ -129,6 +179,9 @@ class Text {
   }
   std::string s_;
   std::size_t used_ = 0;
+  char z_text_[kNumberRoom] = {};  // the text of the last z point() wrote (z_len_ > 0)
+  std::uint64_t z_bits_ = 0;
+  std::size_t z_len_ = 0;
 };
 
 // Little-endian byte encoding, independent of the host, into storage sized beforehand.
@@ -184,7 +237,8 @@ std::string obj(const SurfaceMesh& m) {
   t.str("# strata surface: ").num(std::uint64_t{m.vertices.size()}).str(" vertices, ");
   t.num(std::uint64_t{m.triangles.size()}).str(" triangles").nl();
   for (const auto& p : m.vertices) t.str("v ").point(p).nl();
-  for (const auto& f : m.triangles) t.face("f ", f, 1);
+  const IndexText index(m.vertices.size(), 1);
+  for (const auto& f : m.triangles) t.face("f ", f, index);
   return std::move(t.data());
 }
 
@@ -193,7 +247,8 @@ std::string off(const SurfaceMesh& m) {
   t.str("OFF").nl().num(std::uint64_t{m.vertices.size()}).sp();
   t.num(std::uint64_t{m.triangles.size()}).str(" 0").nl();
   for (const auto& p : m.vertices) t.point(p).nl();
-  for (const auto& f : m.triangles) t.face("3 ", f, 0);
+  const IndexText index(m.vertices.size(), 0);
+  for (const auto& f : m.triangles) t.face("3 ", f, index);
   return std::move(t.data());
 }
 
@@ -209,7 +264,8 @@ std::string ply(const SurfaceMesh& m, PlyEncoding enc) {
   t.str("end_header").nl();
   if (enc == PlyEncoding::Ascii) {
     for (const auto& p : m.vertices) t.point(p).nl();
-    for (const auto& f : m.triangles) t.face("3 ", f, 0);
+    const IndexText index(m.vertices.size(), 0);
+    for (const auto& f : m.triangles) t.face("3 ", f, index);
     return std::move(t.data());
   }
   std::string out = std::move(t.data());
@@ -275,7 +331,8 @@ std::string vtk_polydata(const SurfaceMesh& m) {
   vtk_points(t, m.vertices);
   const std::uint64_t nt = m.triangles.size();
   t.str("POLYGONS ").num(nt).sp().num(4 * nt).nl();
-  for (const auto& f : m.triangles) t.face("3 ", f, 0);
+  const IndexText index(m.vertices.size(), 0);
+  for (const auto& f : m.triangles) t.face("3 ", f, index);
   return std::move(t.data());
 }
 
@@ -286,7 +343,8 @@ std::string vtk_grid(const TetMesh& m) {
   vtk_points(t, m.vertices);
   const std::uint64_t nt = m.tets.size();
   t.str("CELLS ").num(nt).sp().num(5 * nt).nl();
-  for (const auto& c : m.tets) t.tet_line(c, 0, true, 0);
+  const IndexText index(m.vertices.size(), 0);
+  for (const auto& c : m.tets) t.tet_line(c, index, true, 0);
   t.str("CELL_TYPES ").num(nt).nl();
   for (std::uint64_t i = 0; i < nt; ++i) t.uint_line(10);  // VTK_TETRA
   t.str("CELL_DATA ").num(nt).nl();
@@ -303,8 +361,9 @@ std::string medit(const TetMesh& m) {
   t.str("Vertices").nl().num(std::uint64_t{m.vertices.size()}).nl();
   for (const auto& p : m.vertices) t.point(p).str(" 0").nl();
   t.nl().str("Tetrahedra").nl().num(std::uint64_t{m.tets.size()}).nl();
+  const IndexText index(m.vertices.size(), 1);
   for (std::size_t i = 0; i < m.tets.size(); ++i)
-    t.tet_line(m.tets[i], 1, false, std::uint64_t{static_cast<std::uint8_t>(m.kinds[i])});
+    t.tet_line(m.tets[i], index, false, std::uint64_t{static_cast<std::uint8_t>(m.kinds[i])});
   t.nl().str("End").nl();
   return std::move(t.data());
 }

@@ -17,25 +17,27 @@ namespace strata::io::detail {
 /// most 24 characters, a uint64 20; the rest is slack for fixed-size copies).
 constexpr std::size_t kShortestRoom = 40;
 
+/// "00" "01" ... "99": the two digits of each number below 100.
+inline constexpr char kDigitPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
 /// The decimal digits of v (no sign, no leading zero; "0" for 0), written so that they end
 /// at `end`; returns their start. Precondition: room for 20 characters before `end`.
 inline char* digits_before(char* end, std::uint64_t v) {
-  static constexpr char kPairs[] =
-      "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
-      "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
-      "8081828384858687888990919293949596979899";
   char* p = end;
   while (v >= 100) {
     const auto pair = static_cast<std::size_t>(v % 100) * 2;
     v /= 100;
     p -= 2;
-    p[0] = kPairs[pair];
-    p[1] = kPairs[pair + 1];
+    p[0] = kDigitPairs[pair];
+    p[1] = kDigitPairs[pair + 1];
   }
   if (v >= 10) {
     p -= 2;
-    p[0] = kPairs[v * 2];
-    p[1] = kPairs[v * 2 + 1];
+    p[0] = kDigitPairs[v * 2];
+    p[1] = kDigitPairs[v * 2 + 1];
   } else {
     *--p = static_cast<char>('0' + v);
   }
@@ -57,8 +59,76 @@ inline char* decimal_chars(char* first, std::uint64_t v) {
   return end;
 }
 
+/// shortest_chars() without its first fast path (the general short-decimal search, then
+/// std::to_chars). Same text, same precondition.
+inline char* shortest_chars_searched(char* first, double v);
+
 /// Writes the text std::to_chars(first, first + kShortestRoom, v) writes and returns its end.
 /// Precondition: first has room for kShortestRoom characters.
+///
+/// First fast path: +0 (text "0"); and 10^-6 <= |v| < 10^9 when |v| = m / 10^6 for an integer
+/// m whose quotient by 10^6, correctly rounded, is exactly |v| (as m < 10^15, the decimal
+/// m / 10^6 has at most 15 significant digits, so by the argument below it is the shortest
+/// text of v), written in fixed notation when that is provably shorter than scientific:
+/// always when |v| >= 1 and m / 10^6 is not an integer (fixed "W.F" has 5 characters fewer
+/// than scientific "D.DDDe+XX" with the same digits), when |v| is an integer below 10^5
+/// (fixed has at most 5 characters, scientific at least 5, and a tie is fixed), and for
+/// |v| < 1 when "0.F" is strictly shorter than the scientific text of the same digits.
+/// Anything else goes to shortest_chars_searched().
+inline char* shortest_chars(char* first, double v) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  if (bits == 0) {
+    *first = '0';
+    return first + 1;
+  }
+  const double a = v < 0 ? -v : v;
+  if (!(a >= 1e-6 && a < 1e9)) return shortest_chars_searched(first, v);
+  const auto m = static_cast<std::uint64_t>(a * 1e6 + 0.5);
+  if (static_cast<double>(m) / 1e6 != a) return shortest_chars_searched(first, v);
+  const std::uint64_t whole = m / 1000000;
+  const auto frac = static_cast<std::uint32_t>(m - whole * 1000000);
+  char* p = first;
+  *p = '-';
+  p += v < 0;
+  if (frac == 0) {  // an integer (>= 1, as |v| >= 10^-6)
+    if (whole >= 100000) return shortest_chars_searched(first, v);
+    return decimal_chars(p, whole);
+  }
+  if (whole == 0) {
+    // "0." and k digits against the t significant digits in scientific: t + (t > 1) + 4.
+    const int t_all = frac >= 100000 ? 6
+                      : frac >= 10000 ? 5
+                      : frac >= 1000  ? 4
+                      : frac >= 100   ? 3
+                      : frac >= 10    ? 2
+                                      : 1;
+    std::uint32_t f = frac;
+    int k = 6;
+    while (f % 10 == 0) {
+      f /= 10;
+      --k;
+    }
+    const int t = t_all - (6 - k);  // significant digits: k less the leading zeros
+    if (!(2 + k < t + (t > 1 ? 1 : 0) + 4)) return shortest_chars_searched(first, v);
+    *p++ = '0';
+  } else {
+    p = decimal_chars(p, whole);
+  }
+  *p++ = '.';
+  const std::uint32_t hi = frac / 10000, mid = (frac / 100) % 100, lo = frac % 100;
+  p[0] = kDigitPairs[2 * hi];
+  p[1] = kDigitPairs[2 * hi + 1];
+  p[2] = kDigitPairs[2 * mid];
+  p[3] = kDigitPairs[2 * mid + 1];
+  p[4] = kDigitPairs[2 * lo];
+  p[5] = kDigitPairs[2 * lo + 1];
+  p += 6;
+  while (p[-1] == '0') --p;  // frac != 0: stops within the six digits
+  return p;
+}
+
+/// The search behind shortest_chars().
 ///
 /// Fast path: |v| = m / 10^k for an integer 0 < m < 10^15 and k <= 6 such that the quotient,
 /// correctly rounded, is exactly |v|. That decimal reads back as v and has at most 15
@@ -66,7 +136,7 @@ inline char* decimal_chars(char* first, std::uint64_t v) {
 /// 15 digits that round to the same double are equal), so it is the shortest one, and with
 /// the smallest k it has no trailing zero after the point. It is written in fixed notation
 /// when that is strictly shorter than scientific; every other case goes to std::to_chars.
-inline char* shortest_chars(char* first, double v) {
+inline char* shortest_chars_searched(char* first, double v) {
   static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6};
   static constexpr std::int64_t kLimit = 1000000000000000LL;  // 10^15
   const double a = v < 0 ? -v : v;
