@@ -272,10 +272,19 @@ class Sweep {
   // +1 if q lies above the line of s (left of lo -> hi), -1 below, 0 on it. An endpoint
   // of s is on it: the sweep asks that at every event (of the segments ending there),
   // where the float filter of orient2d cannot decide an exact zero.
+  //
+  // When s is not vertical and q is within its x-range, the line at q.x is within the
+  // y-range of s, so a q above (below) that y-range is above (below) the line: the sign of
+  // orient2d(lo, hi, q) from comparisons of the coordinates alone. (The sweep asks mostly
+  // of neighbours far from q.)
   int side(Id s, const Point2& q) const {
     const Point2& lo = p_[lo_[s]];
     const Point2& hi = p_[hi_[s]];
     if (q == hi || q == lo) return 0;
+    if (lo.x < hi.x && lo.x <= q.x && q.x <= hi.x) {
+      if (q.y > lo.y && q.y > hi.y) return 1;
+      if (q.y < lo.y && q.y < hi.y) return -1;
+    }
     return geom::orient2d(lo, hi, q);
   }
 
@@ -306,6 +315,11 @@ class Sweep {
     const Point2& b = p_[hi_[s]];
     const Point2& c = p_[lo_[t]];
     const Point2& d = p_[hi_[t]];
+    // Closed segments whose bounding boxes are apart do not meet (a.x <= b.x, c.x <= d.x).
+    if (b.x < c.x || d.x < a.x) return false;
+    if ((a.y < c.y && a.y < d.y && b.y < c.y && b.y < d.y) ||
+        (a.y > c.y && a.y > d.y && b.y > c.y && b.y > d.y))
+      return false;
     const int o1 = geom::orient2d(a, b, c);
     const int o2 = geom::orient2d(a, b, d);
     if (o1 == o2 && o1 != 0) return false;
