@@ -141,26 +141,21 @@ std::size_t for_each_surface_face(const SlabTets& g, const std::vector<std::uint
     const int* f = kOutwardFace[k];
     face(std::array<std::uint32_t, 3>{global(tv[f[0]]), global(tv[f[1]]), global(tv[f[2]])});
   };
+  // Tet t if kept: slots 0..2 of a t1 / t2, every slot of a t12 (`t12` is a constant at
+  // both calls: two loops without a test per tet).
+  auto visit = [&](std::uint32_t t, bool t12) {
+    if (!kp[t]) return;
+    ++kept;
+    const std::array<std::uint32_t, 4>& tv = g.v[t];
+    const std::array<std::int32_t, 4>& tn = g.n[t];
+    emit(tv, tn, 0);
+    emit(tv, tn, 1);
+    emit(tv, tn, 2);
+    if (t12) emit(tv, tn, 3);
+  };
   const std::uint32_t first_t12 = std::min(std::max(g.first_t12(), from), to);
-  for (std::uint32_t t = from; t < first_t12; ++t) {  // t1, t2: slots 0..2
-    if (!kp[t]) continue;
-    ++kept;
-    const std::array<std::uint32_t, 4>& tv = g.v[t];
-    const std::array<std::int32_t, 4>& tn = g.n[t];
-    emit(tv, tn, 0);
-    emit(tv, tn, 1);
-    emit(tv, tn, 2);
-  }
-  for (std::uint32_t t = first_t12; t < to; ++t) {  // t12: every slot
-    if (!kp[t]) continue;
-    ++kept;
-    const std::array<std::uint32_t, 4>& tv = g.v[t];
-    const std::array<std::int32_t, 4>& tn = g.n[t];
-    emit(tv, tn, 0);
-    emit(tv, tn, 1);
-    emit(tv, tn, 2);
-    emit(tv, tn, 3);
-  }
+  for (std::uint32_t t = from; t < first_t12; ++t) visit(t, false);
+  for (std::uint32_t t = first_t12; t < to; ++t) visit(t, true);
   return kept;
 }
 
