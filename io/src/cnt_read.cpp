@@ -231,13 +231,8 @@ class Parser {
     while (lex_.peek().text == "{") {
       const Token open = lex_.next();
       contour_ = section.contours.size();
-      // The contour is read into reused buffers and then copied at its exact size (grown
-      // in place, its arrays would be reallocated about log2(n) times, and up to half of
-      // each left unused).
-      std::vector<geom::Point2>& points = points_buffer_;
-      std::vector<std::uint32_t>& lines = lines_buffer_;
-      points.clear();
-      lines.clear();
+      geom::Contour contour;
+      std::vector<std::uint32_t> lines;
       for (;;) {
         // Fast path: x a short decimal (what number() would read it as); y too when it
         // is one, else number() reads it.
@@ -249,7 +244,7 @@ class Parser {
             if (y.text == "}") fail(y, "the contour ends after an x without its y");
             py = number(y, "a number (y)");
           }
-          points.push_back({px, py});
+          contour.points.push_back({px, py});
           lines.push_back(clamp_line(x_line));
           continue;
         }
@@ -262,15 +257,13 @@ class Parser {
         const Token y = lex_.next();
         if (y.text == "}") fail(y, "the contour ends after an x without its y");
         py = number(y, "a number (y)");
-        points.push_back({px, py});
+        contour.points.push_back({px, py});
         lines.push_back(clamp_line(x.line));
       }
-      held += points.size();
-      geom::Contour contour;
-      contour.points.assign(points.begin(), points.end());
+      held += contour.points.size();
       section.contours.push_back(std::move(contour));
       doc_.source.contour_line.back().push_back(clamp_line(open.line));
-      doc_.source.vertex_line.back().emplace_back(lines.begin(), lines.end());
+      doc_.source.vertex_line.back().push_back(std::move(lines));
     }
     contour_ = InputLocation::kNone;
     const Token after = lex_.peek();
@@ -284,8 +277,6 @@ class Parser {
 
   Lexer lex_;
   CntDocument doc_;
-  std::vector<geom::Point2> points_buffer_;  // the contour being read (see parse_section)
-  std::vector<std::uint32_t> lines_buffer_;
   std::size_t section_ = InputLocation::kNone;
   std::size_t contour_ = InputLocation::kNone;
 };
