@@ -180,7 +180,7 @@ int run_scale(const std::vector<std::string>& args) {
 
 const Command kTable{"table", "the paper's Figure 17 on stand-ins of its data sets, beside the paper's row",
                      &run_table};
-const Command kScale{"scale", "us per vertex per stage and peak memory per vertex, 10^3..10^6+ vertices",
+const Command kScale{"scale", "us per vertex per stage, peak memory and page faults per vertex, 10^3..10^6+",
                      &run_scale};
 
 }  // namespace
