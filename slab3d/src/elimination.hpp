@@ -24,8 +24,9 @@ TetCounts remove_outside(const PlaneMesh& lower, const PlaneMesh& upper, const S
 /// Step (c), to the fixed point. Each pass decides every tet against the kept set of the
 /// previous pass (so the result does not depend on visiting order); returns the kept
 /// counts after each pass (the last pass removes nothing). Preconditions: every keep[t]
-/// is 0 or 1 (as remove_outside leaves it), `counts` holds the numbers of kept tets (keep[t] != 0) of each kind, and every
-/// vertex id of g is below vertex_count (lower plus upper plane vertices).
+/// is 0 or 1 (as remove_outside leaves it), `counts` holds the numbers of kept tets
+/// (keep[t] != 0) of each kind, and every vertex id of g is below vertex_count (lower plus
+/// upper plane vertices).
 std::vector<TetCounts> remove_non_solid(const SlabTets& g, std::size_t vertex_count, std::vector<std::uint8_t>& keep,
                                         TetCounts counts);
 
